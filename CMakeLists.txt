@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.16)
+project(lightlab VERSION 0.1 LANGUAGES C CXX)
+
+# lightlab: the lecture's OpenGL lighting programs on one GLUT runtime, with
+# backends osmesa (Mesa offscreen), egl (EGL surfaceless/device) and glfw (a
+# window). A backend whose package is missing is left out with a message.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_C_STANDARD 99)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(LIGHTLAB_TOP_LEVEL ON)
+else()
+  set(LIGHTLAB_TOP_LEVEL OFF)
+endif()
+option(LIGHTLAB_DEMOS "Build the lecture's demos" ${LIGHTLAB_TOP_LEVEL})
+option(LIGHTLAB_TESTS "Build the test suite" ${LIGHTLAB_TOP_LEVEL})
+
+find_package(PkgConfig REQUIRED)
+# OpenImageIO through pkg-config: Debian 12's CMake package config names
+# /usr/include/opencv4, which only exists once libopencv-dev is installed.
+pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
+if(NOT OIIO_FOUND)
+  message(FATAL_ERROR "lightlab needs OpenImageIO to write images: install libopenimageio-dev")
+endif()
+
+# --- backends: each needs only its headers at build time; the libraries of
+# osmesa and egl are opened at run time, so a binary runs where they are absent.
+include(CheckIncludeFile)
+set(LIGHTLAB_BACKENDS "")
+
+pkg_check_modules(OSMESA QUIET osmesa)
+check_include_file(GL/osmesa.h LIGHTLAB_HAS_OSMESA_H)
+if(OSMESA_FOUND AND LIGHTLAB_HAS_OSMESA_H)
+  list(APPEND LIGHTLAB_BACKENDS osmesa)
+else()
+  message(STATUS "lightlab: osmesa backend OFF (install libosmesa6-dev; Mesa 25.1+ has no OSMesa: egl replaces it)")
+endif()
+
+pkg_check_modules(EGL QUIET egl)
+check_include_file(EGL/egl.h LIGHTLAB_HAS_EGL_H)
+if(EGL_FOUND AND LIGHTLAB_HAS_EGL_H)
+  list(APPEND LIGHTLAB_BACKENDS egl)
+else()
+  message(STATUS "lightlab: egl backend OFF (install libegl-dev)")
+endif()
+
+find_package(glfw3 3.3 CONFIG QUIET)
+if(glfw3_FOUND)
+  list(APPEND LIGHTLAB_BACKENDS glfw)
+else()
+  message(STATUS "lightlab: glfw backend OFF (install libglfw3-dev)")
+endif()
+
+if(NOT LIGHTLAB_BACKENDS)
+  message(FATAL_ERROR "lightlab: no backend can be built: install libosmesa6-dev, libegl-dev or libglfw3-dev")
+endif()
+message(STATUS "lightlab: backends: ${LIGHTLAB_BACKENDS}")
+
+add_subdirectory(common)
+
+# lightlab_add_demo(<name> <source.c>): one line registers a program for the
+# build (bin/<name>), the tests (every backend, freeglut) and the figures.
+define_property(GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES BRIEF_DOCS "demos" FULL_DOCS "registered demos")
+define_property(GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES BRIEF_DOCS "sources" FULL_DOCS "their sources")
+function(lightlab_add_demo name source)
+  get_filename_component(src "${source}" ABSOLUTE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE lightlab::runtime)
+  set_property(GLOBAL APPEND PROPERTY LIGHTLAB_DEMO_NAMES ${name})
+  set_property(GLOBAL APPEND PROPERTY LIGHTLAB_DEMO_SOURCES "${src}")
+endfunction()
+
+if(LIGHTLAB_DEMOS)
+  add_subdirectory(demos)
+endif()
+
+# The list of demos, for scripts (ci/figures, ci/bench): one name a line.
+get_property(_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
+string(REPLACE ";" "\n" _lines "${_names}")
+file(WRITE ${CMAKE_BINARY_DIR}/demos.txt "${_lines}\n")
+file(WRITE ${CMAKE_BINARY_DIR}/backends.txt "${LIGHTLAB_BACKENDS}\n")
+
+if(LIGHTLAB_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,40 @@
+# The runtime every lightlab program links: GLUT, GLU, the GL dispatch table,
+# options, images and the backends.
+add_library(lightlab_runtime STATIC
+  dispatch.cpp
+  options.cpp
+  glut.cpp
+  glu.cpp
+  geometry.cpp
+  image.cpp
+  compare.cpp
+  backends/registry.cpp)
+add_library(lightlab::runtime ALIAS lightlab_runtime)
+target_include_directories(lightlab_runtime
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Bit-exact arithmetic: no fused multiply-add, no fast-math (geometry.cpp and
+# glu.cpp must round like freeglut and libGLU).
+target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -Wall)
+target_link_libraries(lightlab_runtime PUBLIC PkgConfig::OIIO m ${CMAKE_DL_LIBS})
+
+if(osmesa IN_LIST LIGHTLAB_BACKENDS)
+  target_sources(lightlab_runtime PRIVATE backends/osmesa.cpp)
+  target_compile_definitions(lightlab_runtime PRIVATE LIGHTLAB_HAVE_OSMESA)
+  target_include_directories(lightlab_runtime PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()
+if(egl IN_LIST LIGHTLAB_BACKENDS)
+  target_sources(lightlab_runtime PRIVATE backends/egl.cpp)
+  target_compile_definitions(lightlab_runtime PRIVATE LIGHTLAB_HAVE_EGL)
+  target_include_directories(lightlab_runtime PRIVATE ${EGL_INCLUDE_DIRS})
+endif()
+if(glfw IN_LIST LIGHTLAB_BACKENDS)
+  target_sources(lightlab_runtime PRIVATE backends/glfw.cpp)
+  target_compile_definitions(lightlab_runtime PRIVATE LIGHTLAB_HAVE_GLFW)
+  target_link_libraries(lightlab_runtime PRIVATE glfw)
+endif()
+
+# lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
+add_executable(lightlab-diff diff.cpp)
+target_link_libraries(lightlab-diff PRIVATE lightlab_runtime)
+target_include_directories(lightlab-diff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,171 @@
+// The egl backend: an EGL context with no window, rendering into a pbuffer.
+// This is OSMesa's successor: Mesa 25.1 removed OSMesa.
+//
+// Why a pbuffer and not a framebuffer object: Mesa draws window-system
+// buffers (GLX windows, OSMesa buffers, pbuffers) with the viewport's y
+// flipped, user FBOs without. The flip changes the rounding of window y by
+// an ULP here and there, and with it a few pixels by 1 LSB (4 of 810000 in
+// light-colors, on llvmpipe and softpipe alike). A pbuffer gives the same
+// pixels as freeglut's window and OSMesa's buffer.
+//
+//   default                 EGL_MESA_platform_surfaceless (Mesa's llvmpipe or
+//                           softpipe, GALLIUM_DRIVER picks)
+//   LIGHTLAB_EGL_DEVICE=N   EGL_EXT_platform_device, device N of
+//                           eglQueryDevicesEXT (a GPU, e.g. NVIDIA's EGL)
+//
+// libEGL is opened with dlopen for the same reasons as libOSMesa.
+#include "../runtime.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace ll {
+namespace {
+
+class EglBackend final : public Backend {
+public:
+    ~EglBackend() override {
+        if (dpy_ != EGL_NO_DISPLAY && terminate_) {
+            make_current_(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            terminate_(dpy_);
+        }
+    }
+    const char *name() const override { return "egl"; }
+    bool offscreen() const override { return true; }
+    std::string describe() const override { return description_; }
+    void size(int *w, int *h) const override {
+        *w = width_;
+        *h = height_;
+    }
+
+    void create(const WindowRequest &r) override {
+        lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+        if (!lib_)
+            throw Error(kRuntimeFailure,
+                        "--backend egl: cannot load libEGL.so.1 (install libegl1 and libegl-mesa0)");
+        auto get_proc = reinterpret_cast<PFNEGLGETPROCADDRESSPROC>(dlsym(lib_, "eglGetProcAddress"));
+        if (!get_proc) throw Error(kRuntimeFailure, "--backend egl: libEGL.so.1 has no eglGetProcAddress");
+        auto egl = [&](const char *n) {
+            void *p = reinterpret_cast<void *>(get_proc(n));
+            if (!p) p = dlsym(lib_, n);
+            if (!p) throw Error(kRuntimeFailure, std::string("--backend egl: libEGL has no ") + n);
+            return p;
+        };
+        auto query_string = reinterpret_cast<PFNEGLQUERYSTRINGPROC>(egl("eglQueryString"));
+        auto get_platform_display =
+            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(egl("eglGetPlatformDisplayEXT"));
+        auto initialize = reinterpret_cast<PFNEGLINITIALIZEPROC>(egl("eglInitialize"));
+        auto bind_api = reinterpret_cast<PFNEGLBINDAPIPROC>(egl("eglBindAPI"));
+        auto choose_config = reinterpret_cast<PFNEGLCHOOSECONFIGPROC>(egl("eglChooseConfig"));
+        auto create_context = reinterpret_cast<PFNEGLCREATECONTEXTPROC>(egl("eglCreateContext"));
+        auto get_config_attrib = reinterpret_cast<PFNEGLGETCONFIGATTRIBPROC>(egl("eglGetConfigAttrib"));
+        auto create_pbuffer = reinterpret_cast<PFNEGLCREATEPBUFFERSURFACEPROC>(egl("eglCreatePbufferSurface"));
+        make_current_ = reinterpret_cast<PFNEGLMAKECURRENTPROC>(egl("eglMakeCurrent"));
+        terminate_ = reinterpret_cast<PFNEGLTERMINATEPROC>(egl("eglTerminate"));
+
+        const char *client_ext = query_string(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        auto has = [&](const char *ext) {
+            return client_ext && std::strstr(client_ext, ext) != nullptr;
+        };
+        const char *device_env = std::getenv("LIGHTLAB_EGL_DEVICE");
+        if (device_env && *device_env) {
+            if (!has("EGL_EXT_platform_device"))
+                throw Error(kRuntimeFailure, "--backend egl: LIGHTLAB_EGL_DEVICE is set but libEGL "
+                                             "lacks EGL_EXT_platform_device (unset it to use Mesa)");
+            auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(egl("eglQueryDevicesEXT"));
+            EGLDeviceEXT devices[16];
+            EGLint count = 0;
+            query_devices(16, devices, &count);
+            const int want = std::atoi(device_env);
+            if (want < 0 || want >= count)
+                throw Error(kUsageError, std::string("LIGHTLAB_EGL_DEVICE=") + device_env +
+                                             ": no such EGL device (this machine has " +
+                                             std::to_string(count) + ", numbered from 0)");
+            dpy_ = get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[want], nullptr);
+            description_ = std::string("EGL device ") + std::to_string(want) + " of " +
+                           std::to_string(count);
+        } else {
+            if (!has("EGL_MESA_platform_surfaceless"))
+                throw Error(kRuntimeFailure,
+                            "--backend egl: libEGL lacks EGL_MESA_platform_surfaceless (install "
+                            "libegl-mesa0, or set LIGHTLAB_EGL_DEVICE=0 for a GPU's EGL device)");
+            dpy_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA,
+                                        reinterpret_cast<void *>(EGL_DEFAULT_DISPLAY), nullptr);
+            description_ = "EGL_MESA_platform_surfaceless";
+        }
+        EGLint major = 0, minor = 0;
+        if (dpy_ == EGL_NO_DISPLAY || !initialize(dpy_, &major, &minor)) {
+            dpy_ = EGL_NO_DISPLAY;
+            throw Error(kRuntimeFailure, "--backend egl: no EGL display (" + description_ +
+                                             " did not initialise; install libegl-mesa0)");
+        }
+        description_ += ", EGL " + std::to_string(major) + "." + std::to_string(minor);
+        if (!bind_api(EGL_OPENGL_API))
+            throw Error(kRuntimeFailure, "--backend egl: this EGL has no desktop OpenGL");
+        const bool depth = (r.mode & GLUT_DEPTH) != 0, stencil = (r.mode & GLUT_STENCIL) != 0;
+        const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                         EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                         EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+                                         EGL_DEPTH_SIZE, depth ? 24 : 0,
+                                         EGL_STENCIL_SIZE, stencil ? 8 : 0, EGL_NONE};
+        // eglChooseConfig puts deeper colour first (10-bit before 8-bit), so
+        // take the first config that is exactly what a GLUT window gets.
+        EGLConfig configs[256];
+        EGLint n = 0;
+        choose_config(dpy_, config_attribs, configs, 256, &n);
+        EGLConfig config = nullptr;
+        for (EGLint i = 0; i < n && !config; i++) {
+            EGLint red = 0, green = 0, blue = 0, z = 0;
+            get_config_attrib(dpy_, configs[i], EGL_RED_SIZE, &red);
+            get_config_attrib(dpy_, configs[i], EGL_GREEN_SIZE, &green);
+            get_config_attrib(dpy_, configs[i], EGL_BLUE_SIZE, &blue);
+            get_config_attrib(dpy_, configs[i], EGL_DEPTH_SIZE, &z);
+            if (red == 8 && green == 8 && blue == 8 && z == (depth ? 24 : 0)) config = configs[i];
+        }
+        if (!config)
+            throw Error(kRuntimeFailure, "--backend egl: no EGL config with desktop OpenGL, a "
+                                         "pbuffer, 8-bit RGB and " + std::string(depth ? "24" : "no") +
+                                         "-bit depth");
+        EGLint max_w = 0, max_h = 0;
+        get_config_attrib(dpy_, config, EGL_MAX_PBUFFER_WIDTH, &max_w);
+        get_config_attrib(dpy_, config, EGL_MAX_PBUFFER_HEIGHT, &max_h);
+        if (r.width > max_w || r.height > max_h)
+            throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" +
+                                         std::to_string(r.height) +
+                                         ": larger than the egl backend allows (at most " +
+                                         std::to_string(max_w) + "x" + std::to_string(max_h) + ")");
+        width_ = r.width;
+        height_ = r.height;
+        const EGLint pbuffer_attribs[] = {EGL_WIDTH, width_, EGL_HEIGHT, height_, EGL_NONE};
+        EGLSurface surface = create_pbuffer(dpy_, config, pbuffer_attribs);
+        if (surface == EGL_NO_SURFACE)
+            throw Error(kRuntimeFailure, "--backend egl: cannot create a " + std::to_string(width_) +
+                                             "x" + std::to_string(height_) + " pbuffer");
+        // No version asked: a compatibility context, which fixed-function GL needs.
+        EGLContext ctx = create_context(dpy_, config, EGL_NO_CONTEXT, nullptr);
+        if (ctx == EGL_NO_CONTEXT)
+            throw Error(kRuntimeFailure, "--backend egl: eglCreateContext failed");
+        if (!make_current_(dpy_, surface, surface, ctx))
+            throw Error(kRuntimeFailure, "--backend egl: eglMakeCurrent failed");
+
+        fill_gl_table("egl", [&](const char *n) { return reinterpret_cast<void *>(get_proc(n)); });
+    }
+
+private:
+    void *lib_ = nullptr;
+    EGLDisplay dpy_ = EGL_NO_DISPLAY;
+    PFNEGLMAKECURRENTPROC make_current_ = nullptr;
+    PFNEGLTERMINATEPROC terminate_ = nullptr;
+    std::string description_;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_egl_backend() { return std::make_unique<EglBackend>(); }
+
+}  // namespace ll

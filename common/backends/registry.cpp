@@ -1,0 +1,33 @@
+// Which backends this build has. CMake defines LIGHTLAB_HAVE_<BACKEND> for
+// each one whose package it found; the others answer nullptr here, and the
+// runtime tells the user which package would bring them.
+#include "../runtime.h"
+
+namespace ll {
+
+#ifndef LIGHTLAB_HAVE_OSMESA
+std::unique_ptr<Backend> make_osmesa_backend() { return nullptr; }
+#endif
+#ifndef LIGHTLAB_HAVE_EGL
+std::unique_ptr<Backend> make_egl_backend() { return nullptr; }
+#endif
+#ifndef LIGHTLAB_HAVE_GLFW
+std::unique_ptr<Backend> make_glfw_backend() { return nullptr; }
+bool display_reachable() { return false; }
+#endif
+
+std::vector<std::string> built_backends() {
+    std::vector<std::string> names;
+#ifdef LIGHTLAB_HAVE_GLFW
+    names.push_back("glfw");
+#endif
+#ifdef LIGHTLAB_HAVE_OSMESA
+    names.push_back("osmesa");
+#endif
+#ifdef LIGHTLAB_HAVE_EGL
+    names.push_back("egl");
+#endif
+    return names;
+}
+
+}  // namespace ll

@@ -1,0 +1,37 @@
+// Comparing two images, for lightlab-diff, --compare and the tests. The
+// metrics are OpenImageIO's (ImageBufAlgo::compare); this adds the counts a
+// conformance report needs and the dEQP-style error image.
+#pragma once
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <string>
+
+namespace ll {
+
+struct CompareReport {
+    long long pixels = 0;          // width * height
+    long long identical = 0;       // pixels whose RGB are all equal
+    long long beyond_one_lsb = 0;  // pixels with some channel off by more than 1/255
+    long long beyond_fail = 0;     // pixels with some channel off by more than `fail_lsb`
+    int max_error_lsb = 0;         // the largest channel difference, in 1/255 steps
+    int max_x = 0, max_y = 0, max_channel = 0;  // where (image coordinates, top row 0)
+    double mean = 0, rms = 0, psnr = 0;         // OpenImageIO's, on values in [0,1]
+};
+
+// Reads an image as 8-bit RGB; throws ll::Error(2) with a sentence when it
+// can't ("A.png: cannot read it (...)").
+OIIO::ImageBuf read_rgb8(const std::string &path);
+
+// Throws ll::Error(2) when the sizes differ, naming both.
+CompareReport compare_images(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b,
+                             const std::string &name_a, const std::string &name_b,
+                             int fail_lsb = 0);
+
+// Green where equal, yellow within 1 LSB, red beyond.
+OIIO::ImageBuf error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b);
+
+// The report as lines of text, for a terminal.
+std::string format_report(const CompareReport &r);
+
+}  // namespace ll

@@ -1,0 +1,87 @@
+// lightlab-diff A B [--diff FILE] [--fail LSB] [--fail-percent P]
+//
+// Compares two images pixel by pixel (OpenImageIO's ImageBufAlgo::compare)
+// and says how they agree. Exit 0 when at most P% of the pixels are off by
+// more than LSB (defaults 0 and 0: the images must be identical), 1 when
+// more are, 2 for usage errors (a missing file, images of different sizes).
+#include "compare.h"
+#include "runtime.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+double number(const std::string &opt, const char *text, double lo, double hi) {
+    char *end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (!*text || *end || !(v >= lo && v <= hi))
+        throw ll::Error(ll::kUsageError, opt + " " + text + ": not a number in [" +
+                                             std::to_string(lo).substr(0, 4) + ", " +
+                                             std::to_string(hi).substr(0, 5) + "]");
+    return v;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    ll::set_program_name(argv[0]);
+    int status = 0;
+    ll::guarded([&] {
+        std::string files[2], diff_path;
+        int nfiles = 0;
+        int fail_lsb = 0;
+        double fail_percent = 0;
+        for (int i = 1; i < argc; i++) {
+            std::string a = argv[i];
+            auto value = [&]() -> const char * {
+                if (i + 1 >= argc) throw ll::Error(ll::kUsageError, a + ": missing its value");
+                return argv[++i];
+            };
+            if (a == "--help") {
+                std::printf("usage: lightlab-diff A B [--diff FILE] [--fail LSB] [--fail-percent P]\n"
+                            "Compares two images; exit 0 if at most P%% of pixels are off by more "
+                            "than LSB (default: identical), 1 if more, 2 for usage errors.\n");
+                std::exit(0);
+            } else if (a == "--diff") {
+                diff_path = value();
+                ll::check_output_path(diff_path);
+            } else if (a == "--fail") {
+                fail_lsb = static_cast<int>(number(a, value(), 0, 255));
+            } else if (a == "--fail-percent") {
+                fail_percent = number(a, value(), 0, 100);
+            } else if (a.rfind("--", 0) == 0) {
+                throw ll::Error(ll::kUsageError, a + ": unknown option (see --help)");
+            } else if (nfiles < 2) {
+                files[nfiles++] = a;
+            } else {
+                throw ll::Error(ll::kUsageError, a + ": only two images can be compared");
+            }
+        }
+        if (nfiles != 2) throw ll::Error(ll::kUsageError, "two images are needed (see --help)");
+        auto a = ll::read_rgb8(files[0]);
+        auto b = ll::read_rgb8(files[1]);
+        auto r = ll::compare_images(a, b, files[0], files[1], fail_lsb);
+        std::fputs(ll::format_report(r).c_str(), stdout);
+        if (!diff_path.empty()) {
+            auto e = ll::error_image(a, b);
+            ll::Image img;
+            img.width = e.spec().width;
+            img.height = e.spec().height;
+            img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+            e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
+            ll::write_image(img, diff_path);
+            std::printf("error image:         %s\n", diff_path.c_str());
+        }
+        const double allowed = fail_percent / 100.0 * static_cast<double>(r.pixels);
+        if (static_cast<double>(r.beyond_fail) > allowed) {
+            std::printf("FAIL: %lld pixels off by more than %d LSB; at most %.0f allowed\n",
+                        r.beyond_fail, fail_lsb, allowed);
+            status = 1;
+        }
+    });
+    return status;
+}

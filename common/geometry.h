@@ -1,0 +1,40 @@
+// GLUT's solids, built exactly as freeglut 3.x builds them (src/fg_geometry.c):
+// the same float arrays, the same GLushort indices, the same draw calls.
+// Each generator returns a Mesh; draw() issues it through the dispatch table.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <vector>
+
+namespace ll {
+
+struct DrawCall {
+    GLenum mode;
+    bool indexed;          // glDrawElements (true) or glDrawArrays (false)
+    GLint first;           // glDrawArrays: first vertex; glDrawElements: first index
+    GLsizei count;
+};
+
+struct Mesh {
+    std::vector<GLfloat> vertices;   // 3 per vertex
+    std::vector<GLfloat> normals;    // 3 per vertex
+    std::vector<GLushort> indices;   // shared by all indexed draws
+    std::vector<DrawCall> draws;     // in freeglut's order
+};
+
+// Each returns an empty Mesh (no draws) where freeglut draws nothing.
+Mesh solid_sphere(GLfloat radius, GLint slices, GLint stacks);
+Mesh wire_sphere(GLfloat radius, GLint slices, GLint stacks);
+Mesh solid_cube(GLfloat size);
+Mesh wire_cube(GLfloat size);
+Mesh solid_cone(GLfloat base, GLfloat height, GLint slices, GLint stacks);
+Mesh wire_cone(GLfloat base, GLfloat height, GLint slices, GLint stacks);
+Mesh solid_torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings);
+Mesh wire_torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings);
+
+// freeglut's GL 1.1 drawing: enable the vertex and normal arrays, point them
+// at the mesh, issue the draws, disable the arrays. Nothing when draws is empty.
+void draw(const Mesh &mesh);
+
+}  // namespace ll

@@ -1,0 +1,292 @@
+// GLUT as the lecture's programs use it, on top of lightlab's backends.
+//
+// Offscreen (osmesa, egl) glutMainLoop runs one frame: reshape (or GLUT's
+// default glViewport), display, then writes the image and exits 0. In a
+// window (glfw) it is GLUT's usual loop; with --output the first frame is
+// saved and the program exits.
+#include "geometry.h"
+#include "runtime.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+namespace ll {
+namespace {
+
+struct Timer {
+    std::chrono::steady_clock::time_point due;
+    void (*func)(int);
+    int value;
+};
+
+struct Glut {
+    bool initialised = false;
+    Options options;
+    WindowRequest request;
+    std::unique_ptr<Backend> backend;
+    Callbacks callbacks;
+    bool redisplay = true;
+    bool leave = false;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    std::vector<Timer> timers;
+    // The frame to save: taken in glutSwapBuffers (before the swap) or, for a
+    // single-buffered program that never swaps, after display returns.
+    bool want_capture = false;
+    bool captured = false;
+    Image frame;
+} g;
+
+void require_init(const char *function) {
+    if (!g.initialised)
+        throw Error(kRuntimeFailure,
+                    std::string(function) + ": called before glutInit (call glutInit(&argc, argv) first)");
+}
+
+void require_window(const char *function) {
+    require_init(function);
+    if (!g.backend)
+        throw Error(kRuntimeFailure,
+                    std::string(function) + ": called before glutCreateWindow");
+}
+
+std::unique_ptr<Backend> make_backend(const std::string &name) {
+    std::unique_ptr<Backend> b;
+    if (name == "osmesa") b = make_osmesa_backend();
+    if (name == "egl") b = make_egl_backend();
+    if (name == "glfw") b = make_glfw_backend();
+    if (!b) {
+        const char *package = name == "osmesa" ? "libosmesa6-dev"
+                              : name == "egl"  ? "libegl-dev"
+                                               : "libglfw3-dev";
+        throw Error(kRuntimeFailure, "--backend " + name +
+                                         ": not built into this lightlab (install " + package +
+                                         " and re-run cmake)");
+    }
+    return b;
+}
+
+std::string choose_backend() {
+    if (!g.options.backend.empty()) return g.options.backend;
+    if (display_reachable()) return "glfw";
+    for (const std::string &b : built_backends())
+        if (b != "glfw") return b;  // osmesa before egl when both are built
+    return "glfw";
+}
+
+void capture_frame() {
+    if (!g.want_capture || g.captured) return;
+    int w = 0, h = 0;
+    g.backend->size(&w, &h);
+    g.frame = read_framebuffer(w, h);
+    g.captured = true;
+}
+
+// Writes the captured frame to its file; true when the program should exit.
+bool finish_frame() {
+    if (!g.want_capture) return false;
+    capture_frame();
+    write_image(g.frame, g.options.output);
+    return true;
+}
+
+void reshape_to_window() {
+    int w = 0, h = 0;
+    g.backend->size(&w, &h);
+    if (g.callbacks.reshape)
+        g.callbacks.reshape(w, h);
+    else
+        gl.Viewport(0, 0, w, h);  // GLUT's default reshape
+}
+
+}  // namespace
+}  // namespace ll
+
+using namespace ll;
+
+extern "C" {
+
+void glutInit(int *argcp, char **argv) {
+    guarded([&] {
+        g.options = parse_options(argcp, argv);
+        if (!g.options.output.empty()) check_output_path(g.options.output);
+        g.initialised = true;
+        g.start = std::chrono::steady_clock::now();
+    });
+}
+
+void glutInitDisplayMode(unsigned int mode) { g.request.mode = mode; }
+
+void glutInitWindowSize(int width, int height) {
+    if (width > 0 && height > 0) {
+        g.request.width = width;
+        g.request.height = height;
+    }
+}
+
+void glutInitWindowPosition(int x, int y) {
+    g.request.x = x;
+    g.request.y = y;
+}
+
+int glutCreateWindow(const char *title) {
+    guarded([&] {
+        require_init("glutCreateWindow");
+        if (g.backend)
+            throw Error(kRuntimeFailure, "glutCreateWindow: lightlab programs have one window");
+        WindowRequest r = g.request;
+        r.title = title ? title : "";
+        if (g.options.width > 0) {
+            r.width = g.options.width;
+            r.height = g.options.height;
+        }
+        const std::string name = choose_backend();
+        auto backend = make_backend(name);
+        if (backend->offscreen() && g.options.output.empty()) {
+            g.options.output = program_name() + ".png";
+            check_output_path(g.options.output);
+        }
+        g.want_capture = !g.options.output.empty();
+        backend->create(r);
+        g.backend = std::move(backend);
+        if (g.options.info) {
+            auto str = [](GLenum e) {
+                const GLubyte *s = gl.GetString(e);
+                return s ? reinterpret_cast<const char *>(s) : "(null)";
+            };
+            std::fprintf(stderr, "%s: backend: %s (%s)\n", program_name().c_str(), g.backend->name(),
+                         g.backend->describe().c_str());
+            std::fprintf(stderr, "%s: GL_VENDOR: %s\n", program_name().c_str(), str(GL_VENDOR));
+            std::fprintf(stderr, "%s: GL_RENDERER: %s\n", program_name().c_str(), str(GL_RENDERER));
+            std::fprintf(stderr, "%s: GL_VERSION: %s\n", program_name().c_str(), str(GL_VERSION));
+        }
+    });
+    return 1;
+}
+
+void glutDisplayFunc(void (*func)(void)) { g.callbacks.display = func; }
+void glutReshapeFunc(void (*func)(int, int)) { g.callbacks.reshape = func; }
+void glutKeyboardFunc(void (*func)(unsigned char, int, int)) { g.callbacks.keyboard = func; }
+void glutSpecialFunc(void (*func)(int, int, int)) { g.callbacks.special = func; }
+void glutMouseFunc(void (*func)(int, int, int, int)) { g.callbacks.mouse = func; }
+void glutMotionFunc(void (*func)(int, int)) { g.callbacks.motion = func; }
+void glutIdleFunc(void (*func)(void)) { g.callbacks.idle = func; }
+
+void glutTimerFunc(unsigned int millis, void (*func)(int), int value) {
+    if (!func) return;
+    g.timers.push_back({std::chrono::steady_clock::now() + std::chrono::milliseconds(millis), func, value});
+}
+
+void glutPostRedisplay(void) { g.redisplay = true; }
+
+void glutSwapBuffers(void) {
+    guarded([] {
+        require_window("glutSwapBuffers");
+        capture_frame();
+        g.backend->swap_buffers();
+    });
+}
+
+void glutLeaveMainLoop(void) { g.leave = true; }
+
+void glutMainLoop(void) {
+    guarded([] {
+        require_window("glutMainLoop");
+        if (!g.callbacks.display)
+            throw Error(kRuntimeFailure,
+                        "glutMainLoop: no display callback registered (call glutDisplayFunc first)");
+        if (g.backend->offscreen()) {
+            reshape_to_window();
+            g.captured = false;
+            g.callbacks.display();
+            gl.Finish();
+            finish_frame();
+            std::fflush(stdout);
+            std::exit(0);
+        }
+        // A window: the backend delivers events; timers run from the idle path.
+        Callbacks cb = g.callbacks;
+        g.backend->run_loop(cb, g.redisplay, g.leave, [](bool displayed) {
+            if (g.want_capture) return displayed && finish_frame();
+            {
+                // Fire due timers between frames.
+                auto now = std::chrono::steady_clock::now();
+                std::vector<Timer> due;
+                for (auto it = g.timers.begin(); it != g.timers.end();) {
+                    if (it->due <= now) {
+                        due.push_back(*it);
+                        it = g.timers.erase(it);
+                    } else {
+                        ++it;
+                    }
+                }
+                for (auto &t : due) t.func(t.value);
+            }
+            g.captured = false;
+            return false;
+        });
+        std::fflush(stdout);
+        std::exit(0);
+    });
+}
+
+int glutGet(GLenum what) {
+    int w = 0, h = 0;
+    if (g.backend) g.backend->size(&w, &h);
+    switch (what) {
+    case GLUT_WINDOW_WIDTH: return w;
+    case GLUT_WINDOW_HEIGHT: return h;
+    case GLUT_WINDOW_X: return g.request.x < 0 ? 0 : g.request.x;
+    case GLUT_WINDOW_Y: return g.request.y < 0 ? 0 : g.request.y;
+    case GLUT_WINDOW_DOUBLEBUFFER: return (g.request.mode & GLUT_DOUBLE) ? 1 : 0;
+    case GLUT_SCREEN_WIDTH: return w;
+    case GLUT_SCREEN_HEIGHT: return h;
+    case GLUT_INIT_WINDOW_X: return g.request.x;
+    case GLUT_INIT_WINDOW_Y: return g.request.y;
+    case GLUT_INIT_WINDOW_WIDTH: return g.request.width;
+    case GLUT_INIT_WINDOW_HEIGHT: return g.request.height;
+    case GLUT_INIT_DISPLAY_MODE: return static_cast<int>(g.request.mode);
+    case GLUT_ELAPSED_TIME:
+        return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                    std::chrono::steady_clock::now() - g.start)
+                                    .count());
+    default:
+        std::fprintf(stderr, "%s: glutGet(0x%04X): not supported by lightlab, returning -1\n",
+                     program_name().c_str(), what);
+        return -1;  // freeglut's answer for an unknown query
+    }
+}
+
+int glutGetModifiers(void) { return g.backend ? g.backend->modifiers() : 0; }
+
+// The solids: freeglut exits when glutInit has not run; so does lightlab.
+#define LL_SOLID(fn, call)                      \
+    guarded([&] {                               \
+        require_window(fn);                     \
+        draw(call);                             \
+    })
+
+void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) {
+    LL_SOLID("glutSolidSphere", solid_sphere(static_cast<GLfloat>(radius), slices, stacks));
+}
+void glutWireSphere(GLdouble radius, GLint slices, GLint stacks) {
+    LL_SOLID("glutWireSphere", wire_sphere(static_cast<GLfloat>(radius), slices, stacks));
+}
+void glutSolidCube(GLdouble size) { LL_SOLID("glutSolidCube", solid_cube(static_cast<GLfloat>(size))); }
+void glutWireCube(GLdouble size) { LL_SOLID("glutWireCube", wire_cube(static_cast<GLfloat>(size))); }
+void glutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+    LL_SOLID("glutSolidCone", solid_cone(static_cast<GLfloat>(base), static_cast<GLfloat>(height), slices, stacks));
+}
+void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+    LL_SOLID("glutWireCone", wire_cone(static_cast<GLfloat>(base), static_cast<GLfloat>(height), slices, stacks));
+}
+void glutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+    LL_SOLID("glutSolidTorus", solid_torus(static_cast<GLfloat>(inner), static_cast<GLfloat>(outer), sides, rings));
+}
+void glutWireTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+    LL_SOLID("glutWireTorus", wire_torus(static_cast<GLfloat>(inner), static_cast<GLfloat>(outer), sides, rings));
+}
+
+#undef LL_SOLID
+
+}  // extern "C"

@@ -1,0 +1,131 @@
+/*
+ * lightlab/glut.h — the one header a lightlab program includes.
+ *
+ * It stands where <GL/glut.h> stands in the lecture's programs: the GL types,
+ * enums and prototypes come from the system's <GL/gl.h>, and GLUT and the
+ * three GLU helpers the slides use are declared here. Every function is
+ * implemented by lightlab's runtime, which forwards the GL calls through one
+ * dispatch table to the backend chosen with --backend (osmesa, egl, glfw).
+ *
+ * Values of the GLUT constants are freeglut's (freeglut_std.h), so a program
+ * compiled against either header means the same thing.
+ */
+#ifndef LIGHTLAB_GLUT_H
+#define LIGHTLAB_GLUT_H
+
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* glutInitDisplayMode bits */
+#define GLUT_RGB 0x0000
+#define GLUT_RGBA 0x0000
+#define GLUT_INDEX 0x0001
+#define GLUT_SINGLE 0x0000
+#define GLUT_DOUBLE 0x0002
+#define GLUT_ACCUM 0x0004
+#define GLUT_ALPHA 0x0008
+#define GLUT_DEPTH 0x0010
+#define GLUT_STENCIL 0x0020
+#define GLUT_MULTISAMPLE 0x0080
+
+/* glutSpecialFunc keys */
+#define GLUT_KEY_F1 0x0001
+#define GLUT_KEY_F2 0x0002
+#define GLUT_KEY_F3 0x0003
+#define GLUT_KEY_F4 0x0004
+#define GLUT_KEY_F5 0x0005
+#define GLUT_KEY_F6 0x0006
+#define GLUT_KEY_F7 0x0007
+#define GLUT_KEY_F8 0x0008
+#define GLUT_KEY_F9 0x0009
+#define GLUT_KEY_F10 0x000A
+#define GLUT_KEY_F11 0x000B
+#define GLUT_KEY_F12 0x000C
+#define GLUT_KEY_LEFT 0x0064
+#define GLUT_KEY_UP 0x0065
+#define GLUT_KEY_RIGHT 0x0066
+#define GLUT_KEY_DOWN 0x0067
+#define GLUT_KEY_PAGE_UP 0x0068
+#define GLUT_KEY_PAGE_DOWN 0x0069
+#define GLUT_KEY_HOME 0x006A
+#define GLUT_KEY_END 0x006B
+#define GLUT_KEY_INSERT 0x006C
+
+/* glutMouseFunc */
+#define GLUT_LEFT_BUTTON 0x0000
+#define GLUT_MIDDLE_BUTTON 0x0001
+#define GLUT_RIGHT_BUTTON 0x0002
+#define GLUT_DOWN 0x0000
+#define GLUT_UP 0x0001
+
+/* glutGet */
+#define GLUT_WINDOW_X 0x0064
+#define GLUT_WINDOW_Y 0x0065
+#define GLUT_WINDOW_WIDTH 0x0066
+#define GLUT_WINDOW_HEIGHT 0x0067
+#define GLUT_WINDOW_DOUBLEBUFFER 0x0073
+#define GLUT_SCREEN_WIDTH 0x00C8
+#define GLUT_SCREEN_HEIGHT 0x00C9
+#define GLUT_INIT_WINDOW_X 0x01F4
+#define GLUT_INIT_WINDOW_Y 0x01F5
+#define GLUT_INIT_WINDOW_WIDTH 0x01F6
+#define GLUT_INIT_WINDOW_HEIGHT 0x01F7
+#define GLUT_INIT_DISPLAY_MODE 0x01F8
+#define GLUT_ELAPSED_TIME 0x02BC
+
+/* glutGetModifiers */
+#define GLUT_ACTIVE_SHIFT 0x0001
+#define GLUT_ACTIVE_CTRL 0x0002
+#define GLUT_ACTIVE_ALT 0x0004
+
+/* Initialisation. glutInit also takes lightlab's options out of argv
+ * (--backend, --size, --output, --info, --help), as GLUT takes -display. */
+void glutInit(int *argcp, char **argv);
+void glutInitDisplayMode(unsigned int mode);
+void glutInitWindowSize(int width, int height);
+void glutInitWindowPosition(int x, int y);
+int glutCreateWindow(const char *title);
+
+/* Callbacks */
+void glutDisplayFunc(void (*func)(void));
+void glutReshapeFunc(void (*func)(int width, int height));
+void glutKeyboardFunc(void (*func)(unsigned char key, int x, int y));
+void glutSpecialFunc(void (*func)(int key, int x, int y));
+void glutMouseFunc(void (*func)(int button, int state, int x, int y));
+void glutMotionFunc(void (*func)(int x, int y));
+void glutIdleFunc(void (*func)(void));
+void glutTimerFunc(unsigned int millis, void (*func)(int value), int value);
+
+/* The loop */
+void glutPostRedisplay(void);
+void glutSwapBuffers(void);
+void glutMainLoop(void);
+void glutLeaveMainLoop(void);
+int glutGet(GLenum what);
+int glutGetModifiers(void);
+
+/* Solids: the same vertices, normals, indices and draw calls as freeglut 3.x */
+void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks);
+void glutWireSphere(GLdouble radius, GLint slices, GLint stacks);
+void glutSolidCube(GLdouble size);
+void glutWireCube(GLdouble size);
+void glutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
+void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
+void glutSolidTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLint rings);
+void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLint rings);
+
+/* GLU: the three helpers the lecture uses, with libGLU's arithmetic */
+void gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ,
+               GLdouble centerX, GLdouble centerY, GLdouble centerZ,
+               GLdouble upX, GLdouble upY, GLdouble upZ);
+void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar);
+void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LIGHTLAB_GLUT_H */

@@ -1,0 +1,193 @@
+// lightlab's command-line options, taken out of argv by glutInit.
+#include "runtime.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <unistd.h>
+#include <sys/stat.h>
+
+namespace ll {
+
+namespace {
+
+std::string g_program = "lightlab";
+
+std::string join(const std::vector<std::string> &v, const char *sep) {
+    std::string out;
+    for (size_t i = 0; i < v.size(); i++) out += (i ? sep : "") + v[i];
+    return out;
+}
+
+// "900x900" -> 900, 900. Digits only: no sign, no spaces, no suffix.
+bool parse_size(const std::string &s, int *w, int *h) {
+    const size_t x = s.find('x');
+    if (x == std::string::npos || x == 0 || x + 1 == s.size()) return false;
+    auto number = [](const std::string &t, int *out) {
+        if (t.empty() || t.size() > 9) return false;
+        for (char c : t)
+            if (c < '0' || c > '9') return false;
+        *out = std::atoi(t.c_str());
+        return true;
+    };
+    return number(s.substr(0, x), w) && number(s.substr(x + 1), h);
+}
+
+}  // namespace
+
+const std::string &program_name() { return g_program; }
+
+void set_program_name(const char *argv0) {
+    if (!argv0 || !*argv0) return;
+    const char *slash = std::strrchr(argv0, '/');
+    g_program = slash ? slash + 1 : argv0;
+}
+
+void die(int code, const std::string &message) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "%s: %s\n", g_program.c_str(), message.c_str());
+    std::exit(code);
+}
+
+void guarded(const std::function<void()> &body) {
+    try {
+        body();
+    } catch (const Error &e) {
+        die(e.code, e.what());
+    } catch (const std::bad_alloc &) {
+        die(kRuntimeFailure, "out of memory (try a smaller --size)");
+    } catch (const std::exception &e) {
+        die(kRuntimeFailure, std::string("internal error: ") + e.what());
+    }
+}
+
+std::string usage_text() {
+    std::string backends = join(built_backends(), "|");
+    return "usage: " + g_program +
+           " [--backend " + backends + "] [--size WxH] [--output FILE] [--info] [--help]\n"
+           "\n"
+           "A lecture program on lightlab's GLUT runtime.\n"
+           "\n"
+           "  --backend NAME  where to render: osmesa (Mesa, offscreen), egl (EGL\n"
+           "                  surfaceless or device, offscreen), glfw (a window).\n"
+           "                  Default: glfw when a display answers, else osmesa, else egl.\n"
+           "                  This build has: " + join(built_backends(), ", ") + ".\n"
+           "  --size WxH      framebuffer size in pixels (default: the program's\n"
+           "                  glutInitWindowSize)\n"
+           "  --output FILE   write the first frame to FILE (.png .tif .exr .jpg ...,\n"
+           "                  chosen by extension); offscreen the default is\n"
+           "                  ./<program>.png, in a window the frame is saved and the\n"
+           "                  program exits\n"
+           "  --info          print the backend, GL vendor, renderer and version to stderr\n"
+           "  --help          print this and exit\n"
+           "\n"
+           "Mesa's driver: GALLIUM_DRIVER=llvmpipe (default) or GALLIUM_DRIVER=softpipe.\n"
+           "Exit status: 0 ok, 1 the machine can't (library, display, disk), 2 bad usage.\n";
+}
+
+Options parse_options(int *argcp, char **argv) {
+    Options o;
+    if (!argcp || !argv) return o;
+    set_program_name(argv[0]);
+    std::vector<char *> rest;
+    if (*argcp > 0) rest.push_back(argv[0]);
+
+    const std::vector<std::string> valid = {"osmesa", "egl", "glfw"};
+    for (int i = 1; i < *argcp; i++) {
+        std::string arg = argv[i];
+        if (arg.rfind("--", 0) != 0 || arg == "--") {
+            // Not ours (or the end of options): the program's own argument.
+            rest.push_back(argv[i]);
+            continue;
+        }
+        std::string key = arg, value;
+        bool has_value = false;
+        const size_t eq = arg.find('=');
+        if (eq != std::string::npos) {
+            key = arg.substr(0, eq);
+            value = arg.substr(eq + 1);
+            has_value = true;
+        }
+        auto take_value = [&]() {
+            if (has_value) return;
+            if (i + 1 >= *argcp)
+                throw Error(kUsageError, key + ": missing its value (see --help)");
+            value = argv[++i];
+        };
+        if (key == "--help") {
+            std::fputs(usage_text().c_str(), stdout);
+            std::exit(0);
+        } else if (key == "--info") {
+            o.info = true;
+        } else if (key == "--backend") {
+            take_value();
+            bool known = false;
+            for (auto &v : valid) known |= (v == value);
+            if (!known)
+                throw Error(kUsageError, "--backend " + value + ": unknown backend (valid: " +
+                                             join(valid, ", ") + ")");
+            o.backend = value;
+        } else if (key == "--size") {
+            take_value();
+            int w = 0, h = 0;
+            if (!parse_size(value, &w, &h))
+                throw Error(kUsageError, "--size " + value +
+                                             ": not of the form WxH with positive whole numbers "
+                                             "(e.g. --size 900x900)");
+            if (w < 1 || h < 1)
+                throw Error(kUsageError,
+                            "--size " + value + ": width and height must be at least 1");
+            o.width = w;
+            o.height = h;
+        } else if (key == "--output") {
+            take_value();
+            if (value.empty())
+                throw Error(kUsageError, "--output: empty file name");
+            o.output = value;
+        } else {
+            throw Error(kUsageError, arg + ": unknown option (see --help)");
+        }
+    }
+    for (size_t k = 0; k < rest.size(); k++) argv[k] = rest[k];
+    if (static_cast<int>(rest.size()) < *argcp) argv[rest.size()] = nullptr;
+    *argcp = static_cast<int>(rest.size());
+    return o;
+}
+
+void check_output_path(const std::string &path) {
+    // The extension decides the format; OpenImageIO knows which it can write.
+    const size_t slash = path.rfind('/');
+    const size_t dot = path.rfind('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash) ||
+        dot + 1 == path.size())
+        throw Error(kUsageError, "--output " + path +
+                                     ": no image extension (use .png, .tif, .exr or .jpg)");
+    const std::string ext = path.substr(dot + 1);
+    {
+        auto out = OIIO::ImageOutput::create(path);
+        if (!out) {
+            OIIO::geterror();  // clear OpenImageIO's message; ours says it
+            throw Error(kUsageError, "--output " + path + ": unknown image extension '." + ext +
+                                         "' (use .png, .tif, .exr or .jpg)");
+        }
+    }
+    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    struct stat st {};
+    if (stat(dir.c_str(), &st) != 0)
+        throw Error(kRuntimeFailure, "--output " + path + ": directory " + dir +
+                                         " does not exist (create it first)");
+    if (!S_ISDIR(st.st_mode))
+        throw Error(kRuntimeFailure, "--output " + path + ": " + dir + " is not a directory");
+    if (access(dir.c_str(), W_OK) != 0)
+        throw Error(kRuntimeFailure, "--output " + path + ": directory " + dir +
+                                         " is not writable (" + std::strerror(errno) + ")");
+    struct stat fst {};
+    if (stat(path.c_str(), &fst) == 0 && S_ISDIR(fst.st_mode))
+        throw Error(kRuntimeFailure, "--output " + path + ": is a directory");
+}
+
+}  // namespace ll

@@ -1,0 +1,147 @@
+// lightlab runtime internals: the dispatch table, errors, options and the
+// backend interface. C++17; nothing here is visible to a demo.
+#pragma once
+
+#include <lightlab/glut.h>
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ll {
+
+// ---------------------------------------------------------------- errors
+// Every failure the user can cause is one sentence: "<program>: <what>: <why>".
+// The runtime throws Error; the C entry points catch it, print it and exit
+// with its code (2: the command line is wrong, 1: the machine can't do it).
+enum ExitCode { kRuntimeFailure = 1, kUsageError = 2 };
+
+struct Error : std::runtime_error {
+    int code;
+    Error(int exit_code, const std::string &message)
+        : std::runtime_error(message), code(exit_code) {}
+};
+
+// The program's name as the user typed it, without directories.
+const std::string &program_name();
+void set_program_name(const char *argv0);
+
+// Prints "<program>: <message>" on stderr and exits with `code`.
+[[noreturn]] void die(int code, const std::string &message);
+
+// Runs `body`; an Error or any other exception becomes die(). Every extern "C"
+// entry point wraps its work in this, so no exception crosses into C code.
+void guarded(const std::function<void()> &body);
+
+// ---------------------------------------------------------------- GL table
+// The single door to GL (DESIGN.md rule 2): one pointer per entry in
+// gl_entry_points.h. Backends fill it; the exported gl* functions call it.
+struct GlTable {
+#define LL_GL(ret, name, params, args) ret(APIENTRY *name) params;
+#include "gl_entry_points.h"
+#undef LL_GL
+};
+extern GlTable gl;
+
+// The names of all entries, in list order ("glClearColor", ...).
+const std::vector<const char *> &gl_entry_names();
+
+// Fills every entry from `loader` ("glLightfv" -> address). An entry the
+// loader can't provide becomes a function that stops the program with
+// "<program>: glFoo: the <backend> backend does not provide it", so a missing
+// entry is never a silent no-op.
+void fill_gl_table(const std::string &backend,
+                   const std::function<void *(const char *)> &loader);
+
+// Installs an already-built table (the reference backend, test recorders).
+void set_gl_table(const GlTable &table);
+
+// ---------------------------------------------------------------- options
+struct Options {
+    std::string backend;      // "" = choose: glfw with a display, else osmesa, else egl
+    int width = 0, height = 0;  // 0 = the program's glutInitWindowSize
+    std::string output;       // "" = <program>.png offscreen, none in a window
+    bool info = false;
+};
+
+// Takes lightlab's options out of argv (as glutInit takes -display). Throws
+// Error(kUsageError) for anything malformed; prints usage and exits 0 on --help.
+Options parse_options(int *argcp, char **argv);
+std::string usage_text();
+
+// Checks that `path` can be written as an image: a known extension and a
+// directory that exists and is writable. Throws Error otherwise.
+void check_output_path(const std::string &path);
+
+// ---------------------------------------------------------------- backends
+struct WindowRequest {
+    int width = 300, height = 300;   // GLUT's default window size
+    int x = -1, y = -1;              // -1: let the window system choose
+    unsigned int mode = GLUT_RGB | GLUT_SINGLE;
+    std::string title;
+};
+
+// What a windowed backend calls back into GLUT with.
+struct Callbacks {
+    void (*display)(void) = nullptr;
+    void (*reshape)(int, int) = nullptr;
+    void (*keyboard)(unsigned char, int, int) = nullptr;
+    void (*special)(int, int, int) = nullptr;
+    void (*mouse)(int, int, int, int) = nullptr;
+    void (*motion)(int, int) = nullptr;
+    void (*idle)(void) = nullptr;
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+    virtual const char *name() const = 0;
+    virtual bool offscreen() const = 0;
+    // Creates the context and framebuffer, makes it current and fills `gl`.
+    // Throws Error when the machine can't (a missing library or display) or
+    // when the size is beyond what the backend allows (kUsageError).
+    virtual void create(const WindowRequest &request) = 0;
+    // The framebuffer's size now (a window can be resized).
+    virtual void size(int *width, int *height) const = 0;
+    // Where the context came from, for --info ("libOSMesa.so.8", ...).
+    virtual std::string describe() const = 0;
+    virtual void swap_buffers() {}
+    // Windowed backends: run GLUT's loop until the window closes, Esc, or
+    // `leave` becomes true. `tick(displayed)` runs after every pass of the
+    // loop (displayed: a frame was drawn in it); it returns true to stop.
+    virtual void run_loop(Callbacks &, bool &redisplay, bool &leave,
+                          const std::function<bool(bool displayed)> &tick) {
+        (void)redisplay; (void)leave; (void)tick;
+    }
+    // Keyboard modifiers during the current callback (GLUT_ACTIVE_*).
+    virtual int modifiers() const { return 0; }
+};
+
+// Each returns nullptr when this build has no such backend.
+std::unique_ptr<Backend> make_osmesa_backend();
+std::unique_ptr<Backend> make_egl_backend();
+std::unique_ptr<Backend> make_glfw_backend();
+
+// The backends this build has, in the default order of preference.
+std::vector<std::string> built_backends();
+// True when glfw is built and a display answers (used for the default).
+bool display_reachable();
+
+// ---------------------------------------------------------------- images
+// 8-bit RGB, top row first.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+};
+
+// Reads the current read buffer (w x h at the origin) as an Image, turning
+// GL's bottom-up rows into top-row-first.
+Image read_framebuffer(int width, int height);
+
+// Writes through OpenImageIO to a temporary name beside `path`, then renames,
+// so a failure never leaves a partial or stale file. Throws Error.
+void write_image(const Image &image, const std::string &path);
+
+}  // namespace ll

@@ -1,0 +1,11 @@
+# One line per slide program: builds bin/<name>, and registers it for the
+# tests (every backend, freeglut) and the figures.
+lightlab_add_demo(light-position light-position.c)
+lightlab_add_demo(light-colors light-colors.c)
+lightlab_add_demo(attenuation attenuation.c)
+lightlab_add_demo(spotlight spotlight.c)
+lightlab_add_demo(global-ambient global-ambient.c)
+lightlab_add_demo(emission emission.c)
+lightlab_add_demo(materials materials.c)
+lightlab_add_demo(transparency transparency.c)
+lightlab_add_demo(flat-smooth flat-smooth.c)

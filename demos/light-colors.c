@@ -1,0 +1,73 @@
+/*
+ * light-colors — "Especificando as Cores da Fonte de Luz"
+ *
+ * Shows: one local white light (GL_LIGHT0 at (2,2,2,1)) with black ambient,
+ * white diffuse and white specular, on GL's default material.
+ * Equation: I = k_a·I_a + f_radatten·(k_d·I_l·(N·L) + k_s·I_l·(N·H)^n_s)
+ *   with k_a = 0.2 and I_a = 0.2 (GL's global ambient), k_d = 0.8.
+ * Note: GL's default material specular is (0,0,0,1), not the (1,1,1,1) the
+ * slide lists, so this sphere has no highlight.
+ */
+#include <lightlab/glut.h>
+
+void init(void)
+{
+    glClearColor(1.0,1.0,1.0,1.0); //define a cor de fundo
+    glEnable(GL_DEPTH_TEST); //habilita o teste de profundidade
+
+    glMatrixMode(GL_MODELVIEW); //define que a matrix é a model view
+    glLoadIdentity(); //carrega a matrix de identidade
+    gluLookAt(0.0,1.0,1.0, //posição da câmera
+              0.0,0.0,0.0, //para onde a câmera aponta
+              0.0,1.0,0.0); //vetor view-up
+
+    glMatrixMode(GL_PROJECTION); //define que a matrix é a de projeção
+    glLoadIdentity(); //carrega a matrix de identidade
+    glOrtho(-2.0,2.0,-2.0,2.0,-2.0,2.0);
+}
+
+void lighting(void)
+{
+    //define a posição e parâmetros da luz 0
+    GLfloat position[] = {2.0,2.0,2.0,1.0};
+    GLfloat white[] = {1.0,1.0,1.0,1.0};
+    GLfloat black[] = {0.0,0.0,0.0,1.0};
+
+    glLightfv(GL_LIGHT0,GL_POSITION,position);
+    glLightfv(GL_LIGHT0,GL_AMBIENT,black);
+    glLightfv(GL_LIGHT0,GL_DIFFUSE,white);
+    glLightfv(GL_LIGHT0,GL_SPECULAR,white);
+
+    //ativa a iluminação
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+}
+
+void display(void)
+{
+    //limpa o buffer
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    //define que a matrix é a de modelo
+    glMatrixMode(GL_MODELVIEW);
+    glutSolidSphere(1.0, 40, 40);
+
+    //força o desenho das primitivas
+    glutSwapBuffers();
+}
+
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
+    glutInitWindowSize(900, 900);
+    glutCreateWindow("3D");
+
+    init();
+    lighting();
+    glutDisplayFunc(&display); //registra função de desenho
+
+    glutMainLoop();
+
+    return 0;
+}

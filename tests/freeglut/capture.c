@@ -1,0 +1,39 @@
+/*
+ * Saves a freeglut program's first frame and ends it: the back buffer is
+ * read before the swap, written as binary PPM (top row first) to the file
+ * named by LIGHTLAB_CAPTURE, and the program exits 0.
+ */
+#include <GL/freeglut.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+
+void lightlab_freeglut_capture(void)
+{
+    const char *path = getenv("LIGHTLAB_CAPTURE");
+    int w = glutGet(GLUT_WINDOW_WIDTH), h = glutGet(GLUT_WINDOW_HEIGHT);
+    unsigned char *pixels = malloc((size_t)w * h * 3);
+    FILE *f;
+    int y;
+    if (!path || !pixels) {
+        fprintf(stderr, "freeglut capture: set LIGHTLAB_CAPTURE to the output .ppm\n");
+        exit(1);
+    }
+    glFinish();
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    f = fopen(path, "wb");
+    if (!f) {
+        perror(path);
+        exit(1);
+    }
+    fprintf(f, "P6\n%d %d\n255\n", w, h);
+    for (y = h - 1; y >= 0; y--) fwrite(pixels + (size_t)y * w * 3, 1, (size_t)w * 3, f);
+    if (fclose(f) != 0) {
+        perror(path);
+        exit(1);
+    }
+    free(pixels);
+    exit(0);
+}
