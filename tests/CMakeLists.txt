@@ -1,1 +1,62 @@
-# tests: filled in below
+# The test suite. Everything that needs an X display (glfw, freeglut) runs
+# under its own xvfb-run, so `ctest` works on a headless machine as it is.
+find_package(GTest REQUIRED)
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(FATAL_ERROR "lightlab's tests need xvfb-run for the glfw and freeglut cases: install xvfb and xauth")
+endif()
+# A screen larger than the 900x900 windows; 24-bit like a desktop.
+set(XVFB ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+
+foreach(b osmesa egl glfw)
+  if(NOT b IN_LIST LIGHTLAB_BACKENDS)
+    message(FATAL_ERROR "lightlab's tests compare every backend: the ${b} backend is missing (see the messages above)")
+  endif()
+endforeach()
+
+pkg_check_modules(FREEGLUT glut)
+find_library(LIBGL GL)
+find_library(LIBGLU GLU)
+if(NOT FREEGLUT_FOUND OR NOT LIBGL OR NOT LIBGLU)
+  message(FATAL_ERROR "lightlab's tests compare against freeglut: install freeglut3-dev and libglu1-mesa-dev")
+endif()
+
+add_library(lltest_support STATIC support.cpp)
+target_link_libraries(lltest_support PUBLIC GTest::gtest lightlab_runtime PkgConfig::OIIO)
+target_compile_definitions(lltest_support PUBLIC
+  LIGHTLAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  LIGHTLAB_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
+
+# --- solids: freeglut's own calls against lightlab's -------------------------
+add_executable(freeglut-trace trace/freeglut_trace.c trace/recorder.c)
+target_link_libraries(freeglut-trace PRIVATE ${FREEGLUT_LINK_LIBRARIES} ${LIBGL})
+add_executable(lightlab-trace trace/lightlab_trace.cpp trace/recorder.c)
+target_link_libraries(lightlab-trace PRIVATE lightlab_runtime)
+add_executable(test_geometry test_geometry.cpp)
+target_link_libraries(test_geometry PRIVATE lltest_support GTest::gtest_main)
+add_dependencies(test_geometry freeglut-trace lightlab-trace)
+add_test(NAME geometry.freeglut COMMAND ${XVFB} $<TARGET_FILE:test_geometry>)
+set_tests_properties(geometry.freeglut PROPERTIES LABELS unit)
+
+# --- bad input ----------------------------------------------------------------
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE lltest_support GTest::gtest_main)
+add_test(NAME cli COMMAND $<TARGET_FILE:test_cli>)
+set_tests_properties(cli PROPERTIES LABELS cli)
+
+# --- every registered demo: backends, probes, freeglut ------------------------
+add_executable(test_demos test_demos.cpp)
+target_link_libraries(test_demos PRIVATE lltest_support)
+target_compile_definitions(test_demos PRIVATE LIGHTLAB_HAVE_FREEGLUT)
+get_property(demo_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
+get_property(demo_sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
+foreach(name src IN ZIP_LISTS demo_names demo_sources)
+  # The slide program as a student builds it: freeglut, libGLU, libGL.
+  add_executable(freeglut-${name} ${src} freeglut/capture.c)
+  target_include_directories(freeglut-${name} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/freeglut)
+  target_link_libraries(freeglut-${name} PRIVATE ${FREEGLUT_LINK_LIBRARIES} ${LIBGLU} ${LIBGL} m)
+  add_dependencies(test_demos ${name} freeglut-${name})
+  add_test(NAME demo.${name} COMMAND ${XVFB} $<TARGET_FILE:test_demos> ${name})
+  set_tests_properties(demo.${name} PROPERTIES LABELS demo)
+endforeach()

@@ -43,10 +43,13 @@ public:
     }
 
     void create(const WindowRequest &r) override {
-        lib_ = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+        // LIGHTLAB_EGL_LIBRARY names another libEGL (a Mesa build of your own).
+        const char *override_lib = std::getenv("LIGHTLAB_EGL_LIBRARY");
+        const std::string library = override_lib && *override_lib ? override_lib : "libEGL.so.1";
+        lib_ = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!lib_)
-            throw Error(kRuntimeFailure,
-                        "--backend egl: cannot load libEGL.so.1 (install libegl1 and libegl-mesa0)");
+            throw Error(kRuntimeFailure, "--backend egl: cannot load " + library +
+                                             " (install libegl1 and libegl-mesa0)");
         auto get_proc = reinterpret_cast<PFNEGLGETPROCADDRESSPROC>(dlsym(lib_, "eglGetProcAddress"));
         if (!get_proc) throw Error(kRuntimeFailure, "--backend egl: libEGL.so.1 has no eglGetProcAddress");
         auto egl = [&](const char *n) {

@@ -9,6 +9,8 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <cstdlib>
+
 namespace ll {
 namespace {
 
@@ -27,7 +29,11 @@ public:
     }
 
     void create(const WindowRequest &r) override {
-        for (const char *candidate : {"libOSMesa.so.8", "libOSMesa.so"}) {
+        // LIGHTLAB_OSMESA_LIBRARY names another libOSMesa (a Mesa build of your own).
+        const char *override_lib = std::getenv("LIGHTLAB_OSMESA_LIBRARY");
+        std::vector<const char *> candidates = {"libOSMesa.so.8", "libOSMesa.so"};
+        if (override_lib && *override_lib) candidates = {override_lib};
+        for (const char *candidate : candidates) {
             lib_ = dlopen(candidate, RTLD_NOW | RTLD_LOCAL);
             if (lib_) {
                 library_ = candidate;
@@ -36,8 +42,9 @@ public:
         }
         if (!lib_)
             throw Error(kRuntimeFailure,
-                        "--backend osmesa: cannot load libOSMesa.so.8 (install libosmesa6; Mesa "
-                        "25.1 and later have no OSMesa: use --backend egl)");
+                        std::string("--backend osmesa: cannot load ") + candidates[0] +
+                            " (install libosmesa6; Mesa 25.1 and later have no OSMesa: use "
+                            "--backend egl)");
         auto sym = [&](const char *s) {
             void *p = dlsym(lib_, s);
             if (!p)

@@ -1,0 +1,131 @@
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <fcntl.h>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#ifndef LIGHTLAB_BIN_DIR
+#error "LIGHTLAB_BIN_DIR must be set by CMake"
+#endif
+#ifndef LIGHTLAB_TEST_OUTPUT
+#error "LIGHTLAB_TEST_OUTPUT must be set by CMake"
+#endif
+
+namespace lltest {
+
+namespace {
+std::string slurp(const std::string &path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+}  // namespace
+
+Result run(const std::vector<std::string> &argv, const std::string &cwd,
+           const std::map<std::string, std::string> &env, int timeout_s) {
+    Result r;
+    static int counter = 0;
+    const std::string base = std::string(LIGHTLAB_TEST_OUTPUT) + "/.run-" +
+                             std::to_string(getpid()) + "-" + std::to_string(counter++);
+    const std::string out_path = base + ".out", err_path = base + ".err";
+    pid_t pid = fork();
+    if (pid == 0) {
+        int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int in = open("/dev/null", O_RDONLY);
+        dup2(in, 0);
+        dup2(o, 1);
+        dup2(e, 2);
+        if (chdir(cwd.c_str()) != 0) _exit(126);
+        for (auto &kv : env) {
+            if (kv.second == "<unset>")
+                unsetenv(kv.first.c_str());
+            else
+                setenv(kv.first.c_str(), kv.second.c_str(), 1);
+        }
+        std::vector<char *> args;
+        for (auto &a : argv) args.push_back(const_cast<char *>(a.c_str()));
+        args.push_back(nullptr);
+        execv(args[0], args.data());
+        _exit(127);
+    }
+    int status = 0;
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    r.out = slurp(out_path);
+    r.err = slurp(err_path);
+    unlink(out_path.c_str());
+    unlink(err_path.c_str());
+    return r;
+}
+
+std::string fresh_dir(const std::string &name) {
+    const std::string dir = std::string(LIGHTLAB_TEST_OUTPUT) + "/" + name;
+    std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+    return dir;
+}
+
+std::vector<std::string> list_dir(const std::string &dir) {
+    std::vector<std::string> names;
+    if (DIR *d = opendir(dir.c_str())) {
+        while (dirent *e = readdir(d)) {
+            std::string n = e->d_name;
+            if (n != "." && n != "..") names.push_back(n);
+        }
+        closedir(d);
+    }
+    return names;
+}
+
+OIIO::ImageBuf load(const std::string &path) {
+    OIIO::ImageBuf in(path);
+    if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
+        ADD_FAILURE() << path << ": cannot read it: " << in.geterror();
+        return {};
+    }
+    if (in.nchannels() > 3) return OIIO::ImageBufAlgo::channels(in, 3, {0, 1, 2});
+    return in;
+}
+
+void pixel(const OIIO::ImageBuf &img, int x, int y, int rgb[3]) {
+    float f[3] = {0, 0, 0};
+    img.getpixel(x, y, f, 3);
+    for (int c = 0; c < 3; c++) rgb[c] = static_cast<int>(f[c] * 255.0f + 0.5f);
+}
+
+std::vector<std::string> lines(const std::string &text) {
+    std::vector<std::string> v;
+    std::stringstream s(text);
+    std::string line;
+    while (std::getline(s, line)) v.push_back(line);
+    return v;
+}
+
+std::string bin(const std::string &program) { return std::string(LIGHTLAB_BIN_DIR) + "/" + program; }
+
+}  // namespace lltest

@@ -1,0 +1,133 @@
+// Bad input never crashes and never leaves a file behind: each case gets one
+// line on stderr, "<program>: <what>: <why>", exit 2 for usage errors and 1
+// for what the machine can't do, and the directory it ran in stays empty.
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+const std::string kDemo = "light-colors";
+
+struct Case {
+    const char *name;
+    std::vector<std::string> args;
+    std::map<std::string, std::string> env;
+    int exit_code;
+    const char *message;  // must appear in the one stderr line
+};
+
+void expect_one_clean_error(const Case &c, const std::string &dir) {
+    std::vector<std::string> argv = {lltest::bin(kDemo)};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    auto r = lltest::run(argv, dir, c.env, 60);
+    SCOPED_TRACE(c.name);
+    EXPECT_EQ(r.signal, 0) << "crashed with signal " << r.signal;
+    EXPECT_FALSE(r.timed_out);
+    EXPECT_EQ(r.exit_code, c.exit_code) << "stderr: " << r.err;
+    auto l = lltest::lines(r.err);
+    ASSERT_EQ(l.size(), 1u) << "stderr must be one line, was:\n" << r.err;
+    EXPECT_EQ(l[0].rfind(kDemo + ": ", 0), 0u) << l[0];
+    EXPECT_NE(l[0].find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << l[0];
+    EXPECT_TRUE(lltest::list_dir(dir).empty()) << "a file was left in " << dir;
+}
+
+class Cli : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Cli, OneLineExitCodeNoFile) {
+    const std::string dir = lltest::fresh_dir(std::string("cli/") + GetParam().name);
+    expect_one_clean_error(GetParam(), dir);
+}
+
+const std::map<std::string, std::string> kNoDisplay = {{"DISPLAY", "<unset>"}, {"WAYLAND_DISPLAY", "<unset>"}};
+
+INSTANTIATE_TEST_SUITE_P(
+    BadInput, Cli,
+    ::testing::Values(
+        Case{"unknown_option", {"--frobnicate"}, {}, 2, "--frobnicate: unknown option"},
+        Case{"backend_missing_value", {"--backend"}, {}, 2, "--backend: missing its value"},
+        Case{"size_missing_value", {"--backend", "osmesa", "--size"}, {}, 2, "--size: missing its value"},
+        Case{"output_missing_value", {"--output"}, {}, 2, "--output: missing its value"},
+        Case{"size_malformed", {"--backend", "osmesa", "--size", "big"}, {}, 2, "not of the form WxH"},
+        Case{"size_half", {"--backend", "osmesa", "--size", "640x"}, {}, 2, "not of the form WxH"},
+        Case{"size_zero", {"--backend", "osmesa", "--size", "0x480"}, {}, 2, "at least 1"},
+        Case{"size_negative", {"--backend", "osmesa", "--size", "-640x480"}, {}, 2, "not of the form WxH"},
+        Case{"size_oversized_osmesa", {"--backend", "osmesa", "--size", "100000x100000"}, {}, 2,
+             "larger than the osmesa backend allows (at most 16384x16384)"},
+        Case{"size_oversized_egl", {"--backend", "egl", "--size", "100000x100"}, {}, 2,
+             "larger than the egl backend allows"},
+        Case{"backend_unknown", {"--backend", "vulkan"}, {}, 2, "unknown backend (valid: osmesa, egl, glfw)"},
+        Case{"osmesa_library_missing", {"--backend", "osmesa"},
+             {{"LIGHTLAB_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8"}}, 1, "install libosmesa6"},
+        Case{"egl_library_missing", {"--backend", "egl"},
+             {{"LIGHTLAB_EGL_LIBRARY", "/nonexistent/libEGL.so.1"}}, 1, "install libegl1"},
+        Case{"egl_no_such_device", {"--backend", "egl"}, {{"LIGHTLAB_EGL_DEVICE", "99"}}, 2,
+             "no such EGL device"},
+        Case{"glfw_no_display", {"--backend", "glfw"}, kNoDisplay, 1, "DISPLAY is not set"},
+        Case{"glfw_dead_display", {"--backend", "glfw"}, {{"DISPLAY", ":4242"}}, 1, "does not answer"},
+        Case{"output_dir_missing", {"--backend", "osmesa", "--output", "no/such/dir/x.png"}, {}, 1,
+             "does not exist"},
+        Case{"output_dir_is_a_file", {"--backend", "osmesa", "--output", "/etc/hostname/x.png"}, {}, 1,
+             "is not a directory"},
+        Case{"output_unwritable", {"--backend", "osmesa", "--output", "/proc/lightlab.png"}, {}, 1,
+             "/proc/lightlab.png"},
+        Case{"output_unknown_extension", {"--backend", "osmesa", "--output", "x.xyz"}, {}, 2,
+             "unknown image extension '.xyz'"},
+        Case{"output_no_extension", {"--backend", "osmesa", "--output", "image"}, {}, 2,
+             "no image extension"}),
+    [](const ::testing::TestParamInfo<Case> &i) { return std::string(i.param.name); });
+
+TEST(CliHelp, PrintsUsageAndExitsZero) {
+    auto r = lltest::run({lltest::bin(kDemo), "--help"});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("usage: " + kDemo), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--backend"), std::string::npos);
+    EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(CliOutput, OffscreenDefaultIsProgramNameDotPng) {
+    const std::string dir = lltest::fresh_dir("cli/default-output");
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa"}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{kDemo + ".png"});
+}
+
+TEST(CliOutput, FormatsByExtension) {
+    // .png .tif .exr .jpg at least, each readable back at the right size.
+    const std::string dir = lltest::fresh_dir("cli/formats");
+    for (const std::string ext : {"png", "tif", "exr", "jpg"}) {
+        const std::string f = dir + "/out." + ext;
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--size", "64x48", "--output", f});
+        EXPECT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+        auto img = lltest::load(f);
+        EXPECT_EQ(img.spec().width, 64) << ext;
+        EXPECT_EQ(img.spec().height, 48) << ext;
+    }
+    EXPECT_EQ(lltest::list_dir(dir).size(), 4u) << "no temporary files may remain";
+}
+
+TEST(CliOutput, FailedRunKeepsThePreviousImage) {
+    // A failure must not leave a partial or stale file: an existing image
+    // survives a run that fails before writing.
+    const std::string dir = lltest::fresh_dir("cli/keep");
+    const std::string f = dir + "/keep.png";
+    { std::ofstream(f) << "previous"; }
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--size", "0x0", "--output", f});
+    EXPECT_EQ(r.exit_code, 2);
+    std::ifstream in(f);
+    std::string content;
+    in >> content;
+    EXPECT_EQ(content, "previous");
+}
+
+TEST(CliInfo, PrintsBackendAndGlStrings) {
+    const std::string dir = lltest::fresh_dir("cli/info");
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--info", "--output", dir + "/i.png"});
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char *s : {"backend: osmesa", "GL_VENDOR: ", "GL_RENDERER: ", "GL_VERSION: "})
+        EXPECT_NE(r.err.find(s), std::string::npos) << s << " missing from:\n" << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,117 @@
+// test_demos <demo>: one slide program on every backend.
+//  - osmesa, egl and glfw (under Xvfb) give identical images of the right size;
+//  - --size is obeyed;
+//  - probe pixels have the values the GL lighting equation gives (probes.h);
+//  - the same slide program built with freeglut, libGLU and libGL and run
+//    under Xvfb gives an identical image.
+// A failing comparison leaves both images and an error image (green equal,
+// yellow 1 LSB, red more) in the build tree and prints their paths.
+#include "../common/compare.h"
+#include "probes.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdlib>
+
+namespace {
+
+std::string g_demo;
+
+std::string render(const std::string &backend, const std::string &dir,
+                   const std::vector<std::string> &extra = {}) {
+    const std::string out = dir + "/" + g_demo + "." + backend + ".png";
+    std::vector<std::string> argv = {lltest::bin(g_demo), "--backend", backend, "--output", out};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    auto r = lltest::run(argv);
+    EXPECT_EQ(r.exit_code, 0) << g_demo << " --backend " << backend << " failed:\n" << r.err;
+    return out;
+}
+
+// Identical, or a failure that names where the images are.
+void expect_identical(const std::string &a, const std::string &b, const std::string &dir) {
+    auto ia = lltest::load(a), ib = lltest::load(b);
+    ll::CompareReport r;
+    try {
+        r = ll::compare_images(ia, ib, a, b);
+    } catch (const std::exception &e) {
+        FAIL() << e.what();
+    }
+    std::printf("%s vs %s: %lld of %lld pixels identical, max error %d LSB\n", a.c_str(),
+                b.c_str(), r.identical, r.pixels, r.max_error_lsb);
+    if (r.identical != r.pixels) {
+        const std::string diff = dir + "/" + g_demo + ".error.png";
+        auto e = ll::error_image(ia, ib);
+        e.write(diff);
+        ADD_FAILURE() << a << " and " << b << " differ:\n"
+                      << ll::format_report(r) << "error image: " << diff;
+    }
+}
+
+TEST(Demo, BackendsGiveIdenticalImagesOfTheRightSize) {
+    const std::string dir = lltest::fresh_dir("demos/" + g_demo);
+    const std::string os = render("osmesa", dir), egl = render("egl", dir), glfw = render("glfw", dir);
+    for (const auto &f : {os, egl, glfw}) {
+        auto img = lltest::load(f);
+        // Every slide program asks for glutInitWindowSize(900, 900).
+        EXPECT_EQ(img.spec().width, 900) << f;
+        EXPECT_EQ(img.spec().height, 900) << f;
+    }
+    expect_identical(os, egl, dir);
+    expect_identical(os, glfw, dir);
+}
+
+TEST(Demo, SizeOptionSetsTheFramebuffer) {
+    const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-size");
+    for (const std::string backend : {"osmesa", "egl"}) {
+        auto img = lltest::load(render(backend, dir, {"--size", "320x200"}));
+        EXPECT_EQ(img.spec().width, 320) << backend;
+        EXPECT_EQ(img.spec().height, 200) << backend;
+    }
+}
+
+TEST(Demo, ProbesMatchTheLightingEquation) {
+    const auto &probes = probes_for(g_demo);
+    ASSERT_FALSE(probes.empty()) << g_demo << " has no probes: add them to tests/probes.h";
+    const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-probes");
+    for (const std::string backend : {"osmesa", "egl", "glfw"}) {
+        const std::string file = render(backend, dir);
+        auto img = lltest::load(file);
+        for (const Probe &p : probes) {
+            int got[3];
+            lltest::pixel(img, p.x, p.y, got);
+            bool ok = true;
+            for (int c = 0; c < 3; c++) ok &= std::abs(got[c] - p.rgb[c]) <= p.tolerance;
+            EXPECT_TRUE(ok) << "Probe at (" << p.x << "," << p.y << ") in " << file << ": expected ("
+                            << p.rgb[0] << "," << p.rgb[1] << "," << p.rgb[2] << ") ±"
+                            << p.tolerance << ", observed (" << got[0] << "," << got[1] << ","
+                            << got[2] << ")\n  derivation: " << p.why;
+        }
+    }
+}
+
+#ifdef LIGHTLAB_HAVE_FREEGLUT
+TEST(Demo, IdenticalToTheSlideProgramOnFreeglut) {
+    const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-freeglut");
+    const std::string fg = dir + "/" + g_demo + ".freeglut.ppm";
+    auto r = lltest::run({lltest::bin("freeglut-" + g_demo)}, dir, {{"LIGHTLAB_CAPTURE", fg}});
+    ASSERT_EQ(r.exit_code, 0) << "freeglut-" << g_demo
+                              << " failed (it needs an X display: ctest runs it under xvfb-run):\n"
+                              << r.err;
+    expect_identical(fg, render("osmesa", dir), dir);
+}
+#endif
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: test_demos <demo> [gtest options]\n");
+        return 2;
+    }
+    g_demo = argv[1];
+    return RUN_ALL_TESTS();
+}
