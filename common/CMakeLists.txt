@@ -17,6 +17,12 @@ target_include_directories(lightlab_runtime
 # glu.cpp must round like freeglut and libGLU).
 target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -Wall)
 target_link_libraries(lightlab_runtime PUBLIC PkgConfig::OIIO m ${CMAKE_DL_LIBS})
+# Demos are C and link with the C driver when the project that adds them has
+# no C++ enabled in its own scope (a student's project(... C)): name the C++
+# runtime the static library needs.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_link_libraries(lightlab_runtime INTERFACE stdc++)
+endif()
 
 if(osmesa IN_LIST LIGHTLAB_BACKENDS)
   target_sources(lightlab_runtime PRIVATE backends/osmesa.cpp)

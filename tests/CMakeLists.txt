@@ -60,3 +60,18 @@ foreach(name src IN ZIP_LISTS demo_names demo_sources)
   add_test(NAME demo.${name} COMMAND ${XVFB} $<TARGET_FILE:test_demos> ${name})
   set_tests_properties(demo.${name} PROPERTIES LABELS demo)
 endforeach()
+
+# --- a student's own project: add_subdirectory(lightlab) + lightlab_add_demo --
+find_program(OIIOTOOL oiiotool REQUIRED)
+add_test(NAME student.add_subdirectory
+         COMMAND ${CMAKE_COMMAND} -DLIGHTLAB_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_BINARY_DIR}/test-output/student -DOIIOTOOL=${OIIOTOOL}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/student/run.cmake)
+set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli)
+
+# --- the README's picture is generated: docs/contact-sheet.png must equal a
+# fresh ci/render-figures run (regenerate it with: ci/render-figures && cp
+# figures/contact-sheet.png docs/) ------------------------------------------
+add_test(NAME docs.contact-sheet
+         COMMAND bash -c "'${PROJECT_SOURCE_DIR}/ci/render-figures' '${CMAKE_BINARY_DIR}' '${CMAKE_BINARY_DIR}/test-output/figures' && '$<TARGET_FILE:lightlab-diff>' '${PROJECT_SOURCE_DIR}/docs/contact-sheet.png' '${CMAKE_BINARY_DIR}/test-output/figures/contact-sheet.png'")
+set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)

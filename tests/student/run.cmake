@@ -1,0 +1,35 @@
+# ctest student.add_subdirectory: configure, build and run the worked example
+# of the README in a fresh build directory, as a student would.
+#   cmake -DLIGHTLAB_DIR=<src> -DWORK=<dir> -DOIIOTOOL=<oiiotool> -P run.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${LIGHTLAB_DIR}/tests/student" -B "${WORK}/build"
+                        -DLIGHTLAB_DIR=${LIGHTLAB_DIR} -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "configuring the student project failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/build" --target red-cone -j2
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "building red-cone failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend osmesa --output "${WORK}/red-cone.png"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "red-cone failed (${rc}): ${err}")
+endif()
+# The image is 400x400 and the cone is red: the centre pixel's red channel
+# dominates (the light's diffuse is (1, 0.2, 0.2)).
+execute_process(COMMAND ${OIIOTOOL} --info "${WORK}/red-cone.png"
+                OUTPUT_VARIABLE info)
+if(NOT info MATCHES "400 x  ?400")
+  message(FATAL_ERROR "red-cone.png is not 400x400: ${info}")
+endif()
+execute_process(COMMAND ${OIIOTOOL} "${WORK}/red-cone.png" --crop 1x1+200+220 --printstats
+                OUTPUT_VARIABLE stats)
+string(REGEX MATCH "Stats Avg: ([0-9.]+) ([0-9.]+) ([0-9.]+)" m "${stats}")
+if(NOT m OR CMAKE_MATCH_1 LESS_EQUAL CMAKE_MATCH_2)
+  message(FATAL_ERROR "red-cone.png's centre is not red: ${stats}")
+endif()
+message(STATUS "student project: built and rendered red-cone.png (centre RGB ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3})")
