@@ -8,7 +8,19 @@ add_library(lightlab_runtime STATIC
   geometry.cpp
   image.cpp
   compare.cpp
-  backends/registry.cpp)
+  backends/registry.cpp
+  backends/reference.cpp
+  # The reference GL, one stage a file (reference/context.h lists them).
+  ../reference/api.cpp
+  ../reference/matrix.cpp
+  ../reference/vertex.cpp
+  ../reference/transform.cpp
+  ../reference/lighting.cpp
+  ../reference/primitive.cpp
+  ../reference/clip.cpp
+  ../reference/raster.cpp
+  ../reference/fragment.cpp
+  ../reference/framebuffer.cpp)
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

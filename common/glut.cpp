@@ -55,6 +55,7 @@ std::unique_ptr<Backend> make_backend(const std::string &name) {
     if (name == "osmesa") b = make_osmesa_backend();
     if (name == "egl") b = make_egl_backend();
     if (name == "glfw") b = make_glfw_backend();
+    if (name == "reference") b = make_reference_backend();
     if (!b) {
         const char *package = name == "osmesa" ? "libosmesa6-dev"
                               : name == "egl"  ? "libegl-dev"
@@ -70,7 +71,7 @@ std::string choose_backend() {
     if (!g.options.backend.empty()) return g.options.backend;
     if (display_reachable()) return "glfw";
     for (const std::string &b : built_backends())
-        if (b != "glfw") return b;  // osmesa before egl when both are built
+        if (b != "glfw" && b != "reference") return b;  // osmesa before egl when both are built
     return "glfw";
 }
 

@@ -73,7 +73,8 @@ std::string usage_text() {
            "A lecture program on lightlab's GLUT runtime.\n"
            "\n"
            "  --backend NAME  where to render: osmesa (Mesa, offscreen), egl (EGL\n"
-           "                  surfaceless or device, offscreen), glfw (a window).\n"
+           "                  surfaceless or device, offscreen), glfw (a window),\n"
+           "                  reference (lightlab's CPU implementation, offscreen).\n"
            "                  Default: glfw when a display answers, else osmesa, else egl.\n"
            "                  This build has: " + join(built_backends(), ", ") + ".\n"
            "  --size WxH      framebuffer size in pixels (default: the program's\n"
@@ -96,7 +97,7 @@ Options parse_options(int *argcp, char **argv) {
     std::vector<char *> rest;
     if (*argcp > 0) rest.push_back(argv[0]);
 
-    const std::vector<std::string> valid = {"osmesa", "egl", "glfw"};
+    const std::vector<std::string> valid = {"osmesa", "egl", "glfw", "reference"};
     for (int i = 1; i < *argcp; i++) {
         std::string arg = argv[i];
         if (arg.rfind("--", 0) != 0 || arg == "--") {

@@ -123,6 +123,7 @@ public:
 std::unique_ptr<Backend> make_osmesa_backend();
 std::unique_ptr<Backend> make_egl_backend();
 std::unique_ptr<Backend> make_glfw_backend();
+std::unique_ptr<Backend> make_reference_backend();  // always built
 
 // The backends this build has, in the default order of preference.
 std::vector<std::string> built_backends();

@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(
              "larger than the osmesa backend allows (at most 16384x16384)"},
         Case{"size_oversized_egl", {"--backend", "egl", "--size", "100000x100"}, {}, 2,
              "larger than the egl backend allows"},
-        Case{"backend_unknown", {"--backend", "vulkan"}, {}, 2, "unknown backend (valid: osmesa, egl, glfw)"},
+        Case{"backend_unknown", {"--backend", "vulkan"}, {}, 2, "unknown backend (valid: osmesa, egl, glfw, reference)"},
         Case{"osmesa_library_missing", {"--backend", "osmesa"},
              {{"LIGHTLAB_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8"}}, 1, "install libosmesa6"},
         Case{"egl_library_missing", {"--backend", "egl"},

@@ -27,6 +27,7 @@ std::vector<std::string> built_backends() {
 #ifdef LIGHTLAB_HAVE_EGL
     names.push_back("egl");
 #endif
+    names.push_back("reference");
     return names;
 }
 

@@ -1,0 +1,837 @@
+// The GL commands of the reference: argument checks with GL's errors
+// (GL 2.1 §2.5), state changes, and the hand-off of drawing to the stages.
+// Each function has the signature of its entry in common/gl_entry_points.h;
+// fill_table() puts them into lightlab's dispatch table.
+#include "api.h"
+
+#include "matrix.h"
+#include "pipeline.h"
+#include "vertex.h"
+
+#include "../common/runtime.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace ll::ref {
+
+namespace {
+
+Context *g_current = nullptr;
+
+// A GL feature the reference does not implement stops the program with a
+// sentence: a silent no-op would make a wrong image look right.
+[[noreturn]] void unsupported(const std::string &what) {
+    die(kRuntimeFailure, what + ": not implemented by the reference backend (use --backend osmesa or egl)");
+}
+
+std::string hex(GLenum e) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%04X", e);
+    return buf;
+}
+
+// §2.6.3: most commands are errors between glBegin and glEnd.
+bool outside_begin_end(Context &c) {
+    if (c.in_begin_end) {
+        set_error(c, GL_INVALID_OPERATION);
+        return false;
+    }
+    return true;
+}
+
+Light *light_for(Context &c, GLenum light) {
+    if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights) {
+        set_error(c, GL_INVALID_ENUM);
+        return nullptr;
+    }
+    return &c.lights[light - GL_LIGHT0];
+}
+
+bool *capability(Context &c, GLenum cap) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &c.lights[cap - GL_LIGHT0].enabled;
+    switch (cap) {
+    case GL_LIGHTING: return &c.lighting;
+    case GL_DEPTH_TEST: return &c.depth_test;
+    case GL_BLEND: return &c.blend;
+    case GL_CULL_FACE: return &c.cull_face;
+    case GL_NORMALIZE: return &c.normalize;
+    case GL_RESCALE_NORMAL: return &c.rescale_normal;
+    case GL_COLOR_MATERIAL: return &c.color_material;
+    case GL_DITHER: return &c.dither;
+    default: return nullptr;
+    }
+}
+
+// Capabilities GL has and the reference does not implement.
+bool known_unimplemented(GLenum cap) {
+    switch (cap) {
+    case GL_ALPHA_TEST: case GL_STENCIL_TEST: case GL_SCISSOR_TEST: case GL_FOG:
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
+    case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
+    case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
+    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
+    case GL_MULTISAMPLE: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+        return true;
+    default:
+        return false;
+    }
+}
+
+void set_capability(GLenum cap, bool on) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (bool *flag = capability(c, cap)) {
+        *flag = on;
+        return;
+    }
+    if (known_unimplemented(cap))
+        unsupported(std::string(on ? "glEnable" : "glDisable") + "(" + hex(cap) + ")");
+    set_error(c, GL_INVALID_ENUM);
+}
+
+// ---------------------------------------------------------------- framebuffer
+void APIENTRY ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.clear_color = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
+                     std::clamp(a, 0.0f, 1.0f)};
+}
+void APIENTRY Clear(GLbitfield mask) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mask & ~(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) {
+        set_error(c, GL_INVALID_VALUE);
+        return;
+    }
+    clear(c, mask);
+}
+void APIENTRY ClearDepth(GLclampd d) {
+    Context &c = current();
+    if (outside_begin_end(c)) c.clear_depth = std::clamp(d, 0.0, 1.0);
+}
+
+// ---------------------------------------------------------------- capabilities
+void APIENTRY Enable(GLenum cap) { set_capability(cap, true); }
+void APIENTRY Disable(GLenum cap) { set_capability(cap, false); }
+GLboolean APIENTRY IsEnabled(GLenum cap) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return GL_FALSE;
+    if (bool *flag = capability(c, cap)) return *flag ? GL_TRUE : GL_FALSE;
+    if (cap == GL_VERTEX_ARRAY) return c.vertex_array.enabled;
+    if (cap == GL_NORMAL_ARRAY) return c.normal_array.enabled;
+    if (cap == GL_COLOR_ARRAY) return c.color_array.enabled;
+    if (known_unimplemented(cap)) return GL_FALSE;  // never enabled: glEnable refuses it
+    set_error(c, GL_INVALID_ENUM);
+    return GL_FALSE;
+}
+
+// ---------------------------------------------------------------- matrices
+void mult(const Mat4 &m) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    Mat4 &top = current_stack(c).stack.back();
+    top = multiply(top, m);
+}
+Mat4 from_float(const GLfloat *m) {
+    Mat4 r;
+    std::copy(m, m + 16, r.begin());
+    return r;
+}
+Mat4 from_double(const GLdouble *m) {
+    Mat4 r;
+    for (int i = 0; i < 16; i++) r[i] = static_cast<float>(m[i]);
+    return r;
+}
+void APIENTRY MatrixMode(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
+        set_error(c, GL_INVALID_ENUM);
+        return;
+    }
+    c.matrix_mode = mode;
+}
+void APIENTRY LoadIdentity() {
+    Context &c = current();
+    if (outside_begin_end(c)) current_stack(c).stack.back() = identity();
+}
+void APIENTRY LoadMatrixf(const GLfloat *m) {
+    Context &c = current();
+    if (outside_begin_end(c) && m) current_stack(c).stack.back() = from_float(m);
+}
+void APIENTRY LoadMatrixd(const GLdouble *m) {
+    Context &c = current();
+    if (outside_begin_end(c) && m) current_stack(c).stack.back() = from_double(m);
+}
+void APIENTRY MultMatrixf(const GLfloat *m) { if (m) mult(from_float(m)); }
+void APIENTRY MultMatrixd(const GLdouble *m) { if (m) mult(from_double(m)); }
+void APIENTRY PushMatrix() {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    MatrixStack &s = current_stack(c);
+    if (static_cast<int>(s.stack.size()) >= s.max_depth) {
+        set_error(c, GL_STACK_OVERFLOW);
+        return;
+    }
+    s.stack.push_back(s.stack.back());
+}
+void APIENTRY PopMatrix() {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    MatrixStack &s = current_stack(c);
+    if (s.stack.size() <= 1) {
+        set_error(c, GL_STACK_UNDERFLOW);
+        return;
+    }
+    s.stack.pop_back();
+}
+void APIENTRY Translatef(GLfloat x, GLfloat y, GLfloat z) {
+    // Mesa: only the last column changes: m[12+i] = m[i]·x + m[4+i]·y + m[8+i]·z + m[12+i].
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    Mat4 &m = current_stack(c).stack.back();
+    for (int i = 0; i < 4; i++) m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i];
+}
+void APIENTRY Translated(GLdouble x, GLdouble y, GLdouble z) {
+    Translatef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+void APIENTRY Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { mult(rotation(a, x, y, z)); }
+void APIENTRY Rotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+    mult(rotation(static_cast<float>(a), static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
+}
+void APIENTRY Scalef(GLfloat x, GLfloat y, GLfloat z) {
+    // Mesa: columns 0-2 scaled in place.
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    Mat4 &m = current_stack(c).stack.back();
+    for (int i = 0; i < 4; i++) {
+        m[i] *= x;
+        m[4 + i] *= y;
+        m[8 + i] *= z;
+    }
+}
+void APIENTRY Scaled(GLdouble x, GLdouble y, GLdouble z) {
+    Scalef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+void APIENTRY Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (l == r || b == t || n == f) {
+        set_error(c, GL_INVALID_VALUE);
+        return;
+    }
+    mult(ortho(static_cast<float>(l), static_cast<float>(r), static_cast<float>(b), static_cast<float>(t),
+               static_cast<float>(n), static_cast<float>(f)));
+}
+void APIENTRY Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (n <= 0 || f <= 0 || l == r || b == t || n == f) {
+        set_error(c, GL_INVALID_VALUE);
+        return;
+    }
+    mult(frustum(static_cast<float>(l), static_cast<float>(r), static_cast<float>(b), static_cast<float>(t),
+                 static_cast<float>(n), static_cast<float>(f)));
+}
+
+// ---------------------------------------------------------------- viewport
+void APIENTRY Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (w < 0 || h < 0) {
+        set_error(c, GL_INVALID_VALUE);
+        return;
+    }
+    c.viewport[0] = x;
+    c.viewport[1] = y;
+    c.viewport[2] = std::min(w, 16384);
+    c.viewport[3] = std::min(h, 16384);
+}
+void APIENTRY DepthRange(GLclampd n, GLclampd f) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.depth_range[0] = std::clamp(n, 0.0, 1.0);
+    c.depth_range[1] = std::clamp(f, 0.0, 1.0);
+}
+
+// ---------------------------------------------------------------- lighting
+void APIENTRY Lightfv(GLenum light, GLenum pname, const GLfloat *p) {
+    Context &c = current();
+    if (!outside_begin_end(c) || !p) return;
+    Light *l = light_for(c, light);
+    if (!l) return;
+    const Mat4 &mv = c.modelview.stack.back();
+    switch (pname) {
+    case GL_AMBIENT: l->ambient = {p[0], p[1], p[2], p[3]}; break;
+    case GL_DIFFUSE: l->diffuse = {p[0], p[1], p[2], p[3]}; break;
+    case GL_SPECULAR: l->specular = {p[0], p[1], p[2], p[3]}; break;
+    case GL_POSITION:
+        // §2.14.1: the position is transformed by the modelview matrix now.
+        l->position = transform(mv, Vec4{p[0], p[1], p[2], p[3]});
+        break;
+    case GL_SPOT_DIRECTION: {
+        // The direction is transformed by the upper-left 3x3 of the modelview.
+        const Vec4 d = transform(mv, Vec4{p[0], p[1], p[2], 0.0f});
+        l->spot_direction = {d[0], d[1], d[2], 0.0f};
+        break;
+    }
+    case GL_SPOT_EXPONENT:
+        if (p[0] < 0 || p[0] > 128) return set_error(c, GL_INVALID_VALUE);
+        l->spot_exponent = p[0];
+        break;
+    case GL_SPOT_CUTOFF:
+        if ((p[0] < 0 || p[0] > 90) && p[0] != 180) return set_error(c, GL_INVALID_VALUE);
+        l->spot_cutoff = p[0];
+        break;
+    case GL_CONSTANT_ATTENUATION:
+        if (p[0] < 0) return set_error(c, GL_INVALID_VALUE);
+        l->constant_attenuation = p[0];
+        break;
+    case GL_LINEAR_ATTENUATION:
+        if (p[0] < 0) return set_error(c, GL_INVALID_VALUE);
+        l->linear_attenuation = p[0];
+        break;
+    case GL_QUADRATIC_ATTENUATION:
+        if (p[0] < 0) return set_error(c, GL_INVALID_VALUE);
+        l->quadratic_attenuation = p[0];
+        break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+bool light_scalar(GLenum pname) {
+    return pname == GL_SPOT_EXPONENT || pname == GL_SPOT_CUTOFF || pname == GL_CONSTANT_ATTENUATION ||
+           pname == GL_LINEAR_ATTENUATION || pname == GL_QUADRATIC_ATTENUATION;
+}
+void APIENTRY Lightf(GLenum light, GLenum pname, GLfloat v) {
+    if (!light_scalar(pname)) return set_error(current(), GL_INVALID_ENUM);
+    const GLfloat p[4] = {v, 0, 0, 0};
+    Lightfv(light, pname, p);
+}
+void APIENTRY Lighti(GLenum light, GLenum pname, GLint v) { Lightf(light, pname, static_cast<GLfloat>(v)); }
+void APIENTRY Lightiv(GLenum light, GLenum pname, const GLint *v) {
+    if (!v) return;
+    // §2.14.2: integer colours map [−2³¹, 2³¹−1] to [−1, 1]; other values convert directly.
+    GLfloat p[4];
+    const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
+    const int n = (pname == GL_SPOT_DIRECTION) ? 3 : light_scalar(pname) ? 1 : 4;
+    for (int i = 0; i < 4; i++)
+        p[i] = i < n ? (color ? static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0) : static_cast<GLfloat>(v[i])) : 0;
+    Lightfv(light, pname, p);
+}
+void APIENTRY LightModelfv(GLenum pname, const GLfloat *p) {
+    Context &c = current();
+    if (!outside_begin_end(c) || !p) return;
+    switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT: c.light_model_ambient = {p[0], p[1], p[2], p[3]}; break;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: c.light_model_local_viewer = p[0] != 0; break;
+    case GL_LIGHT_MODEL_TWO_SIDE: c.light_model_two_side = p[0] != 0; break;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: {
+        const GLenum v = static_cast<GLenum>(p[0]);
+        if (v != GL_SINGLE_COLOR && v != GL_SEPARATE_SPECULAR_COLOR) return set_error(c, GL_INVALID_ENUM);
+        c.light_model_color_control = v;
+        break;
+    }
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+void APIENTRY LightModelf(GLenum pname, GLfloat v) {
+    if (pname == GL_LIGHT_MODEL_AMBIENT) return set_error(current(), GL_INVALID_ENUM);
+    const GLfloat p[4] = {v, 0, 0, 0};
+    LightModelfv(pname, p);
+}
+void APIENTRY LightModeli(GLenum pname, GLint v) { LightModelf(pname, static_cast<GLfloat>(v)); }
+void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
+    if (!v) return;
+    GLfloat p[4];
+    for (int i = 0; i < 4; i++)
+        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0)
+                                               : static_cast<GLfloat>(v[i]);
+    LightModelfv(pname, p);
+}
+void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
+    // Allowed between glBegin and glEnd (§2.6.3).
+    Context &c = current();
+    if (!p) return;
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
+    if (pname == GL_SHININESS && (p[0] < 0 || p[0] > 128)) return set_error(c, GL_INVALID_VALUE);
+    for (int f = 0; f < 2; f++) {
+        if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
+        Material &m = c.material[f];
+        const Vec4 v{p[0], p[1], p[2], p[3]};
+        switch (pname) {
+        case GL_AMBIENT: m.ambient = v; break;
+        case GL_DIFFUSE: m.diffuse = v; break;
+        case GL_SPECULAR: m.specular = v; break;
+        case GL_EMISSION: m.emission = v; break;
+        case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = v; break;
+        case GL_SHININESS: m.shininess = p[0]; break;
+        case GL_COLOR_INDEXES: unsupported("glMaterial(GL_COLOR_INDEXES)");
+        default: return set_error(c, GL_INVALID_ENUM);
+        }
+    }
+}
+void APIENTRY Materialf(GLenum face, GLenum pname, GLfloat v) {
+    if (pname != GL_SHININESS) return set_error(current(), GL_INVALID_ENUM);
+    const GLfloat p[4] = {v, 0, 0, 0};
+    Materialfv(face, pname, p);
+}
+void APIENTRY Materiali(GLenum face, GLenum pname, GLint v) { Materialf(face, pname, static_cast<GLfloat>(v)); }
+void APIENTRY Materialiv(GLenum face, GLenum pname, const GLint *v) {
+    if (!v) return;
+    GLfloat p[4];
+    for (int i = 0; i < 4; i++)
+        p[i] = pname == GL_SHININESS ? static_cast<GLfloat>(v[i]) : static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0);
+    Materialfv(face, pname, p);
+}
+void APIENTRY ColorMaterial(GLenum face, GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
+    if (mode != GL_EMISSION && mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR &&
+        mode != GL_AMBIENT_AND_DIFFUSE)
+        return set_error(c, GL_INVALID_ENUM);
+    c.color_material_face = face;
+    c.color_material_mode = mode;
+}
+void APIENTRY ShadeModel(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FLAT && mode != GL_SMOOTH) return set_error(c, GL_INVALID_ENUM);
+    c.shade_model = mode;
+}
+
+// ---------------------------------------------------------------- vertices
+void APIENTRY Normal3f(GLfloat x, GLfloat y, GLfloat z) {
+    Context &c = current();
+    c.current_normal[0] = x;
+    c.current_normal[1] = y;
+    c.current_normal[2] = z;
+}
+void APIENTRY Normal3fv(const GLfloat *v) { if (v) Normal3f(v[0], v[1], v[2]); }
+void APIENTRY Normal3d(GLdouble x, GLdouble y, GLdouble z) {
+    Normal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
+void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+    current().current_color = {r, g, b, a};
+}
+void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
+void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }
+void APIENTRY Color3fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], 1.0f); }
+void APIENTRY Color3ub(GLubyte r, GLubyte g, GLubyte b) {
+    // Table 2.9: c/255.
+    Color4f(r / 255.0f, g / 255.0f, b / 255.0f, 1.0f);
+}
+void vertex(const Vec4 &p) {
+    Context &c = current();
+    if (!c.in_begin_end) return;  // §2.6.3: outside Begin/End a vertex is undefined; draw nothing
+    submit_vertex(c, p);
+}
+void APIENTRY Vertex2f(GLfloat x, GLfloat y) { vertex({x, y, 0, 1}); }
+void APIENTRY Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex({x, y, z, 1}); }
+void APIENTRY Vertex3fv(const GLfloat *v) { if (v) vertex({v[0], v[1], v[2], 1}); }
+void APIENTRY Vertex3d(GLdouble x, GLdouble y, GLdouble z) {
+    vertex({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1});
+}
+bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
+void APIENTRY Begin(GLenum mode) {
+    Context &c = current();
+    if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
+    if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
+    c.in_begin_end = true;
+    c.begin_mode = mode;
+    c.begin_vertices.clear();
+}
+void APIENTRY End() {
+    Context &c = current();
+    if (!c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
+    c.in_begin_end = false;
+    std::vector<ProcessedVertex> v;
+    v.swap(c.begin_vertices);
+    assemble(c, c.begin_mode, v);
+}
+
+// ---------------------------------------------------------------- arrays
+bool valid_type(GLenum t, bool allow_ubyte) {
+    return t == GL_FLOAT || t == GL_DOUBLE || t == GL_INT || t == GL_SHORT || (allow_ubyte && t == GL_UNSIGNED_BYTE) ||
+           t == GL_BYTE;
+}
+void APIENTRY VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
+    Context &c = current();
+    if (size < 2 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
+    if (!valid_type(type, false) || type == GL_BYTE) return set_error(c, GL_INVALID_ENUM);
+    c.vertex_array = {c.vertex_array.enabled, size, type, stride, ptr};
+}
+void APIENTRY NormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr) {
+    Context &c = current();
+    if (stride < 0) return set_error(c, GL_INVALID_VALUE);
+    if (!valid_type(type, false)) return set_error(c, GL_INVALID_ENUM);
+    c.normal_array = {c.normal_array.enabled, 3, type, stride, ptr};
+}
+void APIENTRY ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
+    Context &c = current();
+    if (size < 3 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
+    if (!valid_type(type, true) && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+        return set_error(c, GL_INVALID_ENUM);
+    c.color_array = {c.color_array.enabled, size, type, stride, ptr};
+}
+ClientArray *client_array(Context &c, GLenum array) {
+    switch (array) {
+    case GL_VERTEX_ARRAY: return &c.vertex_array;
+    case GL_NORMAL_ARRAY: return &c.normal_array;
+    case GL_COLOR_ARRAY: return &c.color_array;
+    case GL_TEXTURE_COORD_ARRAY: case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
+        unsupported("glEnableClientState(" + hex(array) + ")");
+    default: return nullptr;
+    }
+}
+void APIENTRY EnableClientState(GLenum array) {
+    if (ClientArray *a = client_array(current(), array)) a->enabled = true;
+    else set_error(current(), GL_INVALID_ENUM);
+}
+void APIENTRY DisableClientState(GLenum array) {
+    if (ClientArray *a = client_array(current(), array)) a->enabled = false;
+    else set_error(current(), GL_INVALID_ENUM);
+}
+void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
+    if (count < 0 || first < 0) return set_error(c, GL_INVALID_VALUE);
+    std::vector<GLint> idx(count);
+    for (GLsizei i = 0; i < count; i++) idx[i] = first + i;
+    draw_indices(c, mode, idx);
+}
+void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
+    if (count < 0) return set_error(c, GL_INVALID_VALUE);
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+        return set_error(c, GL_INVALID_ENUM);
+    if (!indices) return;
+    std::vector<GLint> idx(count);
+    for (GLsizei i = 0; i < count; i++)
+        idx[i] = type == GL_UNSIGNED_BYTE    ? static_cast<const GLubyte *>(indices)[i]
+                 : type == GL_UNSIGNED_SHORT ? static_cast<const GLushort *>(indices)[i]
+                                             : static_cast<GLint>(static_cast<const GLuint *>(indices)[i]);
+    draw_indices(c, mode, idx);
+}
+
+// ---------------------------------------------------------------- fragments
+bool valid_blend_factor(GLenum f, bool src) {
+    switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+        return true;
+    case GL_SRC_ALPHA_SATURATE: return src;
+    default: return false;
+    }
+}
+void APIENTRY BlendFunc(GLenum s, GLenum d) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (!valid_blend_factor(s, true) || !valid_blend_factor(d, true)) return set_error(c, GL_INVALID_ENUM);
+    c.blend_src = s;
+    c.blend_dst = d;
+}
+void APIENTRY DepthFunc(GLenum f) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (f < GL_NEVER || f > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
+    c.depth_func = f;
+}
+void APIENTRY DepthMask(GLboolean flag) {
+    Context &c = current();
+    if (outside_begin_end(c)) c.depth_writemask = flag != GL_FALSE;
+}
+void APIENTRY ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.color_writemask[0] = r;
+    c.color_writemask[1] = g;
+    c.color_writemask[2] = b;
+    c.color_writemask[3] = a;
+}
+
+// ---------------------------------------------------------------- polygons
+void APIENTRY CullFace(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
+    c.cull_face_mode = mode;
+}
+void APIENTRY FrontFace(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_CW && mode != GL_CCW) return set_error(c, GL_INVALID_ENUM);
+    c.front_face = mode;
+}
+void APIENTRY PolygonMode(GLenum face, GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
+        (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
+        return set_error(c, GL_INVALID_ENUM);
+    if (face != GL_BACK) c.polygon_mode[0] = mode;
+    if (face != GL_FRONT) c.polygon_mode[1] = mode;
+}
+void APIENTRY LineWidth(GLfloat w) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (w <= 0) return set_error(c, GL_INVALID_VALUE);
+    if (w != 1.0f) unsupported("glLineWidth(" + std::to_string(w) + ")");
+    c.line_width = w;
+}
+void APIENTRY PointSize(GLfloat s) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (s <= 0) return set_error(c, GL_INVALID_VALUE);
+    if (s != 1.0f) unsupported("glPointSize(" + std::to_string(s) + ")");
+    c.point_size = s;
+}
+
+// ---------------------------------------------------------------- read back, queries
+void APIENTRY Flush() {}
+void APIENTRY Finish() {}
+void APIENTRY ReadBuffer(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_LEFT && mode != GL_BACK_LEFT)
+        return set_error(c, GL_INVALID_ENUM);
+    c.read_buffer = mode;
+}
+void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid *pixels) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (w < 0 || h < 0) return set_error(c, GL_INVALID_VALUE);
+    const int comps = format == GL_RGBA ? 4 : format == GL_RGB ? 3 : format == GL_DEPTH_COMPONENT ? 1 : 0;
+    if (!comps) return set_error(c, GL_INVALID_ENUM);
+    if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(c, GL_INVALID_ENUM);
+    if (format == GL_DEPTH_COMPONENT && type != GL_FLOAT) unsupported("glReadPixels(GL_DEPTH_COMPONENT, non-float)");
+    if (format == GL_DEPTH_COMPONENT && !c.has_depth) return set_error(c, GL_INVALID_OPERATION);
+    const int elem = type == GL_FLOAT ? 4 : 1;
+    size_t row = static_cast<size_t>(w) * comps * elem;
+    const int align = c.pack_alignment;
+    row = (row + align - 1) / align * align;
+    auto *out = static_cast<uint8_t *>(pixels);
+    for (int j = 0; j < h; j++) {
+        const int gy = y + j;                  // GL's row, from the bottom
+        const int sy = c.height - 1 - gy;      // the stored row, from the top
+        for (int i = 0; i < w; i++) {
+            const int gx = x + i;
+            if (gx < 0 || gx >= c.width || sy < 0 || sy >= c.height) continue;  // §4.3.2: undefined
+            const size_t at = static_cast<size_t>(sy) * c.width + gx;
+            uint8_t *dst = out + j * row + static_cast<size_t>(i) * comps * elem;
+            if (format == GL_DEPTH_COMPONENT) {
+                const float d = static_cast<float>(c.depth[at] / 16777215.0);
+                std::memcpy(dst, &d, 4);
+                continue;
+            }
+            for (int k = 0; k < comps; k++) {
+                const uint8_t v = c.color[at * 4 + k];
+                if (type == GL_UNSIGNED_BYTE)
+                    dst[k] = v;
+                else {
+                    const float f = v / 255.0f;
+                    std::memcpy(dst + k * 4, &f, 4);
+                }
+            }
+        }
+    }
+}
+void APIENTRY PixelStorei(GLenum pname, GLint v) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (pname != GL_PACK_ALIGNMENT && pname != GL_UNPACK_ALIGNMENT) {
+        if (pname == GL_PACK_ROW_LENGTH || pname == GL_PACK_SKIP_ROWS || pname == GL_PACK_SKIP_PIXELS) {
+            if (v != 0) unsupported("glPixelStorei(" + hex(pname) + ", non-zero)");
+            return;
+        }
+        return set_error(c, GL_INVALID_ENUM);
+    }
+    if (v != 1 && v != 2 && v != 4 && v != 8) return set_error(c, GL_INVALID_VALUE);
+    (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = v;
+}
+GLenum APIENTRY GetError() {
+    Context &c = current();
+    const GLenum e = c.error;
+    c.error = GL_NO_ERROR;
+    return e;
+}
+
+// Every glGet answers through one function returning doubles.
+bool get(Context &c, GLenum pname, double *out, int *n) {
+    auto put = [&](std::initializer_list<double> v) {
+        *n = 0;
+        for (double d : v) out[(*n)++] = d;
+        return true;
+    };
+    auto put4 = [&](const Vec4 &v) { return put({v[0], v[1], v[2], v[3]}); };
+    auto mat = [&](const MatrixStack &s) {
+        for (int i = 0; i < 16; i++) out[i] = s.stack.back()[i];
+        *n = 16;
+        return true;
+    };
+    if (bool *flag = capability(c, pname)) return put({*flag ? 1.0 : 0.0});
+    switch (pname) {
+    case GL_MODELVIEW_MATRIX: return mat(c.modelview);
+    case GL_PROJECTION_MATRIX: return mat(c.projection);
+    case GL_TEXTURE_MATRIX: return mat(c.texture);
+    case GL_MODELVIEW_STACK_DEPTH: return put({static_cast<double>(c.modelview.stack.size())});
+    case GL_PROJECTION_STACK_DEPTH: return put({static_cast<double>(c.projection.stack.size())});
+    case GL_MAX_MODELVIEW_STACK_DEPTH: return put({kModelviewStackDepth});
+    case GL_MAX_PROJECTION_STACK_DEPTH: return put({kProjectionStackDepth});
+    case GL_MATRIX_MODE: return put({static_cast<double>(c.matrix_mode)});
+    case GL_VIEWPORT: return put({double(c.viewport[0]), double(c.viewport[1]), double(c.viewport[2]), double(c.viewport[3])});
+    case GL_MAX_VIEWPORT_DIMS: return put({16384, 16384});
+    case GL_DEPTH_RANGE: return put({c.depth_range[0], c.depth_range[1]});
+    case GL_CURRENT_COLOR: return put4(c.current_color);
+    case GL_CURRENT_NORMAL: return put({c.current_normal[0], c.current_normal[1], c.current_normal[2]});
+    case GL_SHADE_MODEL: return put({static_cast<double>(c.shade_model)});
+    case GL_MAX_LIGHTS: return put({kMaxLights});
+    case GL_LIGHT_MODEL_AMBIENT: return put4(c.light_model_ambient);
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.light_model_local_viewer ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_TWO_SIDE: return put({c.light_model_two_side ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_COLOR_CONTROL: return put({static_cast<double>(c.light_model_color_control)});
+    case GL_COLOR_MATERIAL_FACE: return put({static_cast<double>(c.color_material_face)});
+    case GL_COLOR_MATERIAL_PARAMETER: return put({static_cast<double>(c.color_material_mode)});
+    case GL_DEPTH_FUNC: return put({static_cast<double>(c.depth_func)});
+    case GL_DEPTH_WRITEMASK: return put({c.depth_writemask ? 1.0 : 0.0});
+    case GL_COLOR_WRITEMASK:
+        return put({double(c.color_writemask[0]), double(c.color_writemask[1]), double(c.color_writemask[2]), double(c.color_writemask[3])});
+    case GL_BLEND_SRC: return put({static_cast<double>(c.blend_src)});
+    case GL_BLEND_DST: return put({static_cast<double>(c.blend_dst)});
+    case GL_COLOR_CLEAR_VALUE: return put4(c.clear_color);
+    case GL_DEPTH_CLEAR_VALUE: return put({c.clear_depth});
+    case GL_CULL_FACE_MODE: return put({static_cast<double>(c.cull_face_mode)});
+    case GL_FRONT_FACE: return put({static_cast<double>(c.front_face)});
+    case GL_POLYGON_MODE: return put({static_cast<double>(c.polygon_mode[0]), static_cast<double>(c.polygon_mode[1])});
+    case GL_LINE_WIDTH: return put({c.line_width});
+    case GL_POINT_SIZE: return put({c.point_size});
+    case GL_PACK_ALIGNMENT: return put({double(c.pack_alignment)});
+    case GL_UNPACK_ALIGNMENT: return put({double(c.unpack_alignment)});
+    case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
+    case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
+    case GL_STENCIL_BITS: return put({0});
+    case GL_DOUBLEBUFFER: return put({1});
+    case GL_VERTEX_ARRAY: return put({double(c.vertex_array.enabled)});
+    case GL_NORMAL_ARRAY: return put({double(c.normal_array.enabled)});
+    case GL_COLOR_ARRAY: return put({double(c.color_array.enabled)});
+    default: return false;
+    }
+}
+void APIENTRY GetDoublev(GLenum pname, GLdouble *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    std::copy(v, v + n, p);
+}
+void APIENTRY GetFloatv(GLenum pname, GLfloat *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    for (int i = 0; i < n; i++) p[i] = static_cast<GLfloat>(v[i]);
+}
+void APIENTRY GetIntegerv(GLenum pname, GLint *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    // §6.1.2: colours map [0,1] to the integer range; others round.
+    const bool color = pname == GL_CURRENT_COLOR || pname == GL_COLOR_CLEAR_VALUE || pname == GL_LIGHT_MODEL_AMBIENT;
+    for (int i = 0; i < n; i++)
+        p[i] = color ? static_cast<GLint>(std::lround(v[i] * 2147483647.0)) : static_cast<GLint>(std::lround(v[i]));
+}
+void APIENTRY GetBooleanv(GLenum pname, GLboolean *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    for (int i = 0; i < n; i++) p[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+const GLubyte *APIENTRY GetString(GLenum name) {
+    switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte *>("lightlab");
+    case GL_RENDERER: return reinterpret_cast<const GLubyte *>("lightlab reference (CPU, GL 2.1 fixed-function subset)");
+    case GL_VERSION: return reinterpret_cast<const GLubyte *>("2.1 lightlab reference");
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte *>("");
+    default: set_error(current(), GL_INVALID_ENUM); return nullptr;
+    }
+}
+void APIENTRY GetLightfv(GLenum light, GLenum pname, GLfloat *p) {
+    Context &c = current();
+    if (!p || !outside_begin_end(c)) return;
+    Light *l = light_for(c, light);
+    if (!l) return;
+    auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
+    switch (pname) {
+    case GL_AMBIENT: put4(l->ambient); break;
+    case GL_DIFFUSE: put4(l->diffuse); break;
+    case GL_SPECULAR: put4(l->specular); break;
+    case GL_POSITION: put4(l->position); break;
+    case GL_SPOT_DIRECTION: std::copy(l->spot_direction.begin(), l->spot_direction.begin() + 3, p); break;
+    case GL_SPOT_EXPONENT: *p = l->spot_exponent; break;
+    case GL_SPOT_CUTOFF: *p = l->spot_cutoff; break;
+    case GL_CONSTANT_ATTENUATION: *p = l->constant_attenuation; break;
+    case GL_LINEAR_ATTENUATION: *p = l->linear_attenuation; break;
+    case GL_QUADRATIC_ATTENUATION: *p = l->quadratic_attenuation; break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+void APIENTRY GetMaterialfv(GLenum face, GLenum pname, GLfloat *p) {
+    Context &c = current();
+    if (!p || !outside_begin_end(c)) return;
+    if (face != GL_FRONT && face != GL_BACK) return set_error(c, GL_INVALID_ENUM);
+    const Material &m = c.material[face == GL_BACK ? 1 : 0];
+    auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
+    switch (pname) {
+    case GL_AMBIENT: put4(m.ambient); break;
+    case GL_DIFFUSE: put4(m.diffuse); break;
+    case GL_SPECULAR: put4(m.specular); break;
+    case GL_EMISSION: put4(m.emission); break;
+    case GL_SHININESS: *p = m.shininess; break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+void APIENTRY Hint(GLenum target, GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return set_error(c, GL_INVALID_ENUM);
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: c.hints[0] = mode; break;
+    case GL_POINT_SMOOTH_HINT: c.hints[1] = mode; break;
+    case GL_LINE_SMOOTH_HINT: c.hints[2] = mode; break;
+    case GL_POLYGON_SMOOTH_HINT: c.hints[3] = mode; break;
+    case GL_FOG_HINT: break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+
+}  // namespace
+
+Context &current() { return *g_current; }
+void make_current(Context *ctx) { g_current = ctx; }
+
+void set_error(Context &ctx, GLenum error) {
+    if (ctx.error == GL_NO_ERROR) ctx.error = error;
+}
+
+void fill_table(GlTable &t) {
+#define LL_GL(ret, name, params, args) t.name = name;
+#include "../common/gl_entry_points.h"
+#undef LL_GL
+}
+
+}  // namespace ll::ref

@@ -1,0 +1,159 @@
+// The reference GL: all of its state, named as the GL 2.1 specification
+// names it. One Context is one GL context; every stage takes it explicitly.
+//
+// The stages, one file each, in pipeline order:
+//   state.cpp        enables, queries, errors                 (§2.5, §6)
+//   matrix.cpp       matrix stacks                            (§2.11.2)
+//   vertex.cpp       current attributes, glBegin/glEnd, arrays (§2.6-§2.8)
+//   transform.cpp    eye coordinates, normals, clip coordinates (§2.11)
+//   lighting.cpp     the lighting equation                    (§2.14.1)
+//   primitive.cpp    assembly, flat shading, culling, polygon mode (§2.6.1, §2.14.7, §3.5.1)
+//   clip.cpp         clipping against the view volume         (§2.12)
+//   raster.cpp       viewport, rasterization of points, lines, triangles (§2.11.1, §3.3-§3.5)
+//   fragment.cpp     depth test, blending, masks              (§4.1-§4.2)
+//   framebuffer.cpp  colour and depth buffers, clear, ReadPixels (§4.2.3, §4.3.2)
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ll::ref {
+
+using Vec4 = std::array<float, 4>;
+using Mat4 = std::array<float, 16>;  // column-major, as GL stores it
+
+constexpr int kMaxLights = 8;
+constexpr int kModelviewStackDepth = 32;   // GL_MAX_MODELVIEW_STACK_DEPTH (Mesa)
+constexpr int kProjectionStackDepth = 32;  // GL_MAX_PROJECTION_STACK_DEPTH (Mesa)
+constexpr int kTextureStackDepth = 10;     // GL_MAX_TEXTURE_STACK_DEPTH (Mesa)
+
+// §2.14.1, Table 2.10: a light source's parameters. position and
+// spot_direction are stored in eye coordinates, transformed when set.
+struct Light {
+    bool enabled = false;
+    Vec4 ambient{0, 0, 0, 1};      // a_cli
+    Vec4 diffuse{0, 0, 0, 1};      // d_cli (LIGHT0: 1,1,1,1)
+    Vec4 specular{0, 0, 0, 1};     // s_cli (LIGHT0: 1,1,1,1)
+    Vec4 position{0, 0, 1, 0};     // P_pli, eye coordinates
+    Vec4 spot_direction{0, 0, -1, 0};  // s_dli, eye coordinates (w unused)
+    float spot_exponent = 0;       // s_rli
+    float spot_cutoff = 180;       // c_rli
+    float constant_attenuation = 1;   // k_0i
+    float linear_attenuation = 0;     // k_1i
+    float quadratic_attenuation = 0;  // k_2i
+};
+
+// §2.14.1, Table 2.10: one face's material.
+struct Material {
+    Vec4 ambient{0.2f, 0.2f, 0.2f, 1};  // a_cm
+    Vec4 diffuse{0.8f, 0.8f, 0.8f, 1};  // d_cm
+    Vec4 specular{0, 0, 0, 1};          // s_cm
+    Vec4 emission{0, 0, 0, 1};          // e_cm
+    float shininess = 0;                // s_rm
+};
+
+struct MatrixStack {
+    std::vector<Mat4> stack;  // back() is the current matrix
+    int max_depth;
+};
+
+struct ClientArray {
+    bool enabled = false;
+    GLint size = 4;
+    GLenum type = GL_FLOAT;
+    GLsizei stride = 0;
+    const void *pointer = nullptr;
+};
+
+// A vertex as the vertex stage leaves it (§2.11-§2.14): everything later
+// stages need, kept so that a pixel can be traced back to its vertices.
+struct ProcessedVertex {
+    Vec4 clip;          // clip coordinates
+    Vec4 eye;           // eye coordinates
+    Vec4 front, back;   // primary colours (lit or current), clamped
+    Vec4 front_secondary{0, 0, 0, 0}, back_secondary{0, 0, 0, 0};  // separate specular
+    bool edge = true;
+};
+
+struct Context {
+    // ---- framebuffer (§4): RGBA8, 24-bit depth, bottom row first
+    int width = 0, height = 0;
+    bool has_depth = true;
+    std::vector<uint8_t> color;   // 4 bytes a pixel
+    std::vector<uint32_t> depth;  // 24-bit values
+
+    // ---- errors (§2.5): the first error since the last glGetError
+    GLenum error = GL_NO_ERROR;
+
+    // ---- transformation state (§2.11)
+    GLenum matrix_mode = GL_MODELVIEW;
+    MatrixStack modelview{{}, kModelviewStackDepth};
+    MatrixStack projection{{}, kProjectionStackDepth};
+    MatrixStack texture{{}, kTextureStackDepth};
+    GLint viewport[4] = {0, 0, 0, 0};
+    double depth_range[2] = {0.0, 1.0};
+    bool normalize = false;        // GL_NORMALIZE
+    bool rescale_normal = false;   // GL_RESCALE_NORMAL
+
+    // ---- current values (§2.7)
+    Vec4 current_color{1, 1, 1, 1};
+    float current_normal[3] = {0, 0, 1};
+
+    // ---- lighting (§2.14)
+    bool lighting = false;
+    Light lights[kMaxLights];
+    Material material[2];  // [0] front, [1] back
+    Vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1};  // a_cs
+    bool light_model_local_viewer = false;          // v_bs
+    bool light_model_two_side = false;              // t_bs
+    GLenum light_model_color_control = GL_SINGLE_COLOR;  // c_es
+    bool color_material = false;
+    GLenum color_material_face = GL_FRONT_AND_BACK;
+    GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+    GLenum shade_model = GL_SMOOTH;
+
+    // ---- primitives and rasterization (§2.6, §3)
+    bool in_begin_end = false;
+    GLenum begin_mode = GL_POINTS;
+    std::vector<ProcessedVertex> begin_vertices;
+    bool cull_face = false;
+    GLenum cull_face_mode = GL_BACK;
+    GLenum front_face = GL_CCW;
+    GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
+    float line_width = 1, point_size = 1;
+
+    // ---- vertex arrays (§2.8)
+    ClientArray vertex_array, normal_array, color_array;
+
+    // ---- per-fragment operations (§4.1) and masks (§4.2.2)
+    bool depth_test = false;
+    GLenum depth_func = GL_LESS;
+    bool depth_writemask = true;
+    bool blend = false;
+    GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
+    bool color_writemask[4] = {true, true, true, true};
+    bool dither = true;  // enabled by default; no effect on 8-bit buffers here
+
+    // ---- clear values (§4.2.3)
+    Vec4 clear_color{0, 0, 0, 0};
+    double clear_depth = 1.0;
+
+    // ---- pixel transfer (§4.3.2)
+    GLint pack_alignment = 4, unpack_alignment = 4;
+    GLenum read_buffer = GL_BACK;
+    GLenum hints[4] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+
+    Context(int w, int h, bool depth_buffer);
+};
+
+// The context the gl* entry points act on (GL's "current context").
+Context &current();
+void make_current(Context *ctx);
+
+// §2.5: records the first error; later ones are dropped until glGetError.
+void set_error(Context &ctx, GLenum error);
+
+}  // namespace ll::ref

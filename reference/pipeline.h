@@ -1,0 +1,53 @@
+// The stages' interfaces, in pipeline order. Each is one file.
+#pragma once
+
+#include "context.h"
+
+namespace ll::ref {
+
+// vertex.cpp → transform.cpp + lighting.cpp: one vertex through the vertex
+// stage, with the current normal and colour it was given.
+struct VertexInput {
+    Vec4 position;     // object coordinates
+    float normal[3];
+    Vec4 color;        // the current colour (GL_COLOR_MATERIAL and unlit colour)
+};
+ProcessedVertex process_vertex(Context &ctx, const VertexInput &in);
+
+// lighting.cpp (§2.14.1): the lit colour of one face. `normal` is the eye
+// normal already flipped for the back face; `secondary` receives the
+// specular term when GL_SEPARATE_SPECULAR_COLOR is on (else it is zero).
+void light_vertex(const Context &ctx, const Vec4 &eye, const float normal[3], int face,
+                  const Vec4 &current_color, Vec4 &primary, Vec4 &secondary);
+
+// primitive.cpp (§2.6.1): a glBegin/glEnd batch or a glDrawArrays/Elements
+// call, split into points, lines and triangles.
+void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v);
+
+// clip.cpp (§2.12): the parts of a primitive inside the view volume. A
+// triangle becomes a convex polygon of 0, 3 or more vertices.
+std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly);
+bool clip_line(ProcessedVertex &a, ProcessedVertex &b);
+bool point_inside(const ProcessedVertex &v);
+
+// raster.cpp (§2.11.1, §3.4-§3.5): window coordinates and fragments.
+// `colors` are the three vertices' colours for the face being drawn (flat
+// shading has already copied the provoking vertex's).
+struct WindowVertex {
+    float x, y, z;     // window coordinates, y measured downwards from the top row
+    float inv_w;       // 1/w_c for perspective-correct interpolation
+    Vec4 color;        // primary + secondary (colour sum, §3.9), clamped
+};
+WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color);
+void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c);
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color);
+void raster_point(Context &ctx, const WindowVertex &p);
+
+// fragment.cpp (§4.1): depth test, blending, masks, then the write.
+// (x, y) is the pixel with y counted from the top row; depth is 24-bit.
+void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color);
+
+// framebuffer.cpp (§4.2.3): glClear.
+void clear(Context &ctx, GLbitfield mask);
+
+}  // namespace ll::ref

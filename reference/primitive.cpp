@@ -1,0 +1,146 @@
+// Primitive assembly (GL 2.1 §2.6.1), flat shading (§2.14.7), face
+// determination and culling (§2.14.1, §3.5.1), polygon mode (§3.5.4).
+//
+// Triangles are formed in the order Mesa's draw module forms them, keeping
+// the provoking vertex (the one whose colour GL_FLAT uses) last:
+//   strips: triangle i is (i, i+1, i+2), or (i+1, i, i+2) for odd i;
+//   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,d), (b,c,d);
+//   polygons: like fans, but flat colour from vertex 0 (§2.14.7).
+#include "pipeline.h"
+
+#include <cstddef>
+
+namespace ll::ref {
+
+namespace {
+
+Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
+    // §3.9: the secondary (separate specular) colour is added, then clamped.
+    Vec4 c = primary;
+    for (int k = 0; k < 3; k++) {
+        c[k] += secondary[k];
+        if (c[k] > 1.0f) c[k] = 1.0f;
+    }
+    return c;
+}
+
+// A triangle after clipping's polygon is known to be front or back facing.
+void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
+                   const ProcessedVertex &c, int provoking) {
+    const ProcessedVertex *v[3] = {&a, &b, &c};
+    // Window coordinates of the unclipped vertices decide the facing.
+    // §2.14.1 eq. 2.6: a = ½·Σ x_i·y_{i⊕1} − x_{i⊕1}·y_i, in GL's y-up window
+    // coordinates; our y runs down, so the sign is reversed.
+    WindowVertex w[3];
+    for (int i = 0; i < 3; i++) w[i] = to_window(ctx, *v[i], Vec4{});
+    float area = 0;
+    for (int i = 0; i < 3; i++) {
+        const int j = (i + 1) % 3;
+        area += w[i].x * w[j].y - w[j].x * w[i].y;
+    }
+    area = -area;  // back to y-up
+    const bool ccw = area > 0;
+    const bool front = (ctx.front_face == GL_CCW) ? ccw : !ccw;
+    if (ctx.cull_face) {
+        if (ctx.cull_face_mode == GL_FRONT_AND_BACK) return;
+        if (ctx.cull_face_mode == GL_FRONT && front) return;
+        if (ctx.cull_face_mode == GL_BACK && !front) return;
+    }
+    auto color_of = [&](const ProcessedVertex &p) {
+        return front ? color_sum(p.front, p.front_secondary) : color_sum(p.back, p.back_secondary);
+    };
+    const Vec4 flat = color_of(*v[provoking]);
+    const bool is_flat = ctx.shade_model == GL_FLAT;
+    const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
+
+    // §2.12: clip the triangle as a polygon, interpolating every attribute.
+    std::vector<ProcessedVertex> poly = {a, b, c};
+    if (is_flat) {
+        for (auto &p : poly) {
+            p.front = p.back = flat;
+            p.front_secondary = p.back_secondary = Vec4{0, 0, 0, 0};
+        }
+    }
+    poly = clip_polygon(poly);
+    if (poly.size() < 3) return;
+    std::vector<WindowVertex> wv;
+    for (auto &p : poly) wv.push_back(to_window(ctx, p, is_flat ? flat : color_of(p)));
+
+    if (mode == GL_FILL) {
+        for (std::size_t i = 1; i + 1 < wv.size(); i++) raster_triangle(ctx, wv[0], wv[i], wv[i + 1]);
+    } else if (mode == GL_LINE) {
+        for (std::size_t i = 0; i < wv.size(); i++)
+            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, flat);
+    } else {
+        for (auto &p : wv) raster_point(ctx, p);
+    }
+}
+
+void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {
+    // §2.14.7: a segment's flat colour is its second vertex's.
+    const Vec4 flat = color_sum(b.front, b.front_secondary);
+    if (!clip_line(a, b)) return;
+    WindowVertex wa = to_window(ctx, a, color_sum(a.front, a.front_secondary));
+    WindowVertex wb = to_window(ctx, b, color_sum(b.front, b.front_secondary));
+    raster_line(ctx, wa, wb, ctx.shade_model == GL_FLAT, flat);
+}
+
+void draw_point(Context &ctx, const ProcessedVertex &p) {
+    if (!point_inside(p)) return;
+    raster_point(ctx, to_window(ctx, p, color_sum(p.front, p.front_secondary)));
+}
+
+}  // namespace
+
+void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) {
+    const int n = static_cast<int>(v.size());
+    switch (mode) {
+    case GL_POINTS:
+        for (int i = 0; i < n; i++) draw_point(ctx, v[i]);
+        break;
+    case GL_LINES:
+        for (int i = 0; i + 1 < n; i += 2) draw_line(ctx, v[i], v[i + 1]);
+        break;
+    case GL_LINE_STRIP:
+        for (int i = 0; i + 1 < n; i++) draw_line(ctx, v[i], v[i + 1]);
+        break;
+    case GL_LINE_LOOP:
+        for (int i = 0; i + 1 < n; i++) draw_line(ctx, v[i], v[i + 1]);
+        if (n >= 2) draw_line(ctx, v[n - 1], v[0]);
+        break;
+    case GL_TRIANGLES:
+        for (int i = 0; i + 2 < n; i += 3) draw_triangle(ctx, v[i], v[i + 1], v[i + 2], 2);
+        break;
+    case GL_TRIANGLE_STRIP:
+        for (int i = 0; i + 2 < n; i++) {
+            if (i & 1)
+                draw_triangle(ctx, v[i + 1], v[i], v[i + 2], 2);
+            else
+                draw_triangle(ctx, v[i], v[i + 1], v[i + 2], 2);
+        }
+        break;
+    case GL_TRIANGLE_FAN:
+        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[0], v[i + 1], v[i + 2], 2);
+        break;
+    case GL_QUADS:
+        for (int i = 0; i + 3 < n; i += 4) {
+            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], 2);
+            draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], 2);
+        }
+        break;
+    case GL_QUAD_STRIP:
+        // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is 2i+3's.
+        for (int i = 0; i + 3 < n; i += 2) {
+            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], 2);
+            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], 2);
+        }
+        break;
+    case GL_POLYGON:
+        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[i + 1], v[i + 2], v[0], 2);
+        break;
+    default:
+        break;  // rejected with GL_INVALID_ENUM before assembly
+    }
+}
+
+}  // namespace ll::ref

@@ -1,0 +1,86 @@
+// Vertex specification (GL 2.1 §2.6-§2.8): a vertex takes the current
+// normal and colour with it into the vertex stage; glEnd and the draw
+// commands hand the processed vertices to primitive assembly.
+#include "pipeline.h"
+#include "vertex.h"
+
+#include <cstring>
+#include <map>
+
+namespace ll::ref {
+
+namespace {
+
+// Reads component `i` of element `index` of a client array as float.
+float fetch(const ClientArray &a, GLint index, int i, int components) {
+    const int type_size = a.type == GL_DOUBLE ? 8 : a.type == GL_FLOAT || a.type == GL_INT || a.type == GL_UNSIGNED_INT ? 4
+                          : a.type == GL_SHORT || a.type == GL_UNSIGNED_SHORT ? 2 : 1;
+    const GLsizei stride = a.stride ? a.stride : components * type_size;
+    const char *p = static_cast<const char *>(a.pointer) + static_cast<size_t>(index) * stride + i * type_size;
+    switch (a.type) {
+    case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case GL_DOUBLE: { double v; std::memcpy(&v, p, 8); return static_cast<float>(v); }
+    case GL_INT: { GLint v; std::memcpy(&v, p, 4); return static_cast<float>(v); }
+    case GL_SHORT: { GLshort v; std::memcpy(&v, p, 2); return static_cast<float>(v); }
+    case GL_UNSIGNED_BYTE: return static_cast<float>(*reinterpret_cast<const GLubyte *>(p)) / 255.0f;
+    case GL_BYTE: return static_cast<float>(*reinterpret_cast<const GLbyte *>(p));
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, p, 2); return static_cast<float>(v) / 65535.0f; }
+    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, p, 4); return static_cast<float>(v) / 4294967295.0f; }
+    default: return 0;
+    }
+}
+
+}  // namespace
+
+void submit_vertex(Context &ctx, const Vec4 &position) {
+    VertexInput in;
+    in.position = position;
+    std::memcpy(in.normal, ctx.current_normal, sizeof in.normal);
+    in.color = ctx.current_color;
+    ctx.begin_vertices.push_back(process_vertex(ctx, in));
+}
+
+void array_element(Context &ctx, GLint index) {
+    // §2.8: the normal and colour arrays set the current values first, then
+    // the vertex array issues the vertex.
+    if (ctx.normal_array.enabled)
+        for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
+    if (ctx.color_array.enabled) {
+        const int n = ctx.color_array.size;
+        Vec4 c{0, 0, 0, 1};
+        for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n);
+        ctx.current_color = c;
+    }
+    if (ctx.vertex_array.enabled) {
+        const int n = ctx.vertex_array.size;
+        Vec4 p{0, 0, 0, 1};
+        for (int i = 0; i < n; i++) p[i] = fetch(ctx.vertex_array, index, i, n);
+        submit_vertex(ctx, p);
+    }
+}
+
+void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) {
+    // The vertex stage runs once per distinct index (its result only depends
+    // on the index), then assembly sees the vertices in index order.
+    std::map<GLint, ProcessedVertex> cache;
+    std::vector<ProcessedVertex> verts;
+    verts.reserve(indices.size());
+    for (GLint index : indices) {
+        auto it = cache.find(index);
+        if (it == cache.end()) {
+            ctx.begin_vertices.clear();
+            array_element(ctx, index);
+            if (ctx.begin_vertices.empty()) return;  // no vertex array: nothing drawn
+            it = cache.emplace(index, ctx.begin_vertices.back()).first;
+        } else {
+            // The current values still follow the arrays (§2.8).
+            if (ctx.normal_array.enabled)
+                for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
+        }
+        verts.push_back(it->second);
+    }
+    ctx.begin_vertices.clear();
+    assemble(ctx, mode, verts);
+}
+
+}  // namespace ll::ref
