@@ -4,12 +4,18 @@
 // default glViewport), display, then writes the image and exits 0. In a
 // window (glfw) it is GLUT's usual loop; with --output the first frame is
 // saved and the program exits.
+#include "compare.h"
 #include "geometry.h"
 #include "runtime.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <spawn.h>
+#include <sys/wait.h>
+
+extern char **environ;
 
 namespace ll {
 namespace {
@@ -89,6 +95,55 @@ bool finish_frame() {
     capture_frame();
     write_image(g.frame, g.options.output);
     return true;
+}
+
+// --compare BACKEND: the same program, run again on BACKEND at the same
+// size, writes <output stem>.<BACKEND>.png; then the two are compared.
+// Returns the exit status: 0 within the thresholds, 1 beyond.
+int run_compare() {
+    const Options &o = g.options;
+    const std::string &out = o.output;
+    const size_t dot = out.rfind('.');
+    const std::string other = out.substr(0, dot) + "." + o.compare_backend + out.substr(dot);
+    int w = 0, h = 0;
+    g.backend->size(&w, &h);
+    std::vector<std::string> args = o.program_args;
+    for (const char *a : {"--backend", o.compare_backend.c_str(), "--output", other.c_str(), "--size"})
+        args.push_back(a);
+    args.push_back(std::to_string(w) + "x" + std::to_string(h));
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0)
+        throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": cannot start a second run");
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
+                                         " failed (its message is above)");
+    auto a = read_rgb8(out), b = read_rgb8(other);
+    CompareReport r = compare_images(a, b, out, other, o.fail_lsb);
+    std::printf("compare: %s (%s) vs %s (%s)\n%s", g.backend->name(), out.c_str(), o.compare_backend.c_str(),
+                other.c_str(), format_report(r).c_str());
+    if (!o.diff_path.empty()) {
+        check_output_path(o.diff_path);
+        auto e = error_image(a, b);
+        Image img;
+        img.width = e.spec().width;
+        img.height = e.spec().height;
+        img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+        e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
+        write_image(img, o.diff_path);
+        std::printf("error image:         %s\n", o.diff_path.c_str());
+    }
+    const double allowed = o.fail_percent / 100.0 * static_cast<double>(r.pixels);
+    if (static_cast<double>(r.beyond_fail) > allowed) {
+        std::printf("FAIL: %lld pixels off by more than %d LSB; at most %.0f allowed\n", r.beyond_fail,
+                    o.fail_lsb, allowed);
+        return 1;
+    }
+    return 0;
 }
 
 void reshape_to_window() {
@@ -198,12 +253,31 @@ void glutMainLoop(void) {
                         "glutMainLoop: no display callback registered (call glutDisplayFunc first)");
         if (g.backend->offscreen()) {
             reshape_to_window();
-            g.captured = false;
-            g.callbacks.display();
-            gl.Finish();
+            // --frames N: N frames in this process; the first is a warm-up
+            // (shader compilation on Mesa), the median of the rest is printed.
+            std::vector<double> ms;
+            for (int f = 0; f < g.options.frames; f++) {
+                const auto t0 = std::chrono::steady_clock::now();
+                g.captured = false;
+                g.callbacks.display();
+                gl.Finish();
+                const auto t1 = std::chrono::steady_clock::now();
+                ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            }
+            if (g.options.frames > 1) {
+                std::vector<double> rest(ms.begin() + 1, ms.end());
+                std::sort(rest.begin(), rest.end());
+                int w = 0, h = 0;
+                g.backend->size(&w, &h);
+                std::fprintf(stderr, "%s: %s %dx%d: median frame %.3f ms over %zu frames (first %.3f ms)\n",
+                             program_name().c_str(), g.backend->name(), w, h, rest[rest.size() / 2],
+                             rest.size(), ms[0]);
+            }
             finish_frame();
+            int status = 0;
+            if (!g.options.compare_backend.empty()) status = run_compare();
             std::fflush(stdout);
-            std::exit(0);
+            std::exit(status);
         }
         // A window: the backend delivers events; timers run from the idle path.
         Callbacks cb = g.callbacks;

@@ -84,6 +84,15 @@ std::string usage_text() {
            "                  ./<program>.png, in a window the frame is saved and the\n"
            "                  program exits\n"
            "  --info          print the backend, GL vendor, renderer and version to stderr\n"
+           "  --compare BACKEND  also render on BACKEND (in a second process) and compare:\n"
+           "                  identical pixels, pixels off > 1 LSB, largest error and where,\n"
+           "                  mean, RMS, PSNR; exit 1 beyond the thresholds below\n"
+           "  --diff FILE     with --compare: write the error image (green equal, yellow\n"
+           "                  1 LSB, red more)\n"
+           "  --fail LSB, --fail-percent P   with --compare: allow P% of the pixels to be\n"
+           "                  off by more than LSB (defaults 0 and 0: identical)\n"
+           "  --frames N      offscreen: render N frames in this process and print the\n"
+           "                  median time per frame (the first is a warm-up)\n"
            "  --help          print this and exit\n"
            "\n"
            "Mesa's driver: GALLIUM_DRIVER=llvmpipe (default) or GALLIUM_DRIVER=softpipe.\n"
@@ -96,6 +105,15 @@ Options parse_options(int *argcp, char **argv) {
     set_program_name(argv[0]);
     std::vector<char *> rest;
     if (*argcp > 0) rest.push_back(argv[0]);
+    auto number = [](const std::string &opt, const std::string &text, double lo, double hi) {
+        char *end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end || !(v >= lo && v <= hi))
+            throw Error(kUsageError, opt + " " + text + ": not a number from " +
+                                         std::to_string(static_cast<long long>(lo)) + " to " +
+                                         std::to_string(static_cast<long long>(hi)));
+        return v;
+    };
 
     const std::vector<std::string> valid = {"osmesa", "egl", "glfw", "reference"};
     for (int i = 1; i < *argcp; i++) {
@@ -149,10 +167,35 @@ Options parse_options(int *argcp, char **argv) {
             if (value.empty())
                 throw Error(kUsageError, "--output: empty file name");
             o.output = value;
+        } else if (key == "--compare") {
+            take_value();
+            bool known = false;
+            for (auto &v : valid) known |= (v == value);
+            if (!known)
+                throw Error(kUsageError, "--compare " + value + ": unknown backend (valid: " +
+                                             join(valid, ", ") + ")");
+            o.compare_backend = value;
+        } else if (key == "--diff") {
+            take_value();
+            o.diff_path = value;
+        } else if (key == "--fail") {
+            take_value();
+            o.fail_lsb = static_cast<int>(number(key, value, 0, 255));
+        } else if (key == "--fail-percent") {
+            take_value();
+            o.fail_percent = number(key, value, 0, 100);
+        } else if (key == "--frames") {
+            take_value();
+            const double f = number(key, value, 1, 100000);
+            if (f != static_cast<int>(f)) throw Error(kUsageError, "--frames " + value + ": not a whole number");
+            o.frames = static_cast<int>(f);
         } else {
             throw Error(kUsageError, arg + ": unknown option (see --help)");
         }
     }
+    if (!o.diff_path.empty() && o.compare_backend.empty())
+        throw Error(kUsageError, "--diff " + o.diff_path + ": only with --compare BACKEND");
+    for (char *a : rest) o.program_args.push_back(a);
     for (size_t k = 0; k < rest.size(); k++) argv[k] = rest[k];
     if (static_cast<int>(rest.size()) < *argcp) argv[rest.size()] = nullptr;
     *argcp = static_cast<int>(rest.size());

@@ -64,6 +64,13 @@ struct Options {
     int width = 0, height = 0;  // 0 = the program's glutInitWindowSize
     std::string output;       // "" = <program>.png offscreen, none in a window
     bool info = false;
+    // --compare BACKEND: render here and on BACKEND, compare the two images.
+    std::string compare_backend;
+    std::string diff_path;     // --diff FILE: the error image of --compare
+    int fail_lsb = 0;          // --fail LSB
+    double fail_percent = 0;   // --fail-percent P
+    int frames = 1;            // --frames N: render N frames, print their times
+    std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 
 // Takes lightlab's options out of argv (as glutInit takes -display). Throws

@@ -86,6 +86,7 @@ void set_capability(GLenum cap, bool on) {
     if (!outside_begin_end(c)) return;
     if (bool *flag = capability(c, cap)) {
         *flag = on;
+        if (cap == GL_COLOR_MATERIAL) track_color_material(c);
         return;
     }
     if (known_unimplemented(cap))
@@ -396,6 +397,7 @@ void APIENTRY ColorMaterial(GLenum face, GLenum mode) {
         return set_error(c, GL_INVALID_ENUM);
     c.color_material_face = face;
     c.color_material_mode = mode;
+    track_color_material(c);
 }
 void APIENTRY ShadeModel(GLenum mode) {
     Context &c = current();
@@ -416,7 +418,7 @@ void APIENTRY Normal3d(GLdouble x, GLdouble y, GLdouble z) {
     Normal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
 void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-    current().current_color = {r, g, b, a};
+    set_current_color(current(), {r, g, b, a});
 }
 void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
 void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }

@@ -29,29 +29,12 @@ void normalize3(float *v) {
     }
 }
 
-// §2.14.3: with GL_COLOR_MATERIAL the current colour stands for the
-// material properties glColorMaterial names, for the faces it names.
-Material effective_material(const Context &ctx, int face, const Vec4 &color) {
-    Material m = ctx.material[face];
-    if (!ctx.color_material) return m;
-    const GLenum f = ctx.color_material_face;
-    if (!(f == GL_FRONT_AND_BACK || (f == GL_FRONT && face == 0) || (f == GL_BACK && face == 1)))
-        return m;
-    switch (ctx.color_material_mode) {
-    case GL_EMISSION: m.emission = color; break;
-    case GL_AMBIENT: m.ambient = color; break;
-    case GL_DIFFUSE: m.diffuse = color; break;
-    case GL_SPECULAR: m.specular = color; break;
-    default: m.ambient = m.diffuse = color; break;  // GL_AMBIENT_AND_DIFFUSE
-    }
-    return m;
-}
-
 }  // namespace
 
 void light_vertex(const Context &ctx, const Vec4 &eye, const float n[3], int face,
                   const Vec4 &current_color, Vec4 &primary, Vec4 &secondary) {
-    const Material m = effective_material(ctx, face, current_color);
+    (void)current_color;  // GL_COLOR_MATERIAL has already written it into the material
+    const Material &m = ctx.material[face];
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     float c[3], spec[3] = {0, 0, 0};
     // e_cm + a_cm·a_cs    (I_surfemission + k_a·I_a)

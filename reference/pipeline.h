@@ -36,11 +36,16 @@ bool point_inside(const ProcessedVertex &v);
 struct WindowVertex {
     float x, y, z;     // window coordinates, y measured downwards from the top row
     float inv_w;       // 1/w_c for perspective-correct interpolation
-    Vec4 color;        // primary + secondary (colour sum, §3.9), clamped
+    Vec4 color;        // the primary colour
+    Vec4 secondary;    // the secondary colour (separate specular), or zero
 };
-WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color);
+WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color,
+                       const Vec4 &secondary = Vec4{0, 0, 0, 0});
+// True when fragments need the secondary colour summed in (§3.9).
+bool uses_secondary(const Context &ctx);
 void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c);
-void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color);
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color,
+                 const Vec4 &flat_secondary);
 void raster_point(Context &ctx, const WindowVertex &p);
 
 // fragment.cpp (§4.1): depth test, blending, masks, then the write.

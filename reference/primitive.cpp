@@ -4,7 +4,8 @@
 // Triangles are formed in the order Mesa's draw module forms them, keeping
 // the provoking vertex (the one whose colour GL_FLAT uses) last:
 //   strips: triangle i is (i, i+1, i+2), or (i+1, i, i+2) for odd i;
-//   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,d), (b,c,d);
+//   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,c), (a,c,d) with d's flat colour
+//   (measured: the other diagonal changed 71% of alpha-blend's pixels);
 //   polygons: like fans, but flat colour from vertex 0 (§2.14.7).
 #include "pipeline.h"
 
@@ -14,19 +15,10 @@ namespace ll::ref {
 
 namespace {
 
-Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
-    // §3.9: the secondary (separate specular) colour is added, then clamped.
-    Vec4 c = primary;
-    for (int k = 0; k < 3; k++) {
-        c[k] += secondary[k];
-        if (c[k] > 1.0f) c[k] = 1.0f;
-    }
-    return c;
-}
 
 // A triangle after clipping's polygon is known to be front or back facing.
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
-                   const ProcessedVertex &c, int provoking) {
+                   const ProcessedVertex &c, const ProcessedVertex &provoking) {
     const ProcessedVertex *v[3] = {&a, &b, &c};
     // Window coordinates of the unclipped vertices decide the facing.
     // §2.14.1 eq. 2.6: a = ½·Σ x_i·y_{i⊕1} − x_{i⊕1}·y_i, in GL's y-up window
@@ -46,10 +38,9 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         if (ctx.cull_face_mode == GL_FRONT && front) return;
         if (ctx.cull_face_mode == GL_BACK && !front) return;
     }
-    auto color_of = [&](const ProcessedVertex &p) {
-        return front ? color_sum(p.front, p.front_secondary) : color_sum(p.back, p.back_secondary);
-    };
-    const Vec4 flat = color_of(*v[provoking]);
+    auto color_of = [&](const ProcessedVertex &p) { return front ? p.front : p.back; };
+    auto secondary_of = [&](const ProcessedVertex &p) { return front ? p.front_secondary : p.back_secondary; };
+    const Vec4 flat = color_of(provoking), flat_secondary = secondary_of(provoking);
     const bool is_flat = ctx.shade_model == GL_FLAT;
     const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
 
@@ -58,19 +49,19 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     if (is_flat) {
         for (auto &p : poly) {
             p.front = p.back = flat;
-            p.front_secondary = p.back_secondary = Vec4{0, 0, 0, 0};
+            p.front_secondary = p.back_secondary = flat_secondary;
         }
     }
     poly = clip_polygon(poly);
     if (poly.size() < 3) return;
     std::vector<WindowVertex> wv;
-    for (auto &p : poly) wv.push_back(to_window(ctx, p, is_flat ? flat : color_of(p)));
+    for (auto &p : poly) wv.push_back(to_window(ctx, p, color_of(p), secondary_of(p)));
 
     if (mode == GL_FILL) {
         for (std::size_t i = 1; i + 1 < wv.size(); i++) raster_triangle(ctx, wv[0], wv[i], wv[i + 1]);
     } else if (mode == GL_LINE) {
         for (std::size_t i = 0; i < wv.size(); i++)
-            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, flat);
+            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, flat, flat_secondary);
     } else {
         for (auto &p : wv) raster_point(ctx, p);
     }
@@ -78,16 +69,16 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {
     // §2.14.7: a segment's flat colour is its second vertex's.
-    const Vec4 flat = color_sum(b.front, b.front_secondary);
+    const Vec4 flat = b.front, flat_secondary = b.front_secondary;
     if (!clip_line(a, b)) return;
-    WindowVertex wa = to_window(ctx, a, color_sum(a.front, a.front_secondary));
-    WindowVertex wb = to_window(ctx, b, color_sum(b.front, b.front_secondary));
-    raster_line(ctx, wa, wb, ctx.shade_model == GL_FLAT, flat);
+    WindowVertex wa = to_window(ctx, a, a.front, a.front_secondary);
+    WindowVertex wb = to_window(ctx, b, b.front, b.front_secondary);
+    raster_line(ctx, wa, wb, ctx.shade_model == GL_FLAT, flat, flat_secondary);
 }
 
 void draw_point(Context &ctx, const ProcessedVertex &p) {
     if (!point_inside(p)) return;
-    raster_point(ctx, to_window(ctx, p, color_sum(p.front, p.front_secondary)));
+    raster_point(ctx, to_window(ctx, p, p.front, p.front_secondary));
 }
 
 }  // namespace
@@ -109,34 +100,34 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         if (n >= 2) draw_line(ctx, v[n - 1], v[0]);
         break;
     case GL_TRIANGLES:
-        for (int i = 0; i + 2 < n; i += 3) draw_triangle(ctx, v[i], v[i + 1], v[i + 2], 2);
+        for (int i = 0; i + 2 < n; i += 3) draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 2]);
         break;
     case GL_TRIANGLE_STRIP:
         for (int i = 0; i + 2 < n; i++) {
             if (i & 1)
-                draw_triangle(ctx, v[i + 1], v[i], v[i + 2], 2);
+                draw_triangle(ctx, v[i + 1], v[i], v[i + 2], v[i + 2]);
             else
-                draw_triangle(ctx, v[i], v[i + 1], v[i + 2], 2);
+                draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 2]);
         }
         break;
     case GL_TRIANGLE_FAN:
-        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[0], v[i + 1], v[i + 2], 2);
+        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[0], v[i + 1], v[i + 2], v[i + 2]);
         break;
     case GL_QUADS:
         for (int i = 0; i + 3 < n; i += 4) {
-            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], 2);
-            draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], 2);
+            draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3]);
+            draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3]);
         }
         break;
     case GL_QUAD_STRIP:
         // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is 2i+3's.
         for (int i = 0; i + 3 < n; i += 2) {
-            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], 2);
-            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], 2);
+            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
+            draw_triangle(ctx, v[i], v[i + 3], v[i + 2], v[i + 3]);
         }
         break;
     case GL_POLYGON:
-        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[i + 1], v[i + 2], v[0], 2);
+        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[i + 1], v[i + 2], v[0], v[0]);
         break;
     default:
         break;  // rejected with GL_INVALID_ENUM before assembly

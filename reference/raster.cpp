@@ -46,7 +46,18 @@ Plane make_plane(const WindowVertex *v[3], const float a[3], float one_over_area
 
 }  // namespace
 
-WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color) {
+bool uses_secondary(const Context &ctx) {
+    return ctx.lighting && ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+}
+
+// §3.9: the colour sum, primary + secondary, clamped to 1.
+Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
+    Vec4 c = primary;
+    for (int k = 0; k < 3; k++) c[k] = std::min(primary[k] + secondary[k], 1.0f);
+    return c;
+}
+
+WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color, const Vec4 &secondary) {
     // §2.11.1: x_w = (p_x/2)·x_d + o_x; y flipped: measured from the top row.
     const float inv_w = 1.0f / v.clip[3];
     const float xd = v.clip[0] * inv_w, yd = v.clip[1] * inv_w, zd = v.clip[2] * inv_w;
@@ -61,6 +72,7 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 
     w.z = zd * ((f - n) * 0.5f) + (n + f) * 0.5f;
     w.inv_w = inv_w;
     w.color = color;
+    w.secondary = secondary;
     return w;
 }
 
@@ -121,6 +133,15 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         for (int i = 0; i < 3; i++) values[i] = v[i]->color[k] * (perspective ? v[i]->inv_w : 1.0f);
         color_plane[k] = make_plane(v, values, one_over_area);
     }
+    const bool secondary = uses_secondary(ctx);
+    Plane secondary_plane[3];
+    if (secondary) {
+        for (int k = 0; k < 3; k++) {
+            float values[3];
+            for (int i = 0; i < 3; i++) values[i] = v[i]->secondary[k] * (perspective ? v[i]->inv_w : 1.0f);
+            secondary_plane[k] = make_plane(v, values, one_over_area);
+        }
+    }
     const float z_values[3] = {a.z, b.z, c.z};
     const Plane z_plane = make_plane(v, z_values, one_over_area);
 
@@ -132,12 +153,18 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
             Vec4 col;
             const float w = perspective ? 1.0f / w_plane.at(px, py) : 1.0f;
             for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(px, py) * w;
+            if (secondary) {
+                Vec4 s2{0, 0, 0, 0};
+                for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(px, py) * w;
+                col = color_sum(col, s2);
+            }
             fragment(ctx, px, py, depth24(z_plane.at(px, py)), col);
         }
     }
 }
 
-void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color) {
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color,
+                 const Vec4 &flat_secondary) {
     // §3.4.1, the diamond-exit rule for width 1: a fragment at pixel (x, y)
     // is produced when the segment leaves the diamond |dx| + |dy| < ½
     // around the pixel centre. Stepping along the major axis, this is the
@@ -166,7 +193,12 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
         const int px = x_major ? m : mi, py = x_major ? mi : m;
         if (px < 0 || py < 0 || px >= ctx.width || py >= ctx.height) continue;
         Vec4 col;
-        for (int k = 0; k < 4; k++) col[k] = flat ? flat_color[k] : a.color[k] + t * (b.color[k] - a.color[k]);
+        Vec4 s2;
+        for (int k = 0; k < 4; k++) {
+            col[k] = flat ? flat_color[k] : a.color[k] + t * (b.color[k] - a.color[k]);
+            s2[k] = flat ? flat_secondary[k] : a.secondary[k] + t * (b.secondary[k] - a.secondary[k]);
+        }
+        if (uses_secondary(ctx)) col = color_sum(col, s2);
         fragment(ctx, px, py, depth24(a.z + t * (b.z - a.z)), col);
     }
 }
@@ -175,7 +207,7 @@ void raster_point(Context &ctx, const WindowVertex &p) {
     // §3.3: a point of size 1 produces the fragment of the pixel containing it.
     const int px = static_cast<int>(std::floor(p.x)), py = static_cast<int>(std::floor(p.y));
     if (px < 0 || py < 0 || px >= ctx.width || py >= ctx.height) return;
-    fragment(ctx, px, py, depth24(p.z), p.color);
+    fragment(ctx, px, py, depth24(p.z), uses_secondary(ctx) ? color_sum(p.color, p.secondary) : p.color);
 }
 
 }  // namespace ll::ref

@@ -32,6 +32,28 @@ float fetch(const ClientArray &a, GLint index, int i, int components) {
 
 }  // namespace
 
+void track_color_material(Context &ctx) {
+    if (!ctx.color_material) return;
+    const Vec4 &c = ctx.current_color;
+    for (int face = 0; face < 2; face++) {
+        const GLenum f = ctx.color_material_face;
+        if (!(f == GL_FRONT_AND_BACK || (f == GL_FRONT && face == 0) || (f == GL_BACK && face == 1))) continue;
+        Material &m = ctx.material[face];
+        switch (ctx.color_material_mode) {
+        case GL_EMISSION: m.emission = c; break;
+        case GL_AMBIENT: m.ambient = c; break;
+        case GL_DIFFUSE: m.diffuse = c; break;
+        case GL_SPECULAR: m.specular = c; break;
+        default: m.ambient = m.diffuse = c; break;  // GL_AMBIENT_AND_DIFFUSE
+        }
+    }
+}
+
+void set_current_color(Context &ctx, const Vec4 &color) {
+    ctx.current_color = color;
+    track_color_material(ctx);
+}
+
 void submit_vertex(Context &ctx, const Vec4 &position) {
     VertexInput in;
     in.position = position;
@@ -49,7 +71,7 @@ void array_element(Context &ctx, GLint index) {
         const int n = ctx.color_array.size;
         Vec4 c{0, 0, 0, 1};
         for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n);
-        ctx.current_color = c;
+        set_current_color(ctx, c);
     }
     if (ctx.vertex_array.enabled) {
         const int n = ctx.vertex_array.size;
@@ -76,6 +98,11 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
             // The current values still follow the arrays (§2.8).
             if (ctx.normal_array.enabled)
                 for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
+            if (ctx.color_array.enabled) {
+                Vec4 c{0, 0, 0, 1};
+                for (int i = 0; i < ctx.color_array.size; i++) c[i] = fetch(ctx.color_array, index, i, ctx.color_array.size);
+                set_current_color(ctx, c);
+            }
         }
         verts.push_back(it->second);
     }

@@ -75,3 +75,12 @@ set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli)
 add_test(NAME docs.contact-sheet
          COMMAND bash -c "'${PROJECT_SOURCE_DIR}/ci/render-figures' '${CMAKE_BINARY_DIR}' '${CMAKE_BINARY_DIR}/test-output/figures' && '$<TARGET_FILE:lightlab-diff>' '${PROJECT_SOURCE_DIR}/docs/contact-sheet.png' '${CMAKE_BINARY_DIR}/test-output/figures/contact-sheet.png'")
 set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
+
+# --- conformance programs: what the demos don't reach -------------------------
+set(LIGHTLAB_CONFORMANCE_PROGRAMS
+  perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
+  colored-lights spot-cutoffs color-material separate-specular gl-errors)
+foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
+  add_executable(${p} conformance/${p}.c)
+  target_link_libraries(${p} PRIVATE lightlab::runtime m)
+endforeach()
