@@ -20,7 +20,8 @@ add_library(lightlab_runtime STATIC
   ../reference/clip.cpp
   ../reference/raster.cpp
   ../reference/fragment.cpp
-  ../reference/framebuffer.cpp)
+  ../reference/framebuffer.cpp
+  ../reference/float_ops.cpp)
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

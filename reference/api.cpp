@@ -35,6 +35,7 @@ std::string hex(GLenum e) {
 
 // §2.6.3: most commands are errors between glBegin and glEnd.
 bool outside_begin_end(Context &c) {
+    c.derived.valid = false;  // every command that checks this may change state
     if (c.in_begin_end) {
         set_error(c, GL_INVALID_OPERATION);
         return false;
@@ -356,6 +357,7 @@ void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
 void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     // Allowed between glBegin and glEnd (§2.6.3).
     Context &c = current();
+    c.derived.valid = false;
     if (!p) return;
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
     if (pname == GL_SHININESS && (p[0] < 0 || p[0] > 128)) return set_error(c, GL_INVALID_VALUE);

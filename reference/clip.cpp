@@ -25,6 +25,7 @@ Vec4 lerp(const Vec4 &in, const Vec4 &out, float t) {
 ProcessedVertex intersect(const ProcessedVertex &in, const ProcessedVertex &out, float d_in, float d_out) {
     const float t = d_in / (d_in - d_out);
     ProcessedVertex r = in;
+    r.from_clipping = true;
     r.clip = lerp(in.clip, out.clip, t);
     r.eye = lerp(in.eye, out.eye, t);
     r.front = lerp(in.front, out.front, t);

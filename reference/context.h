@@ -76,6 +76,29 @@ struct ProcessedVertex {
     Vec4 front, back;   // primary colours (lit or current), clamped
     Vec4 front_secondary{0, 0, 0, 0}, back_secondary{0, 0, 0, 0};  // separate specular
     bool edge = true;
+    bool from_clipping = false;  // made by clip.cpp (its window position is computed without FMA)
+};
+
+// Values derived from the state when a vertex needs them, recomputed after
+// any state change (Mesa computes the same ones on the CPU before drawing).
+struct LightSetup {
+    int index;
+    bool positional, spot, attenuated;
+    float position[4];      // lighting space; xyz·(1/w) when positional
+    float direction[3];     // directional: normalize(position)
+    float half[3];          // directional, infinite viewer: normalize(direction + eye z)
+    float spot_direction[3];  // normalized twice, as Mesa does
+    float cos_cutoff;
+};
+struct Derived {
+    bool valid = false;
+    Mat4 mvp;                 // P·MV
+    Mat4 inverse;             // Mesa's inverse of MV (matrix.h mesa_inverse)
+    bool eye_space = true;    // lighting in eye or in object coordinates
+    float normal_scale = 1;   // GL_RESCALE_NORMAL's factor
+    float eye_z[3] = {0, 0, 1};  // the viewer direction in lighting space
+    bool shininess_zero = false;
+    std::vector<LightSetup> lights;
 };
 
 struct Context {
@@ -84,6 +107,8 @@ struct Context {
     bool has_depth = true;
     std::vector<uint8_t> color;   // 4 bytes a pixel
     std::vector<uint32_t> depth;  // 24-bit values
+
+    Derived derived;  // invalidated by every state change
 
     // ---- errors (§2.5): the first error since the last glGetError
     GLenum error = GL_NO_ERROR;

@@ -1,28 +1,54 @@
 // Per-fragment operations (GL 2.1 §4.1) on an RGBA8 colour buffer and a
 // 24-bit depth buffer: the depth test, blending, the masks, the write.
-// Blending is done on 8-bit values, as llvmpipe does for RGBA8 buffers:
-// a product of two 8-bit values is rounded to the nearest 8-bit value.
+//
+// Blending (§4.1.8) is C = C_s·S + C_d·D, computed as llvmpipe computes it
+// for 8-bit buffers (lp_bld_blend.c, lp_bld_arit.c lp_build_mul_norm): the
+// source is first rounded to 8 bits, each product c·f/255 is rounded as
+// (t + (t >> 8) + 128) >> 8 with t = c·f, and the two are added with
+// saturation. Measured on Mesa 22.3.6 with every source, alpha and
+// destination value: identical for GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA in
+// both orders, where exact rounding of the formula differs in 24.8% of the
+// cases (by 1). Newer Mesa interpolates complementary pairs instead.
+#include "float_ops.h"
 #include "pipeline.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace ll::ref {
 
 namespace {
 
-// x·y/255 rounded to nearest, for 8-bit x and y.
-int mul255(int x, int y) {
-    const int t = x * y + 128;
-    return (t + (t >> 8)) >> 8;
+// LIGHTLAB_TRACE_PIXEL=x,y (image coordinates, top row 0) prints every
+// fragment that reaches that pixel: its colour before and after 8-bit
+// conversion, its depth, and what the depth test and blending did.
+struct TracePixel {
+    int x = -1, y = -1;
+    TracePixel() {
+        if (const char *s = std::getenv("LIGHTLAB_TRACE_PIXEL")) {
+            if (std::sscanf(s, "%d,%d", &x, &y) != 2) x = y = -1;
+        }
+    }
+} g_trace;
+
+// c·f/255 for 8-bit values, llvmpipe's lp_build_mul_norm (with its
+// shortcuts for the factors one and zero).
+int mul_norm8(int c, int f) {
+    if (f == 255) return c;
+    if (f == 0) return 0;
+    const int t = c * f;
+    return (t + (t >> 8) + 0x80) >> 8;
 }
 
 int to_unorm8(float c) {
-    const float clamped = std::clamp(c, 0.0f, 1.0f);
-    return static_cast<int>(std::lrint(clamped * 255.0f));
+    // RNE(fl(255·c)) after clamping (lp_bld_conv.c).
+    return static_cast<int>(std::lrint(clamp01(c) * 255.0f));
 }
 
-// §4.1.8, Table 4.2: the factor for channel k (0-3).
+// §4.1.8, Table 4.2: the factor for channel k (0-3), as an 8-bit value;
+// 1 − x is 255 − x.
 int factor(GLenum f, int k, const int src[4], const int dst[4]) {
     switch (f) {
     case GL_ZERO: return 0;
@@ -57,9 +83,17 @@ bool depth_passes(GLenum func, uint32_t incoming, uint32_t stored) {
 
 void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     const size_t at = static_cast<size_t>(y) * ctx.width + x;
+    const bool trace = x == g_trace.x && y == g_trace.y;
+    if (trace)
+        std::fprintf(stderr, "reference: pixel (%d,%d): fragment colour (%.9g, %.9g, %.9g, %.9g) ×255 = "
+                     "(%.6f, %.6f, %.6f, %.6f), depth 0x%06X\n", x, y, color[0], color[1], color[2], color[3],
+                     color[0] * 255.0f, color[1] * 255.0f, color[2] * 255.0f, color[3] * 255.0f, depth);
     // §4.1.6: the depth test; with no depth buffer it always passes.
     if (ctx.depth_test && ctx.has_depth) {
-        if (!depth_passes(ctx.depth_func, depth, ctx.depth[at])) return;
+        if (!depth_passes(ctx.depth_func, depth, ctx.depth[at])) {
+            if (trace) std::fprintf(stderr, "reference:   depth test fails (stored 0x%06X)\n", ctx.depth[at]);
+            return;
+        }
         if (ctx.depth_writemask) ctx.depth[at] = depth;
     }
     uint8_t *px = &ctx.color[at * 4];
@@ -71,8 +105,8 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     // §4.1.8: C = C_s·S + C_d·D, clamped.
     if (ctx.blend) {
         for (int k = 0; k < 4; k++) {
-            const int s = mul255(src[k], factor(ctx.blend_src, k, src, dst));
-            const int d = mul255(dst[k], factor(ctx.blend_dst, k, src, dst));
+            const int s = mul_norm8(src[k], factor(ctx.blend_src, k, src, dst));
+            const int d = mul_norm8(dst[k], factor(ctx.blend_dst, k, src, dst));
             out[k] = std::min(255, s + d);
         }
     } else {
@@ -81,6 +115,9 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     // §4.2.2: the colour mask.
     for (int k = 0; k < 4; k++)
         if (ctx.color_writemask[k]) px[k] = static_cast<uint8_t>(out[k]);
+    if (trace)
+        std::fprintf(stderr, "reference:   written (%d, %d, %d, %d)%s\n", px[0], px[1], px[2], px[3],
+                     ctx.blend ? " after blending" : "");
 }
 
 }  // namespace ll::ref

@@ -1,13 +1,17 @@
 // The lighting equation (GL 2.1 §2.14.1), term by term, with the lecture's
 // symbols beside the specification's:
 //
-//   c = e_cm                                  I_surfemission
-//     + a_cm·a_cs                              k_a·I_a  (global ambient)
-//     + Σ_i att_i · spot_i · [ a_cm·a_cli      f_radatten · f_angatten · (k_a·I_la
+//   c = e_cm + a_cm·a_cs                       I_surfemission + k_a·I_a
+//     + Σ_i att_i · spot_i · [ a_cm·a_cli       f_radatten · f_angatten · (k_a·I_la
 //                            + (n·VP_i)·d_cm·d_cli        + k_d·I_l·(N·L)
 //                            + f_i·(n·ĥ_i)^s_rm·s_cm·s_cli ]  + k_s·I_l·(N·H)^n_s)
 //
-// computed in float, then clamped to [0,1] (§2.14.8).
+// Each term is computed with the operations, and in the order, of Mesa's
+// fixed-function vertex program on llvmpipe (ffvertex_prog.c build_lighting;
+// float_ops.h has the rounding of each operation), then clamped to [0,1]
+// (§2.14.8). Lights are summed in increasing index; for each: ambient, then
+// diffuse, then specular.
+#include "float_ops.h"
 #include "pipeline.h"
 
 #include <algorithm>
@@ -15,107 +19,110 @@
 
 namespace ll::ref {
 
-namespace {
-
-float dot3(const float *a, const float *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-void normalize3(float *v) {
-    const float len_sq = dot3(v, v);
-    if (len_sq > 0) {
-        const float inv = 1.0f / std::sqrt(len_sq);
-        v[0] *= inv;
-        v[1] *= inv;
-        v[2] *= inv;
-    }
-}
-
-}  // namespace
+const Derived &derive(Context &ctx);
 
 void light_vertex(const Context &ctx, const Vec4 &eye, const float n[3], int face,
                   const Vec4 &current_color, Vec4 &primary, Vec4 &secondary) {
     (void)current_color;  // GL_COLOR_MATERIAL has already written it into the material
     const Material &m = ctx.material[face];
+    const Derived &d = const_cast<Context &>(ctx).derived;  // valid: process_vertex derived it
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
-    float c[3], spec[3] = {0, 0, 0};
-    // e_cm + a_cm·a_cs    (I_surfemission + k_a·I_a)
-    for (int k = 0; k < 3; k++) c[k] = m.emission[k] + m.ambient[k] * ctx.light_model_ambient[k];
+    const float *V = eye.data();  // the vertex in lighting space (w = 1)
 
-    // The vertex in eye coordinates, dehomogenised for VP (§2.14.1: "V").
-    const float V[3] = {eye[0] / eye[3], eye[1] / eye[3], eye[2] / eye[3]};
+    // e_cm + a_cm·a_cs    (I_surfemission + k_a·I_a): Mesa's scene colour,
+    // a_cs·a_cm + e_cm, one multiply then one add.
+    float c0[3], c1[3] = {0, 0, 0};
+    for (int k = 0; k < 3; k++) c0[k] = ctx.light_model_ambient[k] * m.ambient[k] + m.emission[k];
+    float *spec_acc = separate ? c1 : c0;
 
-    for (const Light &l : ctx.lights) {
-        if (!l.enabled) continue;
-        // VP_i: the unit vector from the vertex to the light (N·L's L).
-        float vp[3];
-        float att = 1.0f;  // f_radatten
-        if (l.position[3] != 0.0f) {
-            for (int k = 0; k < 3; k++) vp[k] = l.position[k] / l.position[3] - V[k];
-            const float d = std::sqrt(dot3(vp, vp));  // ‖VP_i‖
-            // att_i = 1/(k_0i + k_1i·d + k_2i·d²)    (f_radatten = 1/(a0 + a1·d + a2·d²))
-            att = 1.0f / (l.constant_attenuation + l.linear_attenuation * d +
-                          l.quadratic_attenuation * d * d);
-            normalize3(vp);
+    for (const LightSetup &s : d.lights) {
+        const Light &l = ctx.lights[s.index];
+        // VP_i, the unit vector from the vertex to the light (N·L's L).
+        float vp[3], d2 = 0;
+        if (s.positional) {
+            for (int k = 0; k < 3; k++) vp[k] = s.position[k] - V[k];
+            d2 = dp3(vp, vp);
+            const float r = rsq(d2);
+            for (float &c : vp) c *= r;
         } else {
-            for (int k = 0; k < 3; k++) vp[k] = l.position[k];
-            normalize3(vp);
+            for (int k = 0; k < 3; k++) vp[k] = s.direction[k];
         }
-        // spot_i (f_angatten): (−VP_i·ŝ_dli)^s_rli inside the cone, 0 outside,
-        // 1 for a cutoff of 180.
-        float spot = 1.0f;
-        if (l.spot_cutoff != 180.0f) {
-            float sd[3] = {l.spot_direction[0], l.spot_direction[1], l.spot_direction[2]};
-            normalize3(sd);
+        // spot_i (f_angatten) = (−VP_i·ŝ_dli)^s_rli when −VP_i·ŝ_dli > cos c_rli, else 0.
+        bool has_att = false;
+        float att = 1.0f;
+        if (s.spot) {
             const float neg_vp[3] = {-vp[0], -vp[1], -vp[2]};
-            const float cos_angle = dot3(neg_vp, sd);
-            const float cos_cutoff = static_cast<float>(std::cos(l.spot_cutoff * M_PI / 180.0));
-            spot = cos_angle > cos_cutoff ? std::pow(cos_angle, l.spot_exponent) : 0.0f;
+            const float cos_angle = dp3(neg_vp, s.spot_direction);
+            const float inside = s.cos_cutoff < cos_angle ? 1.0f : 0.0f;
+            att = inside * pow_llvmpipe(std::fabs(cos_angle), l.spot_exponent);
+            has_att = true;
         }
-        const float scale = att * spot;
-        if (scale == 0.0f) continue;
+        // att_i (f_radatten) = 1/(k_0 + k_1·d + k_2·d²). Mesa's program, after
+        // NIR's rewrites, uses d = sqrt(d²), d² itself, and rsq·sqrt for 1.
+        if (s.attenuated) {
+            const float dist_y = std::sqrt(std::fabs(d2));
+            const float dist_z = std::fabs(d2);
+            const float dist_x = rsq(d2) * dist_y;
+            const float t = (l.quadratic_attenuation * dist_z + l.linear_attenuation * dist_y) +
+                            l.constant_attenuation * dist_x;
+            const float rcp = 1.0f / t;
+            att = has_att ? rcp * att : rcp;
+            has_att = true;
+        }
 
-        // a_cm·a_cli    (k_a·I_la)
-        float term[3];
-        for (int k = 0; k < 3; k++) term[k] = m.ambient[k] * l.ambient[k];
-
-        // (n·VP_i)·d_cm·d_cli    (k_d·I_l·(N·L)), n·VP_i clamped at 0
-        const float n_dot_vp = dot3(n, vp);
-        float s[3] = {0, 0, 0};
-        if (n_dot_vp > 0.0f) {
-            for (int k = 0; k < 3; k++) term[k] += n_dot_vp * m.diffuse[k] * l.diffuse[k];
-            // ĥ_i = normalize(VP_i + (0,0,1)) for an infinite viewer, else
-            // normalize(VP_i + unit vector from the vertex to the eye).
+        // n·VP_i and n·ĥ_i.
+        const float n_dot_vp = dp3(n, vp);
+        float n_dot_h = n_dot_vp;
+        if (!d.shininess_zero) {
             float h[3];
             if (ctx.light_model_local_viewer) {
-                float to_eye[3] = {-V[0], -V[1], -V[2]};
-                normalize3(to_eye);
-                for (int k = 0; k < 3; k++) h[k] = vp[k] + to_eye[k];
+                // ĥ = normalize(VP − normalize(V)): the direction to the eye is −V.
+                float ve[3] = {V[0], V[1], V[2]};
+                normalize_vp(ve);
+                for (int k = 0; k < 3; k++) h[k] = vp[k] - ve[k];
+                normalize_vp(h);
+            } else if (!s.positional) {
+                for (int k = 0; k < 3; k++) h[k] = s.half[k];
             } else {
-                h[0] = vp[0];
-                h[1] = vp[1];
-                h[2] = vp[2] + 1.0f;
+                for (int k = 0; k < 3; k++) h[k] = vp[k];
+                h[2] = h[2] + 1.0f;  // VP + (0,0,1)
+                normalize_vp(h);
             }
-            normalize3(h);
-            // f_i·(n·ĥ_i)^s_rm·s_cm·s_cli    (k_s·I_l·(N·H)^n_s); f_i = 1 since n·VP_i > 0
-            const float n_dot_h = std::max(dot3(n, h), 0.0f);
-            const float power = m.shininess == 0.0f ? 1.0f : std::pow(n_dot_h, m.shininess);
-            for (int k = 0; k < 3; k++) s[k] = power * m.specular[k] * l.specular[k];
+            n_dot_h = dp3(n, h);
+        }
+        // LIT: diffuse factor max(n·VP, 0); specular factor (n·ĥ)^s_rm where
+        // n·VP > 0 (f_i), else 0. With shininess 0 and no attenuation Mesa
+        // uses 1 where n·VP > 0; with attenuation its LIT sees the replicated
+        // dot, giving (n·VP)^(n·VP).
+        float lit_y = std::max(n_dot_vp, 0.0f), lit_z;
+        if (d.shininess_zero && !has_att) {
+            lit_z = 0.0f < n_dot_vp ? 1.0f : 0.0f;
+        } else {
+            const float exponent = d.shininess_zero ? n_dot_vp : std::clamp(m.shininess, -128.0f, 128.0f);
+            lit_z = (0.0f >= n_dot_vp) ? 0.0f : pow_llvmpipe(std::max(n_dot_h, 0.0f), exponent);
         }
         for (int k = 0; k < 3; k++) {
-            if (separate) {
-                c[k] += scale * term[k];
-                spec[k] += scale * s[k];
+            const float ambient = l.ambient[k] * m.ambient[k];    // a_cm·a_cli  (k_a·I_la)
+            const float diffuse = l.diffuse[k] * m.diffuse[k];    // d_cm·d_cli  (k_d·I_l)
+            const float specular = l.specular[k] * m.specular[k]; // s_cm·s_cli  (k_s·I_l)
+            if (has_att) {
+                c0[k] = att * ambient + c0[k];
             } else {
-                c[k] += scale * (term[k] + s[k]);
+                c0[k] = ambient + c0[k];
             }
+            const float y = has_att ? lit_y * att : lit_y;
+            const float z = has_att ? lit_z * att : lit_z;
+            c0[k] = y * diffuse + c0[k];
+            spec_acc[k] = z * specular + spec_acc[k];
         }
     }
-    // §2.14.8: clamp each component to [0,1]; alpha is d_cm's alpha.
+    // §2.14.8: clamp to [0,1]; alpha is d_cm's alpha (the secondary's is 1).
     for (int k = 0; k < 3; k++) {
-        primary[k] = std::clamp(c[k], 0.0f, 1.0f);
-        secondary[k] = std::clamp(spec[k], 0.0f, 1.0f);
+        primary[k] = clamp01(c0[k]);
+        secondary[k] = clamp01(c1[k]);
     }
-    primary[3] = std::clamp(m.diffuse[3], 0.0f, 1.0f);
-    secondary[3] = 0.0f;
+    primary[3] = clamp01(m.diffuse[3]);
+    secondary[3] = 1.0f;
 }
 
 }  // namespace ll::ref

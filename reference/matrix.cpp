@@ -157,3 +157,168 @@ MatrixStack &current_stack(Context &ctx) {
 #undef M
 
 }  // namespace ll::ref
+
+namespace ll::ref {
+
+#define MAT(m, r, c) m[(c) * 4 + (r)]
+
+namespace {
+float dot2(const float *a, const float *b) { return a[0] * b[0] + a[1] * b[1]; }
+float dot3lr(const float *a, const float *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+float sq(float x) { return x * x; }
+}  // namespace
+
+MatrixKind analyse(const Mat4 &m) {
+    uint32_t mask = 0;
+    for (int i = 0; i < 16; i++)
+        if (m[i] == 0.0f) mask |= 1u << i;
+    if (m[0] == 1.0f) mask |= 1u << 16;
+    if (m[5] == 1.0f) mask |= 1u << 21;
+    if (m[10] == 1.0f) mask |= 1u << 26;
+    if (m[15] == 1.0f) mask |= 1u << 31;
+    auto Z = [](int x) { return 1u << x; };
+    auto O = [](int x) { return 1u << (x + 16); };
+    const uint32_t no_trx = Z(12) | Z(13) | Z(14), no_2d_scale = O(0) | O(5);
+    const uint32_t identity_m = O(0) | Z(4) | Z(8) | Z(12) | Z(1) | O(5) | Z(9) | Z(13) | Z(2) | Z(6) | O(10) | Z(14) |
+                                Z(3) | Z(7) | Z(11) | O(15);
+    const uint32_t m2d_no_rot = Z(4) | Z(8) | Z(1) | Z(9) | Z(2) | Z(6) | O(10) | Z(14) | Z(3) | Z(7) | Z(11) | O(15);
+    const uint32_t m2d = Z(8) | Z(9) | Z(2) | Z(6) | O(10) | Z(14) | Z(3) | Z(7) | Z(11) | O(15);
+    const uint32_t m3d_no_rot = Z(4) | Z(8) | Z(1) | Z(9) | Z(2) | Z(6) | Z(3) | Z(7) | Z(11) | O(15);
+    const uint32_t m3d = Z(3) | Z(7) | Z(11) | O(15);
+    const uint32_t persp = Z(4) | Z(12) | Z(1) | Z(13) | Z(2) | Z(6) | Z(3) | Z(7) | Z(15);
+    const float eps2 = sq(1e-6f);
+
+    MatrixKind k{MatrixKind::General};
+    k.translation = (mask & no_trx) != no_trx;
+    if (mask == identity_m) {
+        k.type = MatrixKind::Identity;
+    } else if ((mask & m2d_no_rot) == m2d_no_rot) {
+        k.type = MatrixKind::NoRotation2D;
+        if ((mask & no_2d_scale) != no_2d_scale) k.general_scale = true;
+    } else if ((mask & m2d) == m2d) {
+        const float mm = dot2(&m[0], &m[0]), m4m4 = dot2(&m[4], &m[4]), mm4 = dot2(&m[0], &m[4]);
+        k.type = MatrixKind::Affine2D;
+        if (sq(mm - 1) > eps2 || sq(m4m4 - 1) > eps2) k.general_scale = true;
+        if (sq(mm4) > eps2) k.general_3d = true;
+        else k.rotation = true;
+    } else if ((mask & m3d_no_rot) == m3d_no_rot) {
+        k.type = MatrixKind::NoRotation3D;
+        if (sq(m[0] - m[5]) < eps2 && sq(m[0] - m[10]) < eps2) {
+            if (sq(m[0] - 1.0f) > eps2) k.uniform_scale = true;
+        } else {
+            k.general_scale = true;
+        }
+    } else if ((mask & m3d) == m3d) {
+        const float c1 = dot3lr(&m[0], &m[0]), c2 = dot3lr(&m[4], &m[4]), c3 = dot3lr(&m[8], &m[8]);
+        const float d1 = dot3lr(&m[0], &m[4]);
+        k.type = MatrixKind::Affine3D;
+        if (sq(c1 - c2) < eps2 && sq(c1 - c3) < eps2) {
+            if (sq(c1 - 1.0f) > eps2) k.uniform_scale = true;
+        } else {
+            k.general_scale = true;
+        }
+        if (sq(d1) < eps2) {
+            float cp[3] = {m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6], m[0] * m[5] - m[1] * m[4]};
+            for (int i = 0; i < 3; i++) cp[i] = cp[i] - m[8 + i];
+            if (dot3lr(cp, cp) < eps2) k.rotation = true;
+            else k.general_3d = true;
+        } else {
+            k.general_3d = true;
+        }
+    } else if ((mask & persp) == persp && m[11] == -1.0f) {
+        k.type = MatrixKind::Perspective;
+        k.general = true;
+    } else {
+        k.general = true;
+    }
+    return k;
+}
+
+namespace {
+
+// The translation column of an affine inverse: −(t·R⁻¹ rows), left to right.
+void inverse_translation(const Mat4 &in, Mat4 &out) {
+    for (int r = 0; r < 3; r++)
+        MAT(out, r, 3) = -(MAT(in, 0, 3) * MAT(out, r, 0) + MAT(in, 1, 3) * MAT(out, r, 1) +
+                           MAT(in, 2, 3) * MAT(out, r, 2));
+}
+
+bool invert_3d_general(const Mat4 &in, Mat4 &out) {
+    float pos = 0, neg = 0, t;
+    auto acc = [&](float v) { (v >= 0.0f ? pos : neg) += v; };
+    t = MAT(in, 0, 0) * MAT(in, 1, 1) * MAT(in, 2, 2); acc(t);
+    t = MAT(in, 1, 0) * MAT(in, 2, 1) * MAT(in, 0, 2); acc(t);
+    t = MAT(in, 2, 0) * MAT(in, 0, 1) * MAT(in, 1, 2); acc(t);
+    t = -MAT(in, 2, 0) * MAT(in, 1, 1) * MAT(in, 0, 2); acc(t);
+    t = -MAT(in, 1, 0) * MAT(in, 0, 1) * MAT(in, 2, 2); acc(t);
+    t = -MAT(in, 0, 0) * MAT(in, 2, 1) * MAT(in, 1, 2); acc(t);
+    float det = pos + neg;
+    if (std::fabs(det) < 1e-25f) return false;
+    det = 1.0f / det;
+    MAT(out, 0, 0) = ((MAT(in, 1, 1) * MAT(in, 2, 2) - MAT(in, 2, 1) * MAT(in, 1, 2)) * det);
+    MAT(out, 0, 1) = (-(MAT(in, 0, 1) * MAT(in, 2, 2) - MAT(in, 2, 1) * MAT(in, 0, 2)) * det);
+    MAT(out, 0, 2) = ((MAT(in, 0, 1) * MAT(in, 1, 2) - MAT(in, 1, 1) * MAT(in, 0, 2)) * det);
+    MAT(out, 1, 0) = (-(MAT(in, 1, 0) * MAT(in, 2, 2) - MAT(in, 2, 0) * MAT(in, 1, 2)) * det);
+    MAT(out, 1, 1) = ((MAT(in, 0, 0) * MAT(in, 2, 2) - MAT(in, 2, 0) * MAT(in, 0, 2)) * det);
+    MAT(out, 1, 2) = (-(MAT(in, 0, 0) * MAT(in, 1, 2) - MAT(in, 1, 0) * MAT(in, 0, 2)) * det);
+    MAT(out, 2, 0) = ((MAT(in, 1, 0) * MAT(in, 2, 1) - MAT(in, 2, 0) * MAT(in, 1, 1)) * det);
+    MAT(out, 2, 1) = (-(MAT(in, 0, 0) * MAT(in, 2, 1) - MAT(in, 2, 0) * MAT(in, 0, 1)) * det);
+    MAT(out, 2, 2) = ((MAT(in, 0, 0) * MAT(in, 1, 1) - MAT(in, 1, 0) * MAT(in, 0, 1)) * det);
+    inverse_translation(in, out);
+    return true;
+}
+
+bool invert_3d(const Mat4 &in, const MatrixKind &k, Mat4 &out) {
+    const bool angle_preserving = !k.general_scale && !k.general_3d && !k.general;
+    if (!angle_preserving) return invert_3d_general(in, out);
+    if (k.uniform_scale) {
+        float scale = MAT(in, 0, 0) * MAT(in, 0, 0) + MAT(in, 0, 1) * MAT(in, 0, 1) + MAT(in, 0, 2) * MAT(in, 0, 2);
+        if (scale == 0.0f) return false;
+        scale = 1.0f / scale;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) MAT(out, r, c) = scale * MAT(in, c, r);
+    } else if (k.rotation) {
+        // The transpose, although the matrix is only nearly orthonormal.
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) MAT(out, r, c) = MAT(in, c, r);
+    } else {
+        out = identity();
+        for (int r = 0; r < 3; r++) MAT(out, r, 3) = -MAT(in, r, 3);
+        return true;
+    }
+    if (k.translation) inverse_translation(in, out);
+    else MAT(out, 0, 3) = MAT(out, 1, 3) = MAT(out, 2, 3) = 0.0f;
+    return true;
+}
+
+}  // namespace
+
+Mat4 mesa_inverse(const Mat4 &in, const MatrixKind &k) {
+    Mat4 out = identity();
+    bool ok = true;
+    switch (k.type) {
+    case MatrixKind::Identity: return out;
+    case MatrixKind::NoRotation3D:
+    case MatrixKind::NoRotation2D: {
+        const int n = k.type == MatrixKind::NoRotation3D ? 3 : 2;
+        for (int i = 0; i < n; i++)
+            if (MAT(in, i, i) == 0) return identity();
+        for (int i = 0; i < n; i++) MAT(out, i, i) = 1.0f / MAT(in, i, i);
+        if (k.translation)
+            for (int i = 0; i < n; i++) MAT(out, i, 3) = -(MAT(in, i, 3) * MAT(out, i, i));
+        return out;
+    }
+    case MatrixKind::Affine2D:
+    case MatrixKind::Affine3D: ok = invert_3d(in, k, out); break;
+    default:
+        // Mesa uses util_invert_mat4x4 (Gauss-Jordan) here; the reference's
+        // cofactor inverse may differ from it in the last bits.
+        out = inverse(in);
+        return out;
+    }
+    return ok ? out : identity();
+}
+
+#undef MAT
+
+}  // namespace ll::ref

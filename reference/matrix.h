@@ -24,3 +24,22 @@ Vec4 transform(const Mat4 &m, const Vec4 &v);
 MatrixStack &current_stack(Context &ctx);
 
 }  // namespace ll::ref
+
+namespace ll::ref {
+
+// How Mesa classifies a matrix before inverting it (m_matrix.c
+// analyse_from_scratch): the inverse for normals depends on it.
+struct MatrixKind {
+    enum Type { General, Identity, NoRotation3D, Perspective, Affine2D, NoRotation2D, Affine3D } type;
+    bool translation = false, rotation = false, uniform_scale = false, general_scale = false,
+         general_3d = false, general = false;
+    // Only rotation and translation: lengths are preserved.
+    bool length_preserving() const {
+        return !uniform_scale && !general_scale && !general_3d && !general;
+    }
+};
+MatrixKind analyse(const Mat4 &m);
+// Mesa's inverse for that kind (m_matrix.c inv_mat_tab); identity when singular.
+Mat4 mesa_inverse(const Mat4 &m, const MatrixKind &kind);
+
+}  // namespace ll::ref

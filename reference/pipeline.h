@@ -31,22 +31,22 @@ bool clip_line(ProcessedVertex &a, ProcessedVertex &b);
 bool point_inside(const ProcessedVertex &v);
 
 // raster.cpp (§2.11.1, §3.4-§3.5): window coordinates and fragments.
-// `colors` are the three vertices' colours for the face being drawn (flat
-// shading has already copied the provoking vertex's).
 struct WindowVertex {
     float x, y, z;     // window coordinates, y measured downwards from the top row
-    float inv_w;       // 1/w_c for perspective-correct interpolation
-    Vec4 color;        // the primary colour
-    Vec4 secondary;    // the secondary colour (separate specular), or zero
+    float inv_w;       // 1/w_c, for perspective-correct interpolation
+    Vec4 color[2];     // primary colour, [0] front, [1] back
+    Vec4 secondary[2]; // secondary colour (separate specular), front and back
 };
-WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color,
-                       const Vec4 &secondary = Vec4{0, 0, 0, 0});
+WindowVertex to_window(const Context &ctx, const ProcessedVertex &v);
+// A filled triangle: facing, culling and two-sided colour are decided here,
+// on the snapped vertices, as llvmpipe decides them. `flat`: every vertex
+// already carries the provoking vertex's colours.
+void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c, bool flat);
+// Lines and points use colour set `face` (0 front, 1 back).
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face);
+void raster_point(Context &ctx, const WindowVertex &p, int face);
 // True when fragments need the secondary colour summed in (§3.9).
 bool uses_secondary(const Context &ctx);
-void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c);
-void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color,
-                 const Vec4 &flat_secondary);
-void raster_point(Context &ctx, const WindowVertex &p);
 
 // fragment.cpp (§4.1): depth test, blending, masks, then the write.
 // (x, y) is the pixel with y counted from the top row; depth is 24-bit.

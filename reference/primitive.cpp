@@ -15,70 +15,76 @@ namespace ll::ref {
 
 namespace {
 
-
-// A triangle after clipping's polygon is known to be front or back facing.
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
                    const ProcessedVertex &c, const ProcessedVertex &provoking) {
-    const ProcessedVertex *v[3] = {&a, &b, &c};
-    // Window coordinates of the unclipped vertices decide the facing.
-    // §2.14.1 eq. 2.6: a = ½·Σ x_i·y_{i⊕1} − x_{i⊕1}·y_i, in GL's y-up window
-    // coordinates; our y runs down, so the sign is reversed.
-    WindowVertex w[3];
-    for (int i = 0; i < 3; i++) w[i] = to_window(ctx, *v[i], Vec4{});
-    float area = 0;
-    for (int i = 0; i < 3; i++) {
-        const int j = (i + 1) % 3;
-        area += w[i].x * w[j].y - w[j].x * w[i].y;
-    }
-    area = -area;  // back to y-up
-    const bool ccw = area > 0;
-    const bool front = (ctx.front_face == GL_CCW) ? ccw : !ccw;
-    if (ctx.cull_face) {
-        if (ctx.cull_face_mode == GL_FRONT_AND_BACK) return;
-        if (ctx.cull_face_mode == GL_FRONT && front) return;
-        if (ctx.cull_face_mode == GL_BACK && !front) return;
-    }
-    auto color_of = [&](const ProcessedVertex &p) { return front ? p.front : p.back; };
-    auto secondary_of = [&](const ProcessedVertex &p) { return front ? p.front_secondary : p.back_secondary; };
-    const Vec4 flat = color_of(provoking), flat_secondary = secondary_of(provoking);
     const bool is_flat = ctx.shade_model == GL_FLAT;
-    const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
-
-    // §2.12: clip the triangle as a polygon, interpolating every attribute.
     std::vector<ProcessedVertex> poly = {a, b, c};
     if (is_flat) {
+        // §2.14.7: every vertex takes the provoking vertex's colours.
         for (auto &p : poly) {
-            p.front = p.back = flat;
-            p.front_secondary = p.back_secondary = flat_secondary;
+            p.front = provoking.front;
+            p.back = provoking.back;
+            p.front_secondary = provoking.front_secondary;
+            p.back_secondary = provoking.back_secondary;
         }
     }
+    const bool filled = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL;
+    int face = 0;
+    if (!filled) {
+        // glPolygonMode needs the facing before the triangle becomes lines or
+        // points (Mesa's draw module decides it from the float window
+        // coordinates). §2.14.1 eq. 2.6: a = ½·Σ x_i·y_{i⊕1} − x_{i⊕1}·y_i in
+        // GL's y-up coordinates; ours run down, so the sign is reversed.
+        WindowVertex w[3];
+        for (int i = 0; i < 3; i++) w[i] = to_window(ctx, poly[i]);
+        float area = 0;
+        for (int i = 0; i < 3; i++) {
+            const int j = (i + 1) % 3;
+            area += w[i].x * w[j].y - w[j].x * w[i].y;
+        }
+        const bool front = (ctx.front_face == GL_CCW) == (area < 0);
+        if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
+            return;
+        face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
+        if (ctx.polygon_mode[front ? 0 : 1] == GL_FILL) {
+            poly = clip_polygon(poly);
+            for (std::size_t i = 1; i + 1 < poly.size(); i++)
+                raster_triangle(ctx, to_window(ctx, poly[0]), to_window(ctx, poly[i]), to_window(ctx, poly[i + 1]), is_flat);
+            return;
+        }
+        const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
+        poly = clip_polygon(poly);
+        std::vector<WindowVertex> wv;
+        for (auto &p : poly) wv.push_back(to_window(ctx, p));
+        if (mode == GL_LINE) {
+            for (std::size_t i = 0; i < wv.size(); i++) raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
+        } else {
+            for (auto &p : wv) raster_point(ctx, p, face);
+        }
+        return;
+    }
+    // §2.12: clip as a polygon; the pieces are drawn as a fan from the first
+    // vertex, each deciding its facing and colours in raster_triangle.
     poly = clip_polygon(poly);
     if (poly.size() < 3) return;
     std::vector<WindowVertex> wv;
-    for (auto &p : poly) wv.push_back(to_window(ctx, p, color_of(p), secondary_of(p)));
-
-    if (mode == GL_FILL) {
-        for (std::size_t i = 1; i + 1 < wv.size(); i++) raster_triangle(ctx, wv[0], wv[i], wv[i + 1]);
-    } else if (mode == GL_LINE) {
-        for (std::size_t i = 0; i < wv.size(); i++)
-            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, flat, flat_secondary);
-    } else {
-        for (auto &p : wv) raster_point(ctx, p);
-    }
+    for (auto &p : poly) wv.push_back(to_window(ctx, p));
+    for (std::size_t i = 1; i + 1 < wv.size(); i++) raster_triangle(ctx, wv[0], wv[i], wv[i + 1], is_flat);
 }
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {
     // §2.14.7: a segment's flat colour is its second vertex's.
-    const Vec4 flat = b.front, flat_secondary = b.front_secondary;
+    if (ctx.shade_model == GL_FLAT) {
+        a.front = b.front;
+        a.front_secondary = b.front_secondary;
+    }
     if (!clip_line(a, b)) return;
-    WindowVertex wa = to_window(ctx, a, a.front, a.front_secondary);
-    WindowVertex wb = to_window(ctx, b, b.front, b.front_secondary);
-    raster_line(ctx, wa, wb, ctx.shade_model == GL_FLAT, flat, flat_secondary);
+    raster_line(ctx, to_window(ctx, a), to_window(ctx, b), ctx.shade_model == GL_FLAT, 0);
 }
 
 void draw_point(Context &ctx, const ProcessedVertex &p) {
     if (!point_inside(p)) return;
-    raster_point(ctx, to_window(ctx, p, p.front, p.front_secondary));
+    raster_point(ctx, to_window(ctx, p), 0);
 }
 
 }  // namespace

@@ -1,13 +1,16 @@
 // Rasterization (GL 2.1 §2.11.1, §3.3-§3.5), with llvmpipe's conventions so
-// that the reference covers the same pixels with the same values:
+// that the reference covers the same pixels with the same values (Mesa 22.3:
+// lp_setup_tri.c, lp_state_setup.c, lp_bld_interp.c, draw_llvm.c):
 //  - window coordinates with y running down from the top row, as Mesa uses
 //    them for window-system framebuffers (the viewport's y is flipped);
-//  - vertices snapped to 1/256 pixel (round to nearest), samples at pixel
-//    centres, a pixel on an edge belongs to the triangle whose edge is a
-//    top or a left one;
-//  - attributes from float plane equations a(x,y) = a0 + dadx·x + dady·y,
+//  - vertices snapped to 1/256 pixel after subtracting the half-pixel offset,
+//    so pixel (x, y) is sampled at its centre;
+//  - a centre exactly on an edge belongs to the triangle for which it is a
+//    left or a bottom edge (in GL's y-up terms);
+//  - attributes from float plane equations a = a0 + dadx·x + dady·y,
 //    perspective-correct through 1/w;
-//  - colour to 8 bits by round-to-nearest-even of 255·c, depth to 24 bits.
+//  - depth to 24 bits by round-to-nearest-even of 16777215·z.
+#include "float_ops.h"
 #include "pipeline.h"
 
 #include <algorithm>
@@ -17,32 +20,41 @@ namespace ll::ref {
 
 namespace {
 
-constexpr int kSubpixelBits = 8;  // FIXED_ORDER in llvmpipe
-constexpr int kOne = 1 << kSubpixelBits;
-
+// RNE(fl(z·16777215)) after clamping to [0,1] (lp_bld_depth.c).
 uint32_t depth24(float z) {
-    const float clamped = std::clamp(z, 0.0f, 1.0f);
-    return static_cast<uint32_t>(std::lrint(static_cast<double>(clamped) * 16777215.0));
+    const float clamped = clamp01(z);
+    return static_cast<uint32_t>(std::lrint(clamped * 16777215.0f));
 }
 
-// A plane a(x,y) = a0 + dadx·x + dady·y through three values at the three
-// vertices, in pixel coordinates whose integers are pixel centres.
+// A plane a(x,y) = a0 + dadx·x + dady·y, x and y integer pixel indices.
 struct Plane {
-    float a0, dadx, dady;
-    float at(int x, int y) const { return a0 + dadx * static_cast<float>(x) + dady * static_cast<float>(y); }
+    float a0 = 0, dadx = 0, dady = 0;
+    // llvmpipe evaluates per pixel: fma(dady, y, fma(dadx, x, a0)).
+    float at(float x, float y) const { return fmuladd(dady, y, fmuladd(dadx, x, a0)); }
 };
 
-Plane make_plane(const WindowVertex *v[3], const float a[3], float one_over_area) {
-    const float dx01 = v[0]->x - v[1]->x, dy01 = v[0]->y - v[1]->y;
-    const float dx20 = v[2]->x - v[0]->x, dy20 = v[2]->y - v[0]->y;
-    const float da01 = a[0] - a[1], da20 = a[2] - a[0];
-    Plane p;
-    p.dadx = (da01 * dy20 - dy01 * da20) * one_over_area;
-    p.dady = (da20 * dx01 - dx20 * da01) * one_over_area;
-    // Pixel (x, y) is sampled at (x + 0.5, y + 0.5).
-    p.a0 = a[0] - (p.dadx * (v[0]->x - 0.5f) + p.dady * (v[0]->y - 0.5f));
-    return p;
+// lp_state_setup.c: the coefficients from three vertex values.
+struct Setup {
+    float x0c, y0c, dx01o, dy01o, dx20o, dy20o;
+    Plane plane(const float a[3]) const {
+        Plane p;
+        const float da01 = a[0] - a[1], da20 = a[2] - a[0];
+        p.dadx = da01 * dy20o - da20 * dy01o;
+        p.dady = da20 * dx01o - da01 * dx20o;
+        p.a0 = a[0] - (p.dadx * x0c + p.dady * y0c);
+        return p;
+    }
+};
+
+// §3.9: the colour sum, primary + secondary, clamped.
+Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
+    Vec4 c = primary;
+    for (int k = 0; k < 3; k++) c[k] = clamp01(primary[k] + secondary[k]);
+    return c;
 }
+
+// util_iround: round half away from zero (lines and points snap this way).
+int iround(float f) { return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f); }
 
 }  // namespace
 
@@ -50,135 +62,146 @@ bool uses_secondary(const Context &ctx) {
     return ctx.lighting && ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
 }
 
-// §3.9: the colour sum, primary + secondary, clamped to 1.
-Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
-    Vec4 c = primary;
-    for (int k = 0; k < 3; k++) c[k] = std::min(primary[k] + secondary[k], 1.0f);
-    return c;
+WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
+    // §2.11.1: x_w = (p_x/2)·x_d + o_x. Mesa: scale = (w/2, −h/2, (f−n)/2),
+    // translate = (x + w/2, H − (y + h/2), (n+f)/2) for a window-system
+    // buffer of height H, and x_w = fma(x_c·(1/w_c), scale, translate); a
+    // vertex made by clipping is transformed in C, without the fused add.
+    const float oow = 1.0f / v.clip[3];
+    const float scale[3] = {0.5f * static_cast<float>(ctx.viewport[2]), -(0.5f * static_cast<float>(ctx.viewport[3])),
+                            static_cast<float>(0.5 * (ctx.depth_range[1] - ctx.depth_range[0]))};
+    const float translate[3] = {
+        0.5f * static_cast<float>(ctx.viewport[2]) + static_cast<float>(ctx.viewport[0]),
+        static_cast<float>(ctx.height) - (0.5f * static_cast<float>(ctx.viewport[3]) + static_cast<float>(ctx.viewport[1])),
+        static_cast<float>(0.5 * (ctx.depth_range[0] + ctx.depth_range[1]))};
+    float w[3];
+    for (int k = 0; k < 3; k++) {
+        const float nd = v.clip[k] * oow;
+        w[k] = v.from_clipping ? nd * scale[k] + translate[k] : fmuladd(nd, scale[k], translate[k]);
+    }
+    WindowVertex out;
+    out.x = w[0];
+    out.y = w[1];
+    out.z = w[2];
+    out.inv_w = oow;
+    out.color[0] = v.front;
+    out.color[1] = v.back;
+    out.secondary[0] = v.front_secondary;
+    out.secondary[1] = v.back_secondary;
+    return out;
 }
 
-WindowVertex to_window(const Context &ctx, const ProcessedVertex &v, const Vec4 &color, const Vec4 &secondary) {
-    // §2.11.1: x_w = (p_x/2)·x_d + o_x; y flipped: measured from the top row.
-    const float inv_w = 1.0f / v.clip[3];
-    const float xd = v.clip[0] * inv_w, yd = v.clip[1] * inv_w, zd = v.clip[2] * inv_w;
-    const float half_w = static_cast<float>(ctx.viewport[2]) * 0.5f;
-    const float half_h = static_cast<float>(ctx.viewport[3]) * 0.5f;
-    const float ox = static_cast<float>(ctx.viewport[0]) + half_w;
-    const float oy_up = static_cast<float>(ctx.viewport[1]) + half_h;
-    const float n = static_cast<float>(ctx.depth_range[0]), f = static_cast<float>(ctx.depth_range[1]);
-    WindowVertex w;
-    w.x = xd * half_w + ox;
-    w.y = yd * -half_h + (static_cast<float>(ctx.height) - oy_up);
-    w.z = zd * ((f - n) * 0.5f) + (n + f) * 0.5f;
-    w.inv_w = inv_w;
-    w.color = color;
-    w.secondary = secondary;
-    return w;
-}
-
-void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c) {
+void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c, bool flat) {
     const WindowVertex *v[3] = {&a, &b, &c};
-    // Fixed-point vertices.
+    // Snap: X = RNE(256·(x − ½)), so pixel (px, py) samples at (256·px, 256·py).
     long long X[3], Y[3];
     for (int i = 0; i < 3; i++) {
-        X[i] = std::lrint(v[i]->x * kOne);
-        Y[i] = std::lrint(v[i]->y * kOne);
+        X[i] = std::lrint((v[i]->x - 0.5f) * 256.0f);
+        Y[i] = std::lrint((v[i]->y - 0.5f) * 256.0f);
     }
-    // Twice the signed area in fixed point; zero area covers nothing.
-    const long long area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
-    if (area2 == 0) return;
-    const int sign = area2 > 0 ? 1 : -1;
+    const long long area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
+    if (area == 0) return;  // zero area covers nothing
+    // area > 0 is counter-clockwise in GL's window coordinates. A clockwise
+    // triangle is drawn with its first two vertices swapped (the provoking
+    // third stays); the swap also orders the attribute setup.
+    bool ccw = area > 0;
+    if (!ccw) {
+        std::swap(v[0], v[1]);
+        std::swap(X[0], X[1]);
+        std::swap(Y[0], Y[1]);
+    }
+    const bool front = (ctx.front_face == GL_CCW) == ccw;
+    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
+        return;
+    const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
 
-    // Edge i runs from vertex i to vertex i+1; E_i(p) > 0 inside.
-    struct Edge { long long dx, dy, x0, y0; bool top_left; };
-    Edge e[3];
+    // Edge i from vertex i to i+1: E(px,py) = c + dcdy·256·py − dcdx·256·px > 0
+    // inside; the +1 bias includes left and (GL-)bottom edges.
+    struct Edge { long long dcdx, dcdy, c; } e[3];
     for (int i = 0; i < 3; i++) {
         const int j = (i + 1) % 3;
-        e[i].dx = (X[j] - X[i]) * sign;
-        e[i].dy = (Y[j] - Y[i]) * sign;
-        e[i].x0 = X[i];
-        e[i].y0 = Y[i];
-        // With y down and E = dx·(py−y0) − dy·(px−x0) > 0 inside: a top edge
-        // is horizontal with the inside below it (dy == 0, dx < 0 here
-        // means inside has larger y); a left edge goes up (dy < 0).
-        e[i].top_left = (e[i].dy == 0 && e[i].dx < 0) || e[i].dy < 0;
+        e[i].dcdx = Y[i] - Y[j];
+        e[i].dcdy = X[i] - X[j];
+        e[i].c = e[i].dcdx * X[i] - e[i].dcdy * Y[i];
+        if (e[i].dcdx < 0 || (e[i].dcdx == 0 && e[i].dcdy < 0)) e[i].c += 1;
     }
-    auto inside = [&](long long px, long long py) {
-        for (const Edge &E : e) {
-            const long long d = E.dx * (py - E.y0) - E.dy * (px - E.x0);
-            if (d < 0 || (d == 0 && !E.top_left)) return false;
-        }
-        return true;
-    };
-
-    // Bounding box in pixels, clipped to the framebuffer.
-    const long long minx = std::min({X[0], X[1], X[2]}), maxx = std::max({X[0], X[1], X[2]});
-    const long long miny = std::min({Y[0], Y[1], Y[2]}), maxy = std::max({Y[0], Y[1], Y[2]});
-    const int x0 = std::max<long long>(0, (minx - kOne / 2) >> kSubpixelBits);
-    const int x1 = std::min<long long>(ctx.width - 1, (maxx + kOne / 2) >> kSubpixelBits);
-    const int y0 = std::max<long long>(0, (miny - kOne / 2) >> kSubpixelBits);
-    const int y1 = std::min<long long>(ctx.height - 1, (maxy + kOne / 2) >> kSubpixelBits);
+    // The bounding box, exact for this fill rule, clipped to the framebuffer.
+    const int x0 = std::max<long long>(0, std::min({X[0], X[1], X[2]}) >> 8);
+    const int x1 = std::min<long long>(ctx.width - 1, (std::max({X[0], X[1], X[2]}) - 1) >> 8);
+    const int y0 = std::max<long long>(0, (std::min({Y[0], Y[1], Y[2]}) + 1) >> 8);
+    const int y1 = std::min<long long>(ctx.height - 1, std::max({Y[0], Y[1], Y[2]}) >> 8);
     if (x0 > x1 || y0 > y1) return;
 
-    // Attribute planes from the float vertex positions.
+    // Plane equations from the float window positions (lp_state_setup.c).
+    Setup s;
+    s.x0c = v[0]->x - 0.5f;
+    s.y0c = v[0]->y - 0.5f;
     const float dx01 = v[0]->x - v[1]->x, dy01 = v[0]->y - v[1]->y;
     const float dx20 = v[2]->x - v[0]->x, dy20 = v[2]->y - v[0]->y;
-    const float one_over_area = 1.0f / (dx01 * dy20 - dx20 * dy01);
-    const bool perspective = !(a.inv_w == 1.0f && b.inv_w == 1.0f && c.inv_w == 1.0f);
-    const float w_values[3] = {a.inv_w, b.inv_w, c.inv_w};
-    const Plane w_plane = make_plane(v, w_values, one_over_area);
-    Plane color_plane[4];
-    for (int k = 0; k < 4; k++) {
-        float values[3];
-        for (int i = 0; i < 3; i++) values[i] = v[i]->color[k] * (perspective ? v[i]->inv_w : 1.0f);
-        color_plane[k] = make_plane(v, values, one_over_area);
-    }
+    const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+    s.dx20o = dx20 * ooa;
+    s.dy20o = dy20 * ooa;
+    s.dx01o = dx01 * ooa;
+    s.dy01o = dy01 * ooa;
+    const float w_values[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
+    const Plane w_plane = s.plane(w_values);
+    const float z_values[3] = {v[0]->z, v[1]->z, v[2]->z};
+    const Plane z_plane = s.plane(z_values);
     const bool secondary = uses_secondary(ctx);
-    Plane secondary_plane[3];
-    if (secondary) {
-        for (int k = 0; k < 3; k++) {
-            float values[3];
-            for (int i = 0; i < 3; i++) values[i] = v[i]->secondary[k] * (perspective ? v[i]->inv_w : 1.0f);
-            secondary_plane[k] = make_plane(v, values, one_over_area);
-        }
+    // Colours are perspective-interpolated: a·(1/w) per vertex, divided back per pixel.
+    Plane color_plane[4], secondary_plane[3];
+    for (int k = 0; k < 4 && !flat; k++) {
+        float values[3];
+        for (int i = 0; i < 3; i++) values[i] = v[i]->color[face][k] * v[i]->inv_w;
+        color_plane[k] = s.plane(values);
     }
-    const float z_values[3] = {a.z, b.z, c.z};
-    const Plane z_plane = make_plane(v, z_values, one_over_area);
+    for (int k = 0; k < 3 && secondary && !flat; k++) {
+        float values[3];
+        for (int i = 0; i < 3; i++) values[i] = v[i]->secondary[face][k] * v[i]->inv_w;
+        secondary_plane[k] = s.plane(values);
+    }
 
     for (int py = y0; py <= y1; py++) {
-        const long long sy = static_cast<long long>(py) * kOne + kOne / 2;
+        long long row[3];
+        for (int i = 0; i < 3; i++) row[i] = e[i].c + e[i].dcdy * 256 * py;
+        const float fy = static_cast<float>(py);
         for (int px = x0; px <= x1; px++) {
-            const long long sx = static_cast<long long>(px) * kOne + kOne / 2;
-            if (!inside(sx, sy)) continue;
+            bool inside = true;
+            for (int i = 0; i < 3 && inside; i++) inside = row[i] - e[i].dcdx * 256 * px > 0;
+            if (!inside) continue;
+            const float fx = static_cast<float>(px);
             Vec4 col;
-            const float w = perspective ? 1.0f / w_plane.at(px, py) : 1.0f;
-            for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(px, py) * w;
-            if (secondary) {
-                Vec4 s2{0, 0, 0, 0};
-                for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(px, py) * w;
-                col = color_sum(col, s2);
+            if (flat) {
+                // GL_FLAT: a constant, the provoking (last) vertex's colour.
+                col = v[2]->color[face];
+                if (secondary) col = color_sum(col, v[2]->secondary[face]);
+            } else {
+                const float oow = 1.0f / w_plane.at(fx, fy);
+                for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(fx, fy) * oow;
+                if (secondary) {
+                    Vec4 s2{0, 0, 0, 0};
+                    for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(fx, fy) * oow;
+                    col = color_sum(col, s2);
+                }
             }
-            fragment(ctx, px, py, depth24(z_plane.at(px, py)), col);
+            fragment(ctx, px, py, depth24(z_plane.at(fx, fy)), col);
         }
     }
 }
 
-void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, const Vec4 &flat_color,
-                 const Vec4 &flat_secondary) {
-    // §3.4.1, the diamond-exit rule for width 1: a fragment at pixel (x, y)
-    // is produced when the segment leaves the diamond |dx| + |dy| < ½
-    // around the pixel centre. Stepping along the major axis, this is the
-    // pixel whose centre is nearest to the line at each major coordinate
-    // centre, half-open at the end point.
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face) {
+    // §3.4.1, the diamond-exit rule for width 1, stepping along the major
+    // axis: at each major-axis pixel centre between the end points (half
+    // open at the end), the pixel whose centre is nearest the line.
+    // (llvmpipe emulates the rule with a parallelogram; see the note in
+    // tests/test_conformance.cpp on where the two differ.)
     const float dx = b.x - a.x, dy = b.y - a.y;
+    if (dx * dx + dy * dy == 0.0f) return;
     const bool x_major = std::fabs(dx) >= std::fabs(dy);
     const float len = x_major ? dx : dy;
-    if (len == 0.0f) return;
     const float start = x_major ? a.x : a.y, end = x_major ? b.x : b.y;
     const int step = len > 0 ? 1 : -1;
-    // Major-axis pixel centres c + 0.5 in [start, end) (or (end, start]).
-    int first = static_cast<int>(std::floor(start - 0.5f)) + (len > 0 ? 1 : 0);
-    int last = static_cast<int>(std::ceil(end - 0.5f)) - (len > 0 ? 1 : 0);
+    int first, last;
     if (len > 0) {
         first = static_cast<int>(std::ceil(start - 0.5f));
         last = static_cast<int>(std::ceil(end - 0.5f)) - 1;
@@ -186,28 +209,35 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
         first = static_cast<int>(std::floor(start - 0.5f));
         last = static_cast<int>(std::floor(end - 0.5f)) + 1;
     }
+    const bool secondary = uses_secondary(ctx);
     for (int m = first; step > 0 ? m <= last : m >= last; m += step) {
         const float t = ((static_cast<float>(m) + 0.5f) - start) / len;
         const float minor = x_major ? a.y + t * dy : a.x + t * dx;
         const int mi = static_cast<int>(std::floor(minor));
         const int px = x_major ? m : mi, py = x_major ? mi : m;
         if (px < 0 || py < 0 || px >= ctx.width || py >= ctx.height) continue;
-        Vec4 col;
-        Vec4 s2;
+        Vec4 col, s2;
         for (int k = 0; k < 4; k++) {
-            col[k] = flat ? flat_color[k] : a.color[k] + t * (b.color[k] - a.color[k]);
-            s2[k] = flat ? flat_secondary[k] : a.secondary[k] + t * (b.secondary[k] - a.secondary[k]);
+            col[k] = flat ? b.color[face][k] : a.color[face][k] + t * (b.color[face][k] - a.color[face][k]);
+            s2[k] = flat ? b.secondary[face][k] : a.secondary[face][k] + t * (b.secondary[face][k] - a.secondary[face][k]);
         }
-        if (uses_secondary(ctx)) col = color_sum(col, s2);
+        if (secondary) col = color_sum(col, s2);
         fragment(ctx, px, py, depth24(a.z + t * (b.z - a.z)), col);
     }
 }
 
-void raster_point(Context &ctx, const WindowVertex &p) {
-    // §3.3: a point of size 1 produces the fragment of the pixel containing it.
-    const int px = static_cast<int>(std::floor(p.x)), py = static_cast<int>(std::floor(p.y));
-    if (px < 0 || py < 0 || px >= ctx.width || py >= ctx.height) return;
-    fragment(ctx, px, py, depth24(p.z), uses_secondary(ctx) ? color_sum(p.color, p.secondary) : p.color);
+void raster_point(Context &ctx, const WindowVertex &p, int face) {
+    // §3.3, size 1: the pixel containing the point, after llvmpipe snaps it
+    // to 1/256 (rounding halves away from zero): (⌊x⌋, ⌊y⌋) of the snapped point.
+    const int X = iround(256.0f * p.x), Y = iround(256.0f * p.y) - 1;
+    if (X < 0 || Y < 0) return;
+    const int px = X >> 8, py = Y >> 8;
+    if (px >= ctx.width || py >= ctx.height) return;
+    // The colour is the vertex's, through llvmpipe's perspective divide.
+    Vec4 col;
+    for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
+    if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face]);
+    fragment(ctx, px, py, depth24(p.z), col);
 }
 
 }  // namespace ll::ref

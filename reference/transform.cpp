@@ -1,5 +1,12 @@
 // The vertex stage (GL 2.1 §2.11, §2.14): object → eye → clip coordinates,
 // the eye normal, and the colours the lighting equation gives (lighting.cpp).
+//
+// The arithmetic is Mesa's fixed-function vertex program as llvmpipe runs
+// it (ffvertex_prog.c, Mesa 22.3): clip = (P·M)·v with P·M formed on the
+// CPU, sums in the order of the program's MUL/MAD chain, normals by Mesa's
+// inverse of M (which for a rotation is its transpose), and lighting in
+// object coordinates when nothing needs eye coordinates.
+#include "float_ops.h"
 #include "matrix.h"
 #include "pipeline.h"
 
@@ -7,40 +14,121 @@
 
 namespace ll::ref {
 
+namespace {
+
+// Mesa's TRANSFORM_POINT: Q_i = M[i]·p0 + M[4+i]·p1 + M[8+i]·p2 + M[12+i]·p3.
+Vec4 transform_point(const Mat4 &m, const float p[4]) {
+    Vec4 q;
+    for (int i = 0; i < 4; i++) q[i] = m[i] * p[0] + m[4 + i] * p[1] + m[8 + i] * p[2] + m[12 + i] * p[3];
+    return q;
+}
+
+}  // namespace
+
+const Derived &derive(Context &ctx) {
+    Derived &d = ctx.derived;
+    if (d.valid) return d;
+    const Mat4 &mv = ctx.modelview.stack.back();
+    d.mvp = multiply(ctx.projection.stack.back(), mv);
+    const MatrixKind kind = analyse(mv);
+    d.inverse = mesa_inverse(mv, kind);
+
+    // Eye coordinates are needed for positional lights, spotlights, separate
+    // specular, a local viewer, or a modelview that changes lengths; else
+    // Mesa lights in object coordinates (light.c _mesa_update_lighting).
+    bool need_eye = ctx.light_model_local_viewer || ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+    for (const Light &l : ctx.lights)
+        if (l.enabled && (l.position[3] != 0.0f || l.spot_cutoff != 180.0f)) need_eye = true;
+    if (ctx.lighting && !kind.length_preserving()) need_eye = true;
+    d.eye_space = need_eye;
+
+    // GL_RESCALE_NORMAL: f = 1/sqrt(m⁻¹₃₁² + m⁻¹₃₂² + m⁻¹₃₃²) (light.c update_modelview_scale).
+    d.normal_scale = 1.0f;
+    if (!kind.length_preserving()) {
+        float f = d.inverse[2] * d.inverse[2] + d.inverse[6] * d.inverse[6] + d.inverse[10] * d.inverse[10];
+        if (f < 1e-12f) f = 1.0f;
+        d.normal_scale = need_eye ? 1.0f / std::sqrt(f) : std::sqrt(f);
+    }
+    if (need_eye) {
+        d.eye_z[0] = 0, d.eye_z[1] = 0, d.eye_z[2] = 1;
+    } else {
+        d.eye_z[0] = mv[2], d.eye_z[1] = mv[6], d.eye_z[2] = mv[10];  // TRANSFORM_NORMAL((0,0,1), M)
+    }
+    d.shininess_zero = ctx.material[0].shininess == 0.0f &&
+                       (!ctx.light_model_two_side || ctx.material[1].shininess == 0.0f);
+
+    d.lights.clear();
+    for (int i = 0; i < kMaxLights; i++) {
+        const Light &l = ctx.lights[i];
+        if (!l.enabled) continue;
+        LightSetup s{};
+        s.index = i;
+        s.positional = l.position[3] != 0.0f;
+        s.spot = l.spot_cutoff != 180.0f;
+        s.attenuated = s.positional && (l.constant_attenuation != 1.0f || l.linear_attenuation != 0.0f ||
+                                        l.quadratic_attenuation != 0.0f);
+        Vec4 p = l.position;
+        if (!need_eye) {
+            const float e[4] = {p[0], p[1], p[2], p[3]};
+            p = transform_point(d.inverse, e);
+        }
+        if (s.positional) {
+            const float w_inv = 1.0f / p[3];
+            for (int k = 0; k < 3; k++) p[k] *= w_inv;
+        }
+        for (int k = 0; k < 4; k++) s.position[k] = p[k];
+        for (int k = 0; k < 3; k++) s.direction[k] = p[k];
+        normalize_cpu(s.direction);
+        for (int k = 0; k < 3; k++) s.half[k] = s.direction[k] + d.eye_z[k];
+        normalize_cpu(s.half);
+        for (int k = 0; k < 3; k++) s.spot_direction[k] = l.spot_direction[k];
+        normalize_cpu(s.spot_direction);
+        normalize_cpu(s.spot_direction);
+        // cos(cutoff): the angle in double, cosf of it, clamped at 0 (light.c).
+        const float c = std::cos(static_cast<float>(l.spot_cutoff * M_PI / 180.0));
+        s.cos_cutoff = c < 0.0f ? 0.0f : c;
+        d.lights.push_back(s);
+    }
+    d.valid = true;
+    return d;
+}
+
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     ProcessedVertex out;
-    const Mat4 &mv = ctx.modelview.stack.back();
-    const Mat4 &p = ctx.projection.stack.back();
-    // §2.11: (x_e y_e z_e w_e)ᵀ = M·(x_o y_o z_o w_o)ᵀ, then clip = P·eye.
-    out.eye = transform(mv, in.position);
-    out.clip = transform(p, out.eye);
+    const Derived &d = derive(ctx);
+    const float v[4] = {in.position[0], in.position[1], in.position[2], in.position[3]};
+    // §2.11: clip = P·M·v. Mesa: ((x·C0 + y·C1) + z·C2) + w·C3 with C = P·M.
+    out.clip = transform_point(d.mvp, v);
+    out.eye = transform_point(ctx.modelview.stack.back(), v);
 
     if (!ctx.lighting) {
-        // §2.14: with lighting off the colour is the current colour.
-        out.front = out.back = in.color;
+        // §2.14: with lighting off the colour is the current colour, clamped.
+        for (int k = 0; k < 4; k++) out.front[k] = out.back[k] = clamp01(in.color[k]);
         return out;
     }
-    // §2.11.3: n_e = n·M⁻¹ (the normal as a row vector times the inverse of
-    // the upper-left 3x3 of the modelview).
-    const Mat4 inv = inverse(mv);
+    // §2.11.3: n_e = n·M⁻¹, i.e. component k = n · (column k of M⁻¹), as a DP3.
     float n[3];
-    for (int j = 0; j < 3; j++)
-        n[j] = in.normal[0] * inv[j * 4 + 0] + in.normal[1] * inv[j * 4 + 1] + in.normal[2] * inv[j * 4 + 2];
-    if (ctx.rescale_normal && !ctx.normalize) {
-        // §2.11.3: f = 1/sqrt(m31² + m32² + m33²) of M⁻¹'s third column.
-        const float f = 1.0f / std::sqrt(inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]);
-        for (float &c : n) c *= f;
+    float vpos[4];
+    if (d.eye_space) {
+        for (int k = 0; k < 3; k++) n[k] = dp3(in.normal, &d.inverse[4 * k]);
+        for (int k = 0; k < 4; k++) vpos[k] = out.eye[k];
+    } else {
+        // Object-space lighting: the normal as given, the vertex as given.
+        for (int k = 0; k < 3; k++) n[k] = in.normal[k];
+        for (int k = 0; k < 4; k++) vpos[k] = v[k];
     }
     if (ctx.normalize) {
-        const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-        if (len > 0)
-            for (float &c : n) c /= len;
+        normalize_vp(n);  // GL_NORMALIZE wins over GL_RESCALE_NORMAL
+    } else if (ctx.rescale_normal == d.eye_space) {
+        // Mesa multiplies by the rescale factor when both hold (or by 1).
+        for (float &c : n) c *= ctx.rescale_normal ? d.normal_scale : 1.0f;
     }
-    light_vertex(ctx, out.eye, n, 0, in.color, out.front, out.front_secondary);
+    const Vec4 eye{vpos[0], vpos[1], vpos[2], vpos[3]};
+    light_vertex(ctx, eye, n, 0, in.color, out.front, out.front_secondary);
     if (ctx.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.
         const float nb[3] = {-n[0], -n[1], -n[2]};
-        light_vertex(ctx, out.eye, nb, 1, in.color, out.back, out.back_secondary);
+        light_vertex(ctx, eye, nb, 1, in.color, out.back, out.back_secondary);
     } else {
         out.back = out.front;
         out.back_secondary = out.front_secondary;

@@ -34,6 +34,7 @@ float fetch(const ClientArray &a, GLint index, int i, int components) {
 
 void track_color_material(Context &ctx) {
     if (!ctx.color_material) return;
+    ctx.derived.valid = false;
     const Vec4 &c = ctx.current_color;
     for (int face = 0; face < 2; face++) {
         const GLenum f = ctx.color_material_face;
