@@ -309,7 +309,8 @@ bool light_scalar(GLenum pname) {
            pname == GL_LINEAR_ATTENUATION || pname == GL_QUADRATIC_ATTENUATION;
 }
 void APIENTRY Lightf(GLenum light, GLenum pname, GLfloat v) {
-    if (!light_scalar(pname)) return set_error(current(), GL_INVALID_ENUM);
+    // GL 2.1 makes a vector pname here GL_INVALID_ENUM; Mesa takes it as
+    // (v, 0, 0, 0), and the reference does what Mesa does.
     const GLfloat p[4] = {v, 0, 0, 0};
     Lightfv(light, pname, p);
 }
@@ -341,8 +342,7 @@ void APIENTRY LightModelfv(GLenum pname, const GLfloat *p) {
     }
 }
 void APIENTRY LightModelf(GLenum pname, GLfloat v) {
-    if (pname == GL_LIGHT_MODEL_AMBIENT) return set_error(current(), GL_INVALID_ENUM);
-    const GLfloat p[4] = {v, 0, 0, 0};
+    const GLfloat p[4] = {v, 0, 0, 0};  // as glLightf: Mesa accepts a vector pname
     LightModelfv(pname, p);
 }
 void APIENTRY LightModeli(GLenum pname, GLint v) { LightModelf(pname, static_cast<GLfloat>(v)); }
@@ -378,8 +378,7 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     }
 }
 void APIENTRY Materialf(GLenum face, GLenum pname, GLfloat v) {
-    if (pname != GL_SHININESS) return set_error(current(), GL_INVALID_ENUM);
-    const GLfloat p[4] = {v, 0, 0, 0};
+    const GLfloat p[4] = {v, 0, 0, 0};  // as glLightf: Mesa accepts a vector pname
     Materialfv(face, pname, p);
 }
 void APIENTRY Materiali(GLenum face, GLenum pname, GLint v) { Materialf(face, pname, static_cast<GLfloat>(v)); }
@@ -441,9 +440,13 @@ void APIENTRY Vertex3d(GLdouble x, GLdouble y, GLdouble z) {
     vertex({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1});
 }
 bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
+// GL 3.2's adjacency primitives and patches: valid enums Mesa accepts in a
+// compatibility context; the reference does not draw them.
+bool newer_mode(GLenum mode) { return mode > GL_POLYGON && mode <= 0x000E; }
 void APIENTRY Begin(GLenum mode) {
     Context &c = current();
     if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
+    if (newer_mode(mode)) unsupported("glBegin(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     c.in_begin_end = true;
     c.begin_mode = mode;
@@ -503,6 +506,7 @@ void APIENTRY DisableClientState(GLenum array) {
 void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
+    if (newer_mode(mode)) unsupported("glDrawArrays(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     if (count < 0 || first < 0) return set_error(c, GL_INVALID_VALUE);
     std::vector<GLint> idx(count);
@@ -512,6 +516,7 @@ void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
 void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
+    if (newer_mode(mode)) unsupported("glDrawElements(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     if (count < 0) return set_error(c, GL_INVALID_VALUE);
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)

@@ -47,8 +47,9 @@ void display(void)
     light_value(GL_LINEAR_ATTENUATION, "LINEAR_ATTENUATION");
     glLightf(GL_LIGHT0 + 8, GL_SPOT_CUTOFF, 10.0);
     check("glLightf(GL_LIGHT0 + 8, ...)");
-    glLightf(GL_LIGHT0, GL_AMBIENT, 1.0);
+    glLightf(GL_LIGHT0, GL_AMBIENT, 1.0);   /* GL: INVALID_ENUM; Mesa takes (1,0,0,0) */
     check("glLightf(GL_AMBIENT) (a vector)");
+    light_value(GL_AMBIENT, "AMBIENT (red)");
     glMaterialf(GL_FRONT, GL_SHININESS, 200.0);
     check("glMaterialf(SHININESS, 200)");
     glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
@@ -62,12 +63,13 @@ void display(void)
     glEnd();
     check("glEnd without glBegin");
     glBegin(GL_TRIANGLES);
-    glBegin(GL_TRIANGLES);
-    check("glBegin inside glBegin");
+    glBegin(GL_TRIANGLES);              /* the error is read after glEnd: */
+    glEnd();                            /* glGetError is itself an error inside */
+    check("glBegin inside glBegin, then glEnd");
     glEnd();
-    check("glEnd after it");
-    glBegin(GL_POLYGON + 1);
-    check("glBegin(GL_POLYGON + 1)");
+    check("a second glEnd");
+    glBegin(0x7FFF);                    /* no primitive (GL_POLYGON + 1 is LINES_ADJACENCY in GL 3.2) */
+    check("glBegin(0x7FFF)");
     glMatrixMode(GL_MODELVIEW);
     glPopMatrix();
     check("glPopMatrix on an empty stack");

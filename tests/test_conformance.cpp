@@ -1,0 +1,161 @@
+// test_conformance <program> <backend> <driver>: the program on Mesa
+// (osmesa or egl, GALLIUM_DRIVER=<driver>) against the reference, pixel by
+// pixel. The goal is bit-identical images; where a configuration is not,
+// kExpected below holds the tightest bound that holds and the reason for
+// every non-identical pixel. A failure leaves the Mesa image, the reference
+// image and the error image (green equal, yellow 1 LSB, red more) in the
+// build tree and prints their paths.
+//
+// test_conformance gl-errors: the GL errors program prints the same lines on
+// every backend, and those lines are tests/conformance/gl-errors.expected.
+#include "../common/compare.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+std::string g_program, g_backend, g_driver;
+
+struct Expected {
+    const char *program, *config;  // config: "<backend>-<driver>"
+    long long max_pixels;          // pixels allowed to differ at all
+    int max_lsb;                   // the largest difference allowed, in 1/255
+    const char *reason;
+};
+
+// softpipe is a float scanline rasterizer with its own edge rule that steps
+// attributes per quad and blends in float (DESIGN.md); the reference follows
+// llvmpipe, so against softpipe a few pixels differ by 1 LSB wherever the
+// colour lies near a rounding boundary, and edge pixels may belong to the
+// other triangle.
+#define SOFTPIPE_EDGES "softpipe: 1 LSB where 255·c is near a half-integer (per-quad stepping, float division by w)"
+const Expected kExpected[] = {
+    // ---- llvmpipe (osmesa and egl give the same images)
+    {"perspective-clip", "osmesa-llvmpipe", 2, 1,
+     "2 pixels, 1 LSB: their 255·c is 62.4998 and similar in the reference (LIGHTLAB_TRACE_PIXEL=86,198): "
+     "within 0.0003 LSB of a rounding boundary, where an unmatched last-bit difference of the clipped, "
+     "perspective-divided colour decides"},
+    {"perspective-clip", "egl-llvmpipe", 2, 1, "as osmesa-llvmpipe"},
+    {"colored-lights", "osmesa-llvmpipe", 1, 1,
+     "1 pixel, 1 LSB: 255·g = 209.49994 in the reference (LIGHTLAB_TRACE_PIXEL=248,317), 0.00006 LSB below "
+     "the boundary; a last-bit difference in three lights' sum"},
+    {"colored-lights", "egl-llvmpipe", 1, 1, "as osmesa-llvmpipe"},
+    {"lines-points", "osmesa-llvmpipe", 300, 255,
+     "the triangles and points are identical; the lines are not: the reference draws GL's diamond-exit "
+     "rule directly, llvmpipe emulates it with a parallelogram (lp_setup_line.c) that picks other pixels "
+     "at some ends and steps; each such pixel is line against background (255)"},
+    {"lines-points", "egl-llvmpipe", 300, 255, "as osmesa-llvmpipe"},
+    // ---- softpipe
+    {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
+    {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
+    {"spotlight", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
+    {"global-ambient", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+    {"emission", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
+    {"materials", "osmesa-softpipe", 1, 1, SOFTPIPE_EDGES},
+    {"transparency", "osmesa-softpipe", 43206, 1,
+     "softpipe blends in float and rounds once; llvmpipe (and the reference) round each 8-bit product: "
+     "1 LSB on 5.3% of the pixels, all inside the blended spheres"},
+    {"flat-smooth", "osmesa-softpipe", 13, 20,
+     "13 edge pixels: softpipe's edge rule gives them to the neighbouring flat triangle, whose colour "
+     "differs by up to 20 LSB"},
+    {"perspective-clip", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
+    {"local-viewer", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+    {"normalize-scale", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
+    {"lines-points", "osmesa-softpipe", 4283, 255,
+     "softpipe's lines and points cover other pixels than llvmpipe's and the reference's (line against "
+     "background: 255 LSB)"},
+    {"alpha-blend", "osmesa-softpipe", 114989, 98,
+     "softpipe splits each GL_QUADS quad along the other diagonal (draw's (v0,v1,v3), (v1,v2,v3); llvmpipe "
+     "gets (v0,v1,v2), (v0,v2,v3)), so the interpolated colours inside differ, and it blends in float"},
+    {"spot-cutoffs", "osmesa-softpipe", 13, 1, SOFTPIPE_EDGES},
+    {"color-material", "osmesa-softpipe", 25600, 253,
+     "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
+    {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+};
+
+const Expected *expected_for(const std::string &program, const std::string &config) {
+    for (const Expected &e : kExpected)
+        if (program == e.program && config == e.config) return &e;
+    return nullptr;
+}
+
+std::string render(const std::string &dir, const std::string &backend, const std::string &driver) {
+    const std::string out = dir + "/" + g_program + "." + backend + (driver.empty() ? "" : "-" + driver) + ".png";
+    std::map<std::string, std::string> env;
+    if (!driver.empty()) env["GALLIUM_DRIVER"] = driver;
+    auto r = lltest::run({lltest::bin(g_program), "--backend", backend, "--output", out}, ".", env);
+    EXPECT_EQ(r.exit_code, 0) << g_program << " --backend " << backend << " failed:\n" << r.err;
+    return out;
+}
+
+TEST(Conformance, MatchesTheReference) {
+    const std::string config = g_backend + "-" + g_driver;
+    const std::string dir = lltest::fresh_dir("conformance/" + g_program + "." + config);
+    const std::string mesa = render(dir, g_backend, g_driver);
+    const std::string ref = render(dir, "reference", "");
+    auto a = lltest::load(mesa), b = lltest::load(ref);
+    ll::CompareReport r;
+    try {
+        r = ll::compare_images(a, b, mesa, ref);
+    } catch (const std::exception &e) {
+        FAIL() << e.what();
+    }
+    const Expected *e = expected_for(g_program, config);
+    const long long allowed = e ? e->max_pixels : 0;
+    const int allowed_lsb = e ? e->max_lsb : 0;
+    const long long differing = r.pixels - r.identical;
+    std::printf("%s on %s vs reference:\n%s", g_program.c_str(), config.c_str(), ll::format_report(r).c_str());
+    std::printf("allowed: %lld pixels, %d LSB: %s\n", allowed, allowed_lsb, e ? e->reason : "bit-identical");
+    if (differing > allowed || r.max_error_lsb > allowed_lsb) {
+        const std::string diff = dir + "/" + g_program + ".error.png";
+        ll::error_image(a, b).write(diff);
+        ADD_FAILURE() << g_program << " on " << config << ": " << differing << " pixels differ (allowed "
+                      << allowed << "), largest error " << r.max_error_lsb << " LSB (allowed " << allowed_lsb
+                      << ") at (" << r.max_x << "," << r.max_y << ")\n  Mesa image:      " << mesa
+                      << "\n  reference image: " << ref << "\n  error image:     " << diff
+                      << "\n  trace a pixel:   LIGHTLAB_TRACE_PIXEL=" << r.max_x << "," << r.max_y << " "
+                      << lltest::bin(g_program) << " --backend reference";
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    if (argc == 2 && std::string(argv[1]) == "gl-errors") {
+        // The errors program: the same lines from every backend, and GL's.
+        std::ifstream in(LIGHTLAB_SOURCE_DIR "/tests/conformance/gl-errors.expected");
+        std::stringstream expected;
+        expected << in.rdbuf();
+        int failures = 0;
+        const std::string dir = lltest::fresh_dir("conformance/gl-errors");
+        for (const char *backend : {"reference", "osmesa", "egl"}) {
+            auto r = lltest::run({lltest::bin("gl-errors"), "--backend", backend, "--output", dir + "/gl-errors.png"});
+            if (r.exit_code != 0 || r.signal != 0) {
+                std::printf("FAIL: gl-errors --backend %s exited %d (signal %d): %s\n", backend, r.exit_code, r.signal,
+                            r.err.c_str());
+                failures++;
+            } else if (r.out != expected.str()) {
+                std::printf("FAIL: gl-errors --backend %s printed, where gl-errors.expected has:\n%s\n---\n%s\n", backend,
+                            r.out.c_str(), expected.str().c_str());
+                failures++;
+            } else {
+                std::printf("ok: gl-errors --backend %s: %zu lines as expected\n", backend, lltest::lines(r.out).size());
+            }
+        }
+        std::printf("%d passed, %d failed\n", 3 - failures, failures);
+        return failures ? 1 : 0;
+    }
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors\n");
+        return 2;
+    }
+    g_program = argv[1];
+    g_backend = argv[2];
+    g_driver = argv[3];
+    return RUN_ALL_TESTS();
+}
