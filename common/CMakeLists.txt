@@ -19,6 +19,7 @@ add_library(lightlab_runtime STATIC
   ../reference/primitive.cpp
   ../reference/clip.cpp
   ../reference/raster.cpp
+  ../reference/raster_dispatch.cpp
   ../reference/fragment.cpp
   ../reference/framebuffer.cpp
   ../reference/float_ops.cpp)
@@ -26,9 +27,18 @@ add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The rasterizer's fused build (used only on CPUs with FMA, checked at run time).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  target_sources(lightlab_runtime PRIVATE ../reference/raster_fma.cpp)
+  set_source_files_properties(../reference/raster_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma")
+else()
+  # Elsewhere one build; fmaf is the CPU's own instruction on AArch64.
+  target_sources(lightlab_runtime PRIVATE ../reference/raster_fma.cpp)
+endif()
 # Bit-exact arithmetic: no fused multiply-add, no fast-math (geometry.cpp and
-# glu.cpp must round like freeglut and libGLU).
-target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -Wall)
+# glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is
+# built) lets sqrt and lrint be single instructions; it changes no result.
+target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -fno-math-errno -Wall)
 target_link_libraries(lightlab_runtime PUBLIC PkgConfig::OIIO m ${CMAKE_DL_LIBS})
 # Demos are C and link with the C driver when the project that adds them has
 # no C++ enabled in its own scope (a student's project(... C)): name the C++

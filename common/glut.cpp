@@ -258,7 +258,7 @@ void glutMainLoop(void) {
             std::vector<double> ms;
             for (int f = 0; f < g.options.frames; f++) {
                 const auto t0 = std::chrono::steady_clock::now();
-                g.captured = false;
+                g.captured = f + 1 < g.options.frames;  // read back the last frame only
                 g.callbacks.display();
                 gl.Finish();
                 const auto t1 = std::chrono::steady_clock::now();

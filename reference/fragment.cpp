@@ -9,8 +9,7 @@
 // destination value: identical for GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA in
 // both orders, where exact rounding of the formula differs in 24.8% of the
 // cases (by 1). Newer Mesa interpolates complementary pairs instead.
-#include "float_ops.h"
-#include "pipeline.h"
+#include "fragment.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,19 +18,20 @@
 
 namespace ll::ref {
 
+int g_trace_x = -1, g_trace_y = -1;
+
 namespace {
 
 // LIGHTLAB_TRACE_PIXEL=x,y (image coordinates, top row 0) prints every
 // fragment that reaches that pixel: its colour before and after 8-bit
 // conversion, its depth, and what the depth test and blending did.
 struct TracePixel {
-    int x = -1, y = -1;
     TracePixel() {
         if (const char *s = std::getenv("LIGHTLAB_TRACE_PIXEL")) {
-            if (std::sscanf(s, "%d,%d", &x, &y) != 2) x = y = -1;
+            if (std::sscanf(s, "%d,%d", &g_trace_x, &g_trace_y) != 2) g_trace_x = g_trace_y = -1;
         }
     }
-} g_trace;
+};
 
 // c·f/255 for 8-bit values, llvmpipe's lp_build_mul_norm (with its
 // shortcuts for the factors one and zero).
@@ -66,36 +66,11 @@ int factor(GLenum f, int k, const int src[4], const int dst[4]) {
     }
 }
 
-bool depth_passes(GLenum func, uint32_t incoming, uint32_t stored) {
-    switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return incoming < stored;
-    case GL_EQUAL: return incoming == stored;
-    case GL_LEQUAL: return incoming <= stored;
-    case GL_GREATER: return incoming > stored;
-    case GL_NOTEQUAL: return incoming != stored;
-    case GL_GEQUAL: return incoming >= stored;
-    default: return true;  // GL_ALWAYS
-    }
-}
+TracePixel g_trace_setup;
 
 }  // namespace
 
-void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
-    const size_t at = static_cast<size_t>(y) * ctx.width + x;
-    const bool trace = x == g_trace.x && y == g_trace.y;
-    if (trace)
-        std::fprintf(stderr, "reference: pixel (%d,%d): fragment colour (%.9g, %.9g, %.9g, %.9g) ×255 = "
-                     "(%.6f, %.6f, %.6f, %.6f), depth 0x%06X\n", x, y, color[0], color[1], color[2], color[3],
-                     color[0] * 255.0f, color[1] * 255.0f, color[2] * 255.0f, color[3] * 255.0f, depth);
-    // §4.1.6: the depth test; with no depth buffer it always passes.
-    if (ctx.depth_test && ctx.has_depth) {
-        if (!depth_passes(ctx.depth_func, depth, ctx.depth[at])) {
-            if (trace) std::fprintf(stderr, "reference:   depth test fails (stored 0x%06X)\n", ctx.depth[at]);
-            return;
-        }
-        if (ctx.depth_writemask) ctx.depth[at] = depth;
-    }
+void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
     uint8_t *px = &ctx.color[at * 4];
     int src[4], dst[4], out[4];
     for (int k = 0; k < 4; k++) {
@@ -115,9 +90,25 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     // §4.2.2: the colour mask.
     for (int k = 0; k < 4; k++)
         if (ctx.color_writemask[k]) px[k] = static_cast<uint8_t>(out[k]);
+}
+
+void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
+    const size_t at = static_cast<size_t>(y) * ctx.width + x;
+    const bool trace = x == g_trace_x && y == g_trace_y;
     if (trace)
+        std::fprintf(stderr, "reference: pixel (%d,%d): fragment colour (%.9g, %.9g, %.9g, %.9g) ×255 = "
+                     "(%.6f, %.6f, %.6f, %.6f), depth 0x%06X\n", x, y, color[0], color[1], color[2], color[3],
+                     color[0] * 255.0f, color[1] * 255.0f, color[2] * 255.0f, color[3] * 255.0f, depth);
+    if (!depth_test(ctx, at, depth)) {
+        if (trace) std::fprintf(stderr, "reference:   depth test fails (stored 0x%06X)\n", ctx.depth[at]);
+        return;
+    }
+    write_color(ctx, at, color);
+    if (trace) {
+        const uint8_t *px = &ctx.color[at * 4];
         std::fprintf(stderr, "reference:   written (%d, %d, %d, %d)%s\n", px[0], px[1], px[2], px[3],
                      ctx.blend ? " after blending" : "");
+    }
 }
 
 }  // namespace ll::ref

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace ll::ref {
 
@@ -28,9 +29,17 @@ void clear(Context &ctx, GLbitfield mask) {
             c[k] = static_cast<uint8_t>(std::lrint(std::clamp(ctx.clear_color[k], 0.0f, 1.0f) * 255.0f));
         const bool all = ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] &&
                          ctx.color_writemask[3];
-        for (size_t i = 0; i < ctx.color.size(); i += 4)
-            for (int k = 0; k < 4; k++)
-                if (all || ctx.color_writemask[k]) ctx.color[i + k] = c[k];
+        if (all) {
+            // One 32-bit pattern, copied across the buffer.
+            uint32_t pattern;
+            std::memcpy(&pattern, c, 4);
+            uint32_t *p = reinterpret_cast<uint32_t *>(ctx.color.data());
+            std::fill(p, p + ctx.color.size() / 4, pattern);
+        } else {
+            for (size_t i = 0; i < ctx.color.size(); i += 4)
+                for (int k = 0; k < 4; k++)
+                    if (ctx.color_writemask[k]) ctx.color[i + k] = c[k];
+        }
     }
     if ((mask & GL_DEPTH_BUFFER_BIT) && ctx.has_depth && ctx.depth_writemask) {
         const double d = std::clamp(ctx.clear_depth, 0.0, 1.0);

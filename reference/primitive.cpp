@@ -18,6 +18,12 @@ namespace {
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
                    const ProcessedVertex &c, const ProcessedVertex &provoking) {
     const bool is_flat = ctx.shade_model == GL_FLAT;
+    const bool filled_fast = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL && !is_flat &&
+                             point_inside(a) && point_inside(b) && point_inside(c);
+    if (filled_fast) {  // the common case, without copies
+        raster_triangle(ctx, to_window(ctx, a), to_window(ctx, b), to_window(ctx, c), false);
+        return;
+    }
     std::vector<ProcessedVertex> poly = {a, b, c};
     if (is_flat) {
         // §2.14.7: every vertex takes the provoking vertex's colours.
@@ -61,6 +67,11 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         } else {
             for (auto &p : wv) raster_point(ctx, p, face);
         }
+        return;
+    }
+    // Inside the view volume: no clipping to do.
+    if (point_inside(poly[0]) && point_inside(poly[1]) && point_inside(poly[2])) {
+        raster_triangle(ctx, to_window(ctx, poly[0]), to_window(ctx, poly[1]), to_window(ctx, poly[2]), is_flat);
         return;
     }
     // §2.12: clip as a polygon; the pieces are drawn as a fan from the first

@@ -11,12 +11,24 @@
 //    perspective-correct through 1/w;
 //  - depth to 24 bits by round-to-nearest-even of 16777215·z.
 #include "float_ops.h"
+#include "fragment.h"
 #include "pipeline.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace ll::ref {
+// This file is compiled twice: as itself (a·b + c rounded twice) and as
+// raster_fma.cpp with -mfma (LL_RASTER_FMA: one rounding, where llvmpipe's
+// JIT fuses on an FMA CPU). raster_dispatch.cpp picks one at run time.
+#ifdef LL_RASTER_FMA
+#define LL_RASTER_NS fused
+#define LL_FMA(a, b, c) __builtin_fmaf((a), (b), (c))
+#else
+#define LL_RASTER_NS unfused
+#define LL_FMA(a, b, c) ((a) * (b) + (c))
+#endif
+
+namespace ll::ref::LL_RASTER_NS {
 
 namespace {
 
@@ -30,7 +42,7 @@ uint32_t depth24(float z) {
 struct Plane {
     float a0 = 0, dadx = 0, dady = 0;
     // llvmpipe evaluates per pixel: fma(dady, y, fma(dadx, x, a0)).
-    float at(float x, float y) const { return fmuladd(dady, y, fmuladd(dadx, x, a0)); }
+    float at(float x, float y) const { return LL_FMA(dady, y, LL_FMA(dadx, x, a0)); }
 };
 
 // lp_state_setup.c: the coefficients from three vertex values.
@@ -53,14 +65,13 @@ Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
     return c;
 }
 
+// ⌊a/b⌋ for b > 0.
+long long floor_div(long long a, long long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
 // util_iround: round half away from zero (lines and points snap this way).
 int iround(float f) { return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f); }
 
 }  // namespace
-
-bool uses_secondary(const Context &ctx) {
-    return ctx.lighting && ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
-}
 
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     // §2.11.1: x_w = (p_x/2)·x_d + o_x. Mesa: scale = (w/2, −h/2, (f−n)/2),
@@ -77,7 +88,7 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     float w[3];
     for (int k = 0; k < 3; k++) {
         const float nd = v.clip[k] * oow;
-        w[k] = v.from_clipping ? nd * scale[k] + translate[k] : fmuladd(nd, scale[k], translate[k]);
+        w[k] = v.from_clipping ? nd * scale[k] + translate[k] : LL_FMA(nd, scale[k], translate[k]);
     }
     WindowVertex out;
     out.x = w[0];
@@ -144,6 +155,9 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     s.dx01o = dx01 * ooa;
     s.dy01o = dy01 * ooa;
     const float w_values[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
+    // With every 1/w exactly 1 (no perspective) the divide by the
+    // interpolated 1/w is a division by exactly 1: skip it, same result.
+    const bool perspective = !(w_values[0] == 1.0f && w_values[1] == 1.0f && w_values[2] == 1.0f);
     const Plane w_plane = s.plane(w_values);
     const float z_values[3] = {v[0]->z, v[1]->z, v[2]->z};
     const Plane z_plane = s.plane(z_values);
@@ -162,29 +176,48 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     }
 
     for (int py = y0; py <= y1; py++) {
-        long long row[3];
-        for (int i = 0; i < 3; i++) row[i] = e[i].c + e[i].dcdy * 256 * py;
+        // Each edge keeps the pixels with A − k·px > 0, A = c + dcdy·256·py,
+        // k = dcdx·256: an interval of px, found exactly with integer floor
+        // division. Their intersection is this row's span; every pixel in it
+        // passes all three edge tests.
+        long long lo = x0, hi = x1;
+        for (int i = 0; i < 3 && lo <= hi; i++) {
+            const long long A = e[i].c + e[i].dcdy * 256 * py, k = e[i].dcdx * 256;
+            if (k > 0) hi = std::min(hi, floor_div(A - 1, k));
+            else if (k < 0) lo = std::max(lo, floor_div(-A, -k) + 1);
+            else if (A <= 0) lo = hi + 1;
+        }
         const float fy = static_cast<float>(py);
-        for (int px = x0; px <= x1; px++) {
-            bool inside = true;
-            for (int i = 0; i < 3 && inside; i++) inside = row[i] - e[i].dcdx * 256 * px > 0;
-            if (!inside) continue;
+        const size_t row_at = static_cast<size_t>(py) * ctx.width;
+        for (int px = static_cast<int>(lo); px <= hi; px++) {
             const float fx = static_cast<float>(px);
-            Vec4 col;
-            if (flat) {
-                // GL_FLAT: a constant, the provoking (last) vertex's colour.
-                col = v[2]->color[face];
-                if (secondary) col = color_sum(col, v[2]->secondary[face]);
-            } else {
-                const float oow = 1.0f / w_plane.at(fx, fy);
-                for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(fx, fy) * oow;
-                if (secondary) {
-                    Vec4 s2{0, 0, 0, 0};
-                    for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(fx, fy) * oow;
-                    col = color_sum(col, s2);
+            const uint32_t depth = depth24(z_plane.at(fx, fy));
+            auto color_at = [&] {
+                Vec4 col;
+                if (flat) {
+                    // GL_FLAT: a constant, the provoking (last) vertex's colour.
+                    col = v[2]->color[face];
+                    if (secondary) col = color_sum(col, v[2]->secondary[face]);
+                } else {
+                    const float oow = perspective ? 1.0f / w_plane.at(fx, fy) : 1.0f;
+                    for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(fx, fy) * oow;
+                    if (secondary) {
+                        Vec4 s2{0, 0, 0, 0};
+                        for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(fx, fy) * oow;
+                        col = color_sum(col, s2);
+                    }
                 }
+                return col;
+            };
+            if (px == g_trace_x && py == g_trace_y) {
+                fragment(ctx, px, py, depth, color_at());  // the traced, slow path
+                continue;
             }
-            fragment(ctx, px, py, depth24(z_plane.at(fx, fy)), col);
+            // The depth test first (as llvmpipe's early depth test): colours
+            // are only computed for fragments that pass.
+            const size_t at = row_at + px;
+            if (!depth_test(ctx, at, depth)) continue;
+            write_color(ctx, at, color_at());
         }
     }
 }
@@ -240,4 +273,7 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     fragment(ctx, px, py, depth24(p.z), col);
 }
 
-}  // namespace ll::ref
+}  // namespace ll::ref::LL_RASTER_NS
+
+#undef LL_RASTER_NS
+#undef LL_FMA

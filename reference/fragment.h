@@ -1,0 +1,45 @@
+// Per-fragment operations (GL 2.1 §4.1), the parts the rasterizer calls for
+// every pixel, inline. fragment.cpp has the rest and documents the stage.
+#pragma once
+
+#include "float_ops.h"
+#include "pipeline.h"
+
+#include <cmath>
+
+namespace ll::ref {
+
+// LIGHTLAB_TRACE_PIXEL's pixel, or (−1, −1).
+extern int g_trace_x, g_trace_y;
+
+// §4.1.6 the depth test for the pixel at `at` (y·width + x); writes the
+// depth when it passes and writing is on. With no depth buffer it passes.
+inline bool depth_test(Context &ctx, size_t at, uint32_t depth) {
+    if (!ctx.depth_test || !ctx.has_depth) return true;
+    const uint32_t stored = ctx.depth[at];
+    bool pass;
+    switch (ctx.depth_func) {
+    case GL_NEVER: pass = false; break;
+    case GL_LESS: pass = depth < stored; break;
+    case GL_EQUAL: pass = depth == stored; break;
+    case GL_LEQUAL: pass = depth <= stored; break;
+    case GL_GREATER: pass = depth > stored; break;
+    case GL_NOTEQUAL: pass = depth != stored; break;
+    case GL_GEQUAL: pass = depth >= stored; break;
+    default: pass = true; break;  // GL_ALWAYS
+    }
+    if (pass && ctx.depth_writemask) ctx.depth[at] = depth;
+    return pass;
+}
+
+// §4.1.8-§4.2.2 blending, the colour mask and the write.
+void write_color_slow(Context &ctx, size_t at, const Vec4 &color);
+inline void write_color(Context &ctx, size_t at, const Vec4 &color) {
+    if (ctx.blend || !(ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] && ctx.color_writemask[3]))
+        return write_color_slow(ctx, at, color);
+    uint8_t *px = &ctx.color[at * 4];
+    // RNE(fl(255·c)) after clamping (lp_bld_conv.c).
+    for (int k = 0; k < 4; k++) px[k] = static_cast<uint8_t>(std::lrint(clamp01(color[k]) * 255.0f));
+}
+
+}  // namespace ll::ref
