@@ -38,17 +38,15 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     int face = 0;
     if (!filled) {
         // glPolygonMode needs the facing before the triangle becomes lines or
-        // points (Mesa's draw module decides it from the float window
-        // coordinates). §2.14.1 eq. 2.6: a = ½·Σ x_i·y_{i⊕1} − x_{i⊕1}·y_i in
-        // GL's y-up coordinates; ours run down, so the sign is reversed.
+        // points. Mesa's draw module decides it from the float window
+        // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), zero area culled,
+        // det < 0 counter-clockwise (our y runs down).
         WindowVertex w[3];
         for (int i = 0; i < 3; i++) w[i] = to_window(ctx, poly[i]);
-        float area = 0;
-        for (int i = 0; i < 3; i++) {
-            const int j = (i + 1) % 3;
-            area += w[i].x * w[j].y - w[j].x * w[i].y;
-        }
-        const bool front = (ctx.front_face == GL_CCW) == (area < 0);
+        const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
+        const float det = ex * fy - ey * fx;
+        if (det == 0.0f) return;
+        const bool front = (ctx.front_face == GL_CCW) == (det < 0);
         if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
             return;
         face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;

@@ -9,7 +9,9 @@
 //    left or a bottom edge (in GL's y-up terms);
 //  - attributes from float plane equations a = a0 + dadx·x + dady·y,
 //    perspective-correct through 1/w;
-//  - depth to 24 bits by round-to-nearest-even of 16777215·z.
+//  - depth to 24 bits by round-to-nearest-even of 16777215·z;
+//  - lines as one-pixel-wide parallelograms whose ends follow the
+//    diamond-exit rule, points at the pixel holding the snapped point.
 #include "float_ops.h"
 #include "fragment.h"
 #include "pipeline.h"
@@ -222,40 +224,164 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     }
 }
 
-void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face) {
-    // §3.4.1, the diamond-exit rule for width 1, stepping along the major
-    // axis: at each major-axis pixel centre between the end points (half
-    // open at the end), the pixel whose centre is nearest the line.
-    // (llvmpipe emulates the rule with a parallelogram; see the note in
-    // tests/test_conformance.cpp on where the two differ.)
-    const float dx = b.x - a.x, dy = b.y - a.y;
-    if (dx * dx + dy * dy == 0.0f) return;
-    const bool x_major = std::fabs(dx) >= std::fabs(dy);
-    const float len = x_major ? dx : dy;
-    const float start = x_major ? a.x : a.y, end = x_major ? b.x : b.y;
-    const int step = len > 0 ? 1 : -1;
-    int first, last;
-    if (len > 0) {
-        first = static_cast<int>(std::ceil(start - 0.5f));
-        last = static_cast<int>(std::ceil(end - 0.5f)) - 1;
+namespace {
+
+// frac(f) = f − ⌊f⌋; "positive" is v ≥ 0.
+float frac(float f) { return f - std::floor(f); }
+bool positive(float v) { return v >= 0.0f; }
+
+// §3.4.1's diamond-exit rule, decided as llvmpipe decides it: does the
+// segment produce a fragment at its first end point (`start`) and at its
+// last (`end`)? `along`/`across` are the end point's offsets from its
+// pixel centre along the major and the minor axis, `d_along`/`d_across`
+// the segment's first-minus-last deltas, `frac_across` the end point's
+// fractional minor coordinate, `slope` d_across/d_along. `end_inclusive`
+// is llvmpipe's one asymmetry: a y-major line's end counts an
+// intersection at exactly 0.
+bool draws_start(float xoff, float yoff, float dx, float dy, float frac_minor, float slope, bool x_major) {
+    if (std::fabs(xoff) + std::fabs(yoff) < 0.5f) return true;  // starts inside the diamond
+    if (x_major) {
+        if (positive(xoff) == positive(-dx)) return false;  // behind the start
+        if (positive(-yoff) != positive(dy)) return true;
     } else {
-        first = static_cast<int>(std::floor(start - 0.5f));
-        last = static_cast<int>(std::floor(end - 0.5f)) + 1;
+        if (positive(-yoff) == positive(dy)) return false;
+        if (positive(xoff) != positive(-dx)) return true;
     }
-    const bool secondary = uses_secondary(ctx);
-    for (int m = first; step > 0 ? m <= last : m >= last; m += step) {
-        const float t = ((static_cast<float>(m) + 0.5f) - start) / len;
-        const float minor = x_major ? a.y + t * dy : a.x + t * dx;
-        const int mi = static_cast<int>(std::floor(minor));
-        const int px = x_major ? m : mi, py = x_major ? mi : m;
-        if (px < 0 || py < 0 || px >= ctx.width || py >= ctx.height) continue;
-        Vec4 col, s2;
-        for (int k = 0; k < 4; k++) {
-            col[k] = flat ? b.color[face][k] : a.color[face][k] + t * (b.color[face][k] - a.color[face][k]);
-            s2[k] = flat ? b.secondary[face][k] : a.secondary[face][k] + t * (b.secondary[face][k] - a.secondary[face][k]);
+    const float hit = frac_minor + (x_major ? xoff : yoff) * slope;  // where it crosses the centre line
+    return hit < 1.0f && hit > 0.0f;
+}
+
+bool draws_end(float xoff, float yoff, float dx, float dy, float frac_minor, float slope, bool x_major) {
+    if (std::fabs(xoff) + std::fabs(yoff) < 0.5f) return false;  // ends inside the diamond
+    if (x_major) {
+        if (positive(xoff) != positive(-dx)) return false;
+        if (positive(-yoff) == positive(dy)) return true;
+    } else {
+        if (positive(-yoff) != positive(dy)) return false;
+        if (positive(xoff) == positive(-dx)) return true;
+    }
+    const float hit = frac_minor + (x_major ? xoff : yoff) * slope;
+    return x_major ? (hit < 1.0f && hit > 0.0f) : (hit < 1.0f && hit >= 0.0f);
+}
+
+}  // namespace
+
+void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face) {
+    // §3.4.1, width 1. llvmpipe (lp_setup_line.c) draws a segment as a
+    // parallelogram one pixel wide across its minor axis, rasterized with
+    // the triangles' edge rule, and moves its two ends along the line by
+    // the amount that makes it start and stop where GL's diamond-exit rule
+    // does. These are the same decisions, in the same float arithmetic.
+    float dx = a.x - b.x, dy = a.y - b.y;  // first minus last
+    const float len2 = dx * dx + dy * dy;
+    if (len2 == 0.0f) return;
+    const float one_over_len2 = 1.0f / len2;
+    const WindowVertex *v1 = &a, *v2 = &b;  // attributes always use a and b unswapped
+    float xd1 = a.x - std::floor(a.x) - 0.5f, yd1 = a.y - std::floor(a.y) - 0.5f;
+    float xd2 = b.x - std::floor(b.x) - 0.5f, yd2 = b.y - std::floor(b.y) - 0.5f;
+    float off1x = 0, off1y = 0, off2x = 0, off2y = 0;  // shifts of the first and last end
+    float coef_dx = dx, coef_dy = dy;                  // the attribute gradient's direction
+    const bool x_major = std::fabs(dx) >= std::fabs(dy);
+    long long X[4], Y[4];
+    constexpr int kHalfWidth = 128;  // half of one pixel in 1/256
+    if (x_major) {
+        const float slope = dy / dx;
+        if (yd2 == -0.5f && dy < 0) yd2 = 0.5f;
+        const bool start = draws_start(xd1, yd1, dx, dy, frac(a.y), slope, true);
+        const bool end = draws_end(xd2, yd2, dx, dy, frac(b.y), slope, true);
+        const bool would_start = positive(-xd1) != positive(dx);
+        const bool would_end = positive(xd2) == positive(-dx) || xd2 == 0;
+        coef_dx = dx * (1 + slope * slope);
+        coef_dy = 0;
+        if (dx < 0) {  // draw from left to right: the last end is now first
+            std::swap(v1, v2);
+            if (would_start != start) off2x = -xd1 - 0.5f, off2y = off2x * slope;
+            if (would_end != end) off1x = -xd2 - 0.5f, off1y = off1x * slope;
+        } else {
+            if (would_start != start) off1x = -xd1 + 0.5f, off1y = off1x * slope;
+            if (would_end != end) off2x = -xd2 + 0.5f, off2y = off2x * slope;
         }
-        if (secondary) col = color_sum(col, s2);
-        fragment(ctx, px, py, depth24(a.z + t * (b.z - a.z)), col);
+        const long long x1 = iround((v1->x + off1x - 0.5f) * 256.0f), x2 = iround((v2->x + off2x - 0.5f) * 256.0f);
+        const long long y1 = iround((v1->y + off1y - 0.5f) * 256.0f), y2 = iround((v2->y + off2y - 0.5f) * 256.0f);
+        const long long xs[4] = {x1, x2, x2, x1}, ys[4] = {y1 - kHalfWidth, y2 - kHalfWidth, y2 + kHalfWidth, y1 + kHalfWidth};
+        std::copy(xs, xs + 4, X);
+        std::copy(ys, ys + 4, Y);
+    } else {
+        const float slope = dx / dy;
+        if (xd2 == -0.5f && dx < 0) xd2 = 0.5f;
+        const bool start = draws_start(xd1, yd1, dx, dy, frac(a.x), slope, false);
+        const bool end = draws_end(xd2, yd2, dx, dy, frac(b.x), slope, false);
+        const bool would_start = positive(yd1) == positive(dy);
+        const bool would_end = positive(-yd2) == positive(dy) || yd2 == 0;
+        coef_dx = 0;
+        coef_dy = dy * (1 + slope * slope);
+        if (dy > 0) {  // draw from the top down: the last end is now first
+            std::swap(v1, v2);
+            if (would_start != start) off2y = -yd1 + 0.5f, off2x = off2y * slope;
+            if (would_end != end) off1y = -yd2 + 0.5f, off1x = off1y * slope;
+        } else {
+            if (would_start != start) off1y = -yd1 - 0.5f, off1x = off1y * slope;
+            if (would_end != end) off2y = -yd2 - 0.5f, off2x = off2y * slope;
+        }
+        const long long x1 = iround((v1->x + off1x - 0.5f) * 256.0f), x2 = iround((v2->x + off2x - 0.5f) * 256.0f);
+        const long long y1 = iround((v1->y + off1y - 0.5f) * 256.0f), y2 = iround((v2->y + off2y - 0.5f) * 256.0f);
+        const long long xs[4] = {x1 - kHalfWidth, x2 - kHalfWidth, x2 + kHalfWidth, x1 + kHalfWidth}, ys[4] = {y1, y2, y2, y1};
+        std::copy(xs, xs + 4, X);
+        std::copy(ys, ys + 4, Y);
+    }
+    // Four edges, 0→1→2→3→0, with the triangles' rule and bias.
+    struct Edge { long long dcdx, dcdy, c; } e[4];
+    for (int i = 0; i < 4; i++) {
+        const int j = (i + 1) % 4;
+        e[i].dcdx = Y[i] - Y[j];
+        e[i].dcdy = X[i] - X[j];
+        e[i].c = e[i].dcdx * X[i] - e[i].dcdy * Y[i];
+        if (e[i].dcdx < 0 || (e[i].dcdx == 0 && e[i].dcdy < 0)) e[i].c += 1;
+    }
+    const int bx0 = std::max<long long>(0, (std::min({X[0], X[1], X[2], X[3]}) + 255) >> 8);
+    const int bx1 = std::min<long long>(ctx.width - 1, ((std::max({X[0], X[1], X[2], X[3]}) + 255) >> 8) - 1);
+    const int by0 = std::max<long long>(0, (std::min({Y[0], Y[1], Y[2], Y[3]}) + 256) >> 8);
+    const int by1 = std::min<long long>(ctx.height - 1, ((std::max({Y[0], Y[1], Y[2], Y[3]}) + 256) >> 8) - 1);
+
+    // Attributes vary along the major axis only: dadx = (a1 − a2)·coef_dx/len²,
+    // from the unswapped end points, the first of which anchors a0.
+    auto plane = [&](float a1, float a2) {
+        Plane p;
+        const float da = a1 - a2;
+        p.dadx = da * coef_dx * one_over_len2;
+        p.dady = da * coef_dy * one_over_len2;
+        p.a0 = a1 - (p.dadx * (a.x - 0.5f) + p.dady * (a.y - 0.5f));
+        return p;
+    };
+    const Plane w_plane = plane(a.inv_w, b.inv_w), z_plane = plane(a.z, b.z);
+    const bool perspective = !(a.inv_w == 1.0f && b.inv_w == 1.0f);
+    const bool secondary = uses_secondary(ctx);
+    Plane cp[4], sp[3];
+    for (int k = 0; k < 4; k++) cp[k] = plane(a.color[face][k] * a.inv_w, b.color[face][k] * b.inv_w);
+    for (int k = 0; k < 3; k++) sp[k] = plane(a.secondary[face][k] * a.inv_w, b.secondary[face][k] * b.inv_w);
+
+    for (int py = by0; py <= by1; py++) {
+        for (int px = bx0; px <= bx1; px++) {
+            bool inside = true;
+            for (int i = 0; i < 4 && inside; i++)
+                inside = e[i].c + e[i].dcdy * 256 * py - e[i].dcdx * 256 * px > 0;
+            if (!inside) continue;
+            const float fx = static_cast<float>(px), fy = static_cast<float>(py);
+            Vec4 col;
+            if (flat) {
+                col = b.color[face];  // the segment's second vertex (§2.14.7)
+                if (secondary) col = color_sum(col, b.secondary[face]);
+            } else {
+                const float oow = perspective ? 1.0f / w_plane.at(fx, fy) : 1.0f;
+                for (int k = 0; k < 4; k++) col[k] = cp[k].at(fx, fy) * oow;
+                if (secondary) {
+                    Vec4 s2{0, 0, 0, 0};
+                    for (int k = 0; k < 3; k++) s2[k] = sp[k].at(fx, fy) * oow;
+                    col = color_sum(col, s2);
+                }
+            }
+            fragment(ctx, px, py, depth24(z_plane.at(fx, fy)), col);
+        }
     }
 }
 

@@ -104,3 +104,9 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS})
 endforeach()
 add_test(NAME conformance.gl-errors COMMAND $<TARGET_FILE:test_conformance> gl-errors)
 set_tests_properties(conformance.gl-errors PROPERTIES LABELS conformance)
+
+# --- the reference's stages, in process ---------------------------------------
+add_executable(test_reference test_reference.cpp)
+target_link_libraries(test_reference PRIVATE lightlab_runtime GTest::gtest_main)
+add_test(NAME unit.reference COMMAND $<TARGET_FILE:test_reference>)
+set_tests_properties(unit.reference PROPERTIES LABELS unit)

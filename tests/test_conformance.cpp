@@ -44,11 +44,6 @@ const Expected kExpected[] = {
      "1 pixel, 1 LSB: 255·g = 209.49994 in the reference (LIGHTLAB_TRACE_PIXEL=248,317), 0.00006 LSB below "
      "the boundary; a last-bit difference in three lights' sum"},
     {"colored-lights", "egl-llvmpipe", 1, 1, "as osmesa-llvmpipe"},
-    {"lines-points", "osmesa-llvmpipe", 300, 255,
-     "the triangles and points are identical; the lines are not: the reference draws GL's diamond-exit "
-     "rule directly, llvmpipe emulates it with a parallelogram (lp_setup_line.c) that picks other pixels "
-     "at some ends and steps; each such pixel is line against background (255)"},
-    {"lines-points", "egl-llvmpipe", 300, 255, "as osmesa-llvmpipe"},
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
@@ -65,7 +60,7 @@ const Expected kExpected[] = {
     {"perspective-clip", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
     {"local-viewer", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
     {"normalize-scale", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
-    {"lines-points", "osmesa-softpipe", 4283, 255,
+    {"lines-points", "osmesa-softpipe", 4429, 255,
      "softpipe's lines and points cover other pixels than llvmpipe's and the reference's (line against "
      "background: 255 LSB)"},
     {"alpha-blend", "osmesa-softpipe", 114989, 98,
