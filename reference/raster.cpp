@@ -67,6 +67,21 @@ Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
     return c;
 }
 
+// The edge from (Xi, Yi) to (Xj, Yj), in 1/256 pixel: pixel (px, py) is
+// inside when c + dcdy·256·py − dcdx·256·px > 0. The +1 bias keeps centres
+// exactly on left edges and on (GL-)bottom edges (bottom_edge_rule).
+struct Edge {
+    long long dcdx, dcdy, c;
+};
+Edge make_edge(long long xi, long long yi, long long xj, long long yj) {
+    Edge e;
+    e.dcdx = yi - yj;
+    e.dcdy = xi - xj;
+    e.c = e.dcdx * xi - e.dcdy * yi;
+    if (e.dcdx < 0 || (e.dcdx == 0 && e.dcdy < 0)) e.c += 1;
+    return e;
+}
+
 // ⌊a/b⌋ for b > 0.
 long long floor_div(long long a, long long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
@@ -128,16 +143,9 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         return;
     const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
 
-    // Edge i from vertex i to i+1: E(px,py) = c + dcdy·256·py − dcdx·256·px > 0
-    // inside; the +1 bias includes left and (GL-)bottom edges.
-    struct Edge { long long dcdx, dcdy, c; } e[3];
-    for (int i = 0; i < 3; i++) {
-        const int j = (i + 1) % 3;
-        e[i].dcdx = Y[i] - Y[j];
-        e[i].dcdy = X[i] - X[j];
-        e[i].c = e[i].dcdx * X[i] - e[i].dcdy * Y[i];
-        if (e[i].dcdx < 0 || (e[i].dcdx == 0 && e[i].dcdy < 0)) e[i].c += 1;
-    }
+    // Edge i runs from vertex i to vertex i+1.
+    Edge e[3];
+    for (int i = 0; i < 3; i++) e[i] = make_edge(X[i], Y[i], X[(i + 1) % 3], Y[(i + 1) % 3]);
     // The bounding box, exact for this fill rule, clipped to the framebuffer.
     const int x0 = std::max<long long>(0, std::min({X[0], X[1], X[2]}) >> 8);
     const int x1 = std::min<long long>(ctx.width - 1, (std::max({X[0], X[1], X[2]}) - 1) >> 8);
@@ -330,14 +338,8 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
         std::copy(ys, ys + 4, Y);
     }
     // Four edges, 0→1→2→3→0, with the triangles' rule and bias.
-    struct Edge { long long dcdx, dcdy, c; } e[4];
-    for (int i = 0; i < 4; i++) {
-        const int j = (i + 1) % 4;
-        e[i].dcdx = Y[i] - Y[j];
-        e[i].dcdy = X[i] - X[j];
-        e[i].c = e[i].dcdx * X[i] - e[i].dcdy * Y[i];
-        if (e[i].dcdx < 0 || (e[i].dcdx == 0 && e[i].dcdy < 0)) e[i].c += 1;
-    }
+    Edge e[4];
+    for (int i = 0; i < 4; i++) e[i] = make_edge(X[i], Y[i], X[(i + 1) % 4], Y[(i + 1) % 4]);
     const int bx0 = std::max<long long>(0, (std::min({X[0], X[1], X[2], X[3]}) + 255) >> 8);
     const int bx1 = std::min<long long>(ctx.width - 1, ((std::max({X[0], X[1], X[2], X[3]}) + 255) >> 8) - 1);
     const int by0 = std::max<long long>(0, (std::min({Y[0], Y[1], Y[2], Y[3]}) + 256) >> 8);

@@ -110,3 +110,11 @@ add_executable(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE lightlab_runtime GTest::gtest_main)
 add_test(NAME unit.reference COMMAND $<TARGET_FILE:test_reference>)
 set_tests_properties(unit.reference PROPERTIES LABELS unit)
+
+# --- a GL call lightlab lacks is a build error that names it -----------------
+add_executable(uses-glTexImage2D EXCLUDE_FROM_ALL missing/uses-glTexImage2D.c)
+target_link_libraries(uses-glTexImage2D PRIVATE lightlab::runtime)
+add_test(NAME cli.missing-gl-call
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses-glTexImage2D)
+set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "undefined reference to .glTexImage2D'")
