@@ -201,7 +201,13 @@ void APIENTRY Translatef(GLfloat x, GLfloat y, GLfloat z) {
 void APIENTRY Translated(GLdouble x, GLdouble y, GLdouble z) {
     Translatef(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
-void APIENTRY Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { mult(rotation(a, x, y, z)); }
+void APIENTRY Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+    if (a == 0.0f) {  // Mesa changes nothing for a zero angle
+        outside_begin_end(current());
+        return;
+    }
+    mult(rotation(a, x, y, z));
+}
 void APIENTRY Rotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
     mult(rotation(static_cast<float>(a), static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
 }

@@ -4,64 +4,99 @@
 // (position, colours), t from the plane distances.
 #include "pipeline.h"
 
+#include <cmath>
+
 #include <cstddef>
 
 namespace ll::ref {
 
 namespace {
 
-// Signed distance to plane k (inside ≥ 0): w ± coordinate.
+// The six planes in the order Mesa's draw module clips against them
+// (draw_context.c): x ≤ w, x ≥ −w, y ≤ w, y ≥ −w, z ≥ −w, z ≤ w; a
+// vertex's distance to plane k is dot4(clip, plane_k), summed left to right.
+constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
+
 float distance(const ProcessedVertex &v, int k) {
-    const int axis = k / 2;
-    return (k % 2 == 0) ? v.clip[3] + v.clip[axis] : v.clip[3] - v.clip[axis];
+    const float *p = kPlanes[k];
+    return v.clip[0] * p[0] + v.clip[1] * p[1] + v.clip[2] * p[2] + v.clip[3] * p[3];
 }
 
-Vec4 lerp(const Vec4 &in, const Vec4 &out, float t) {
+// Which planes a vertex is strictly outside of (bit k: plane k).
+unsigned outside_mask(const ProcessedVertex &v) {
+    const float x = v.clip[0], y = v.clip[1], z = v.clip[2], w = v.clip[3];
+    return (x > w ? 1u : 0u) | (0 > x + w ? 2u : 0u) | (y > w ? 4u : 0u) | (0 > y + w ? 8u : 0u) |
+           (0 > z + w ? 16u : 0u) | (z > w ? 32u : 0u);
+}
+
+// out + t·(in − out), for every component.
+Vec4 lerp(float t, const Vec4 &out, const Vec4 &in) {
     Vec4 r;
-    for (int i = 0; i < 4; i++) r[i] = in[i] + t * (out[i] - in[i]);
+    for (int i = 0; i < 4; i++) r[i] = out[i] + t * (in[i] - out[i]);
     return r;
 }
 
-ProcessedVertex intersect(const ProcessedVertex &in, const ProcessedVertex &out, float d_in, float d_out) {
-    const float t = d_in / (d_in - d_out);
-    ProcessedVertex r = in;
+// The vertex on the plane between `out` and `in`, t measured from `out`.
+ProcessedVertex interpolate(float t, const ProcessedVertex &out, const ProcessedVertex &in) {
+    ProcessedVertex r = out;
     r.from_clipping = true;
-    r.clip = lerp(in.clip, out.clip, t);
-    r.eye = lerp(in.eye, out.eye, t);
-    r.front = lerp(in.front, out.front, t);
-    r.back = lerp(in.back, out.back, t);
-    r.front_secondary = lerp(in.front_secondary, out.front_secondary, t);
-    r.back_secondary = lerp(in.back_secondary, out.back_secondary, t);
+    r.clip = lerp(t, out.clip, in.clip);
+    r.eye = lerp(t, out.eye, in.eye);
+    r.front = lerp(t, out.front, in.front);
+    r.back = lerp(t, out.back, in.back);
+    r.front_secondary = lerp(t, out.front_secondary, in.front_secondary);
+    r.back_secondary = lerp(t, out.back_secondary, in.back_secondary);
     return r;
+}
+
+// The crossing of the edge prev → vert (distances dp_prev, dp), computed
+// from the end nearer the plane, as draw_pipe_clip.c does.
+ProcessedVertex crossing(const ProcessedVertex &prev, float dp_prev, const ProcessedVertex &vert, float dp) {
+    const float denom = dp - dp_prev;
+    if (dp < 0.0f)  // leaving
+        return -dp < dp_prev ? interpolate(dp / denom, vert, prev) : interpolate(-dp_prev / denom, prev, vert);
+    return -dp_prev < dp ? interpolate(-dp_prev / denom, prev, vert) : interpolate(dp / denom, vert, prev);
 }
 
 }  // namespace
 
 std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly) {
-    bool all_inside = true;
-    for (const auto &v : poly)
-        for (int k = 0; k < 6; k++) all_inside &= distance(v, k) >= 0;
-    if (all_inside) return poly;
-    std::vector<ProcessedVertex> cur = poly;
-    for (int k = 0; k < 6 && !cur.empty(); k++) {
-        std::vector<ProcessedVertex> next;
-        for (std::size_t i = 0; i < cur.size(); i++) {
-            const ProcessedVertex &a = cur[i], &b = cur[(i + 1) % cur.size()];
-            const float da = distance(a, k), db = distance(b, k);
-            if (da >= 0) next.push_back(a);
-            if ((da >= 0) != (db >= 0)) next.push_back(da >= 0 ? intersect(a, b, da, db) : intersect(b, a, db, da));
+    unsigned mask = 0;
+    for (const auto &v : poly) mask |= outside_mask(v);
+    if (mask == 0) return poly;
+    std::vector<ProcessedVertex> in = poly, out;
+    for (int k = 0; k < 6 && in.size() >= 3; k++) {
+        if (!(mask & (1u << k))) continue;
+        out.clear();
+        const size_t n = in.size();
+        float dp_prev = distance(in[0], k);
+        if (!std::isfinite(dp_prev)) return {};
+        for (size_t i = 1; i <= n; i++) {
+            const ProcessedVertex &prev = in[i - 1], &vert = in[i % n];
+            const float dp = distance(vert, k);
+            if (!std::isfinite(dp)) return {};
+            bool crosses;
+            if (dp_prev >= 0.0f) {
+                out.push_back(prev);
+                crosses = dp < 0.0f;
+            } else {
+                crosses = !(dp < 0.0f);
+            }
+            if (crosses) out.push_back(crossing(prev, dp_prev, vert, dp));
+            dp_prev = dp;
         }
-        cur.swap(next);
+        in.swap(out);
     }
-    return cur;
+    if (in.size() < 3) return {};
+    return in;
 }
 
 bool clip_line(ProcessedVertex &a, ProcessedVertex &b) {
     for (int k = 0; k < 6; k++) {
         const float da = distance(a, k), db = distance(b, k);
         if (da < 0 && db < 0) return false;
-        if (da < 0) a = intersect(b, a, db, da);
-        else if (db < 0) b = intersect(a, b, da, db);
+        if (da < 0) a = crossing(b, db, a, da);
+        else if (db < 0) b = crossing(a, da, b, db);
     }
     return true;
 }

@@ -44,8 +44,10 @@ Mat4 scaling(float x, float y, float z) {
 // Rotations about a coordinate axis are built directly (as Mesa does), so
 // that their zeros are exact.
 Mat4 rotation(float angle, float x, float y, float z) {
-    const float s = static_cast<float>(std::sin(angle * M_PI / 180.0));
-    const float c = static_cast<float>(std::cos(angle * M_PI / 180.0));
+    // Mesa: the angle in radians is formed in double and rounded to float,
+    // then sinf and cosf (m_matrix.c _math_matrix_rotate).
+    const float radians = static_cast<float>(angle * M_PI / 180.0);
+    const float s = std::sin(radians), c = std::cos(radians);
     Mat4 m = identity();
     if (x == 0.0f && y == 0.0f && z != 0.0f) {
         M(m, 0, 0) = c;

@@ -52,8 +52,8 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
         if (ctx.polygon_mode[front ? 0 : 1] == GL_FILL) {
             poly = clip_polygon(poly);
-            for (std::size_t i = 1; i + 1 < poly.size(); i++)
-                raster_triangle(ctx, to_window(ctx, poly[0]), to_window(ctx, poly[i]), to_window(ctx, poly[i + 1]), is_flat);
+            for (std::size_t i = 2; i < poly.size(); i++)
+                raster_triangle(ctx, to_window(ctx, poly[i - 1]), to_window(ctx, poly[i]), to_window(ctx, poly[0]), is_flat);
             return;
         }
         const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
@@ -72,13 +72,14 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         raster_triangle(ctx, to_window(ctx, poly[0]), to_window(ctx, poly[1]), to_window(ctx, poly[2]), is_flat);
         return;
     }
-    // §2.12: clip as a polygon; the pieces are drawn as a fan from the first
-    // vertex, each deciding its facing and colours in raster_triangle.
+    // §2.12: clip as a polygon; the pieces are drawn as triangles
+    // (v[i−1], v[i], v[0]), as Mesa's clipper emits them, each deciding its
+    // facing and colours in raster_triangle.
     poly = clip_polygon(poly);
     if (poly.size() < 3) return;
     std::vector<WindowVertex> wv;
     for (auto &p : poly) wv.push_back(to_window(ctx, p));
-    for (std::size_t i = 1; i + 1 < wv.size(); i++) raster_triangle(ctx, wv[0], wv[i], wv[i + 1], is_flat);
+    for (std::size_t i = 2; i < wv.size(); i++) raster_triangle(ctx, wv[i - 1], wv[i], wv[0], is_flat);
 }
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {

@@ -1,8 +1,8 @@
 // test_conformance <program> <backend> <driver>: the program on Mesa
 // (osmesa or egl, GALLIUM_DRIVER=<driver>) against the reference, pixel by
-// pixel. The goal is bit-identical images; where a configuration is not,
-// kExpected below holds the tightest bound that holds and the reason for
-// every non-identical pixel. A failure leaves the Mesa image, the reference
+// pixel. The goal is bit-identical images, which llvmpipe (osmesa and egl)
+// reaches for every program; where softpipe does not, kExpected below holds
+// the tightest bound that holds and the reason for the differing pixels. A failure leaves the Mesa image, the reference
 // image and the error image (green equal, yellow 1 LSB, red more) in the
 // build tree and prints their paths.
 //
@@ -34,16 +34,7 @@ struct Expected {
 // other triangle.
 #define SOFTPIPE_EDGES "softpipe: 1 LSB where 255·c is near a half-integer (per-quad stepping, float division by w)"
 const Expected kExpected[] = {
-    // ---- llvmpipe (osmesa and egl give the same images)
-    {"perspective-clip", "osmesa-llvmpipe", 2, 1,
-     "2 pixels, 1 LSB: their 255·c is 62.4998 and similar in the reference (LIGHTLAB_TRACE_PIXEL=86,198): "
-     "within 0.0003 LSB of a rounding boundary, where an unmatched last-bit difference of the clipped, "
-     "perspective-divided colour decides"},
-    {"perspective-clip", "egl-llvmpipe", 2, 1, "as osmesa-llvmpipe"},
-    {"colored-lights", "osmesa-llvmpipe", 1, 1,
-     "1 pixel, 1 LSB: 255·g = 209.49994 in the reference (LIGHTLAB_TRACE_PIXEL=248,317), 0.00006 LSB below "
-     "the boundary; a last-bit difference in three lights' sum"},
-    {"colored-lights", "egl-llvmpipe", 1, 1, "as osmesa-llvmpipe"},
+    // ---- llvmpipe (osmesa and egl): every program bit-identical; no entries.
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
@@ -58,6 +49,7 @@ const Expected kExpected[] = {
      "13 edge pixels: softpipe's edge rule gives them to the neighbouring flat triangle, whose colour "
      "differs by up to 20 LSB"},
     {"perspective-clip", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
+    {"colored-lights", "osmesa-softpipe", 1, 1, SOFTPIPE_EDGES},
     {"local-viewer", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
     {"normalize-scale", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
     {"lines-points", "osmesa-softpipe", 4429, 255,
