@@ -47,22 +47,25 @@ int to_unorm8(float c) {
     return static_cast<int>(std::lrint(clamp01(c) * 255.0f));
 }
 
-// §4.1.8, Table 4.2: the factor for channel k (0-3), as an 8-bit value;
+// §4.1.8, Table 4.2: the four channels' factors for f, as 8-bit values;
 // 1 − x is 255 − x.
-int factor(GLenum f, int k, const int src[4], const int dst[4]) {
+void factors(GLenum f, const int src[4], const int dst[4], int out[4]) {
     switch (f) {
-    case GL_ZERO: return 0;
-    case GL_ONE: return 255;
-    case GL_SRC_COLOR: return src[k];
-    case GL_ONE_MINUS_SRC_COLOR: return 255 - src[k];
-    case GL_DST_COLOR: return dst[k];
-    case GL_ONE_MINUS_DST_COLOR: return 255 - dst[k];
-    case GL_SRC_ALPHA: return src[3];
-    case GL_ONE_MINUS_SRC_ALPHA: return 255 - src[3];
-    case GL_DST_ALPHA: return dst[3];
-    case GL_ONE_MINUS_DST_ALPHA: return 255 - dst[3];
-    case GL_SRC_ALPHA_SATURATE: return k == 3 ? 255 : std::min(src[3], 255 - dst[3]);
-    default: return 0;
+    case GL_ZERO: for (int k = 0; k < 4; k++) out[k] = 0; return;
+    case GL_ONE: for (int k = 0; k < 4; k++) out[k] = 255; return;
+    case GL_SRC_COLOR: for (int k = 0; k < 4; k++) out[k] = src[k]; return;
+    case GL_ONE_MINUS_SRC_COLOR: for (int k = 0; k < 4; k++) out[k] = 255 - src[k]; return;
+    case GL_DST_COLOR: for (int k = 0; k < 4; k++) out[k] = dst[k]; return;
+    case GL_ONE_MINUS_DST_COLOR: for (int k = 0; k < 4; k++) out[k] = 255 - dst[k]; return;
+    case GL_SRC_ALPHA: for (int k = 0; k < 4; k++) out[k] = src[3]; return;
+    case GL_ONE_MINUS_SRC_ALPHA: for (int k = 0; k < 4; k++) out[k] = 255 - src[3]; return;
+    case GL_DST_ALPHA: for (int k = 0; k < 4; k++) out[k] = dst[3]; return;
+    case GL_ONE_MINUS_DST_ALPHA: for (int k = 0; k < 4; k++) out[k] = 255 - dst[3]; return;
+    case GL_SRC_ALPHA_SATURATE:
+        for (int k = 0; k < 3; k++) out[k] = std::min(src[3], 255 - dst[3]);
+        out[3] = 255;
+        return;
+    default: for (int k = 0; k < 4; k++) out[k] = 0; return;
     }
 }
 
@@ -79,11 +82,10 @@ void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
     }
     // §4.1.8: C = C_s·S + C_d·D, clamped.
     if (ctx.blend) {
-        for (int k = 0; k < 4; k++) {
-            const int s = mul_norm8(src[k], factor(ctx.blend_src, k, src, dst));
-            const int d = mul_norm8(dst[k], factor(ctx.blend_dst, k, src, dst));
-            out[k] = std::min(255, s + d);
-        }
+        int sf[4], df[4];
+        factors(ctx.blend_src, src, dst, sf);
+        factors(ctx.blend_dst, src, dst, df);
+        for (int k = 0; k < 4; k++) out[k] = std::min(255, mul_norm8(src[k], sf[k]) + mul_norm8(dst[k], df[k]));
     } else {
         for (int k = 0; k < 4; k++) out[k] = src[k];
     }
