@@ -5,8 +5,14 @@ find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(FATAL_ERROR "lightlab's tests need xvfb-run for the glfw and freeglut cases: install xvfb and xauth")
 endif()
-# A screen larger than the 900x900 windows; 24-bit like a desktop.
-set(XVFB ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+# A screen larger than the 900x900 windows; 24-bit like a desktop. Each test
+# gets its own display number: `xvfb-run -a` run in parallel (ctest -j) can
+# pick the same free number twice and fail to start.
+set(LIGHTLAB_NEXT_DISPLAY 140)
+macro(lightlab_xvfb out)
+  set(${out} ${XVFB_RUN} -n ${LIGHTLAB_NEXT_DISPLAY} -s "-screen 0 1280x1024x24 -nolisten tcp")
+  math(EXPR LIGHTLAB_NEXT_DISPLAY "${LIGHTLAB_NEXT_DISPLAY} + 1")
+endmacro()
 
 foreach(b osmesa egl glfw)
   if(NOT b IN_LIST LIGHTLAB_BACKENDS)
@@ -36,6 +42,7 @@ target_link_libraries(lightlab-trace PRIVATE lightlab_runtime)
 add_executable(test_geometry test_geometry.cpp)
 target_link_libraries(test_geometry PRIVATE lltest_support GTest::gtest_main)
 add_dependencies(test_geometry freeglut-trace lightlab-trace)
+lightlab_xvfb(XVFB)
 add_test(NAME geometry.freeglut COMMAND ${XVFB} $<TARGET_FILE:test_geometry>)
 set_tests_properties(geometry.freeglut PROPERTIES LABELS unit)
 
@@ -57,6 +64,7 @@ foreach(name src IN ZIP_LISTS demo_names demo_sources)
   target_include_directories(freeglut-${name} BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/freeglut)
   target_link_libraries(freeglut-${name} PRIVATE ${FREEGLUT_LINK_LIBRARIES} ${LIBGLU} ${LIBGL} m)
   add_dependencies(test_demos ${name} freeglut-${name})
+  lightlab_xvfb(XVFB)
   add_test(NAME demo.${name} COMMAND ${XVFB} $<TARGET_FILE:test_demos> ${name})
   set_tests_properties(demo.${name} PROPERTIES LABELS demo)
 endforeach()
