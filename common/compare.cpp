@@ -82,4 +82,23 @@ std::string format_report(const CompareReport &r) {
     return buf;
 }
 
+void write_error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b, const std::string &path) {
+    const OIIO::ImageBuf e = error_image(a, b);
+    Image img;
+    img.width = e.spec().width;
+    img.height = e.spec().height;
+    img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+    e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
+    write_image(img, path);
+    std::printf("error image:         %s\n", path.c_str());
+}
+
+bool within_thresholds(const CompareReport &r, int fail_lsb, double fail_percent) {
+    const double allowed = fail_percent / 100.0 * static_cast<double>(r.pixels);
+    if (static_cast<double>(r.beyond_fail) <= allowed) return true;
+    std::printf("FAIL: %lld pixels off by more than %d LSB; at most %.0f allowed\n", r.beyond_fail, fail_lsb,
+                allowed);
+    return false;
+}
+
 }  // namespace ll

@@ -34,4 +34,12 @@ OIIO::ImageBuf error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b);
 // The report as lines of text, for a terminal.
 std::string format_report(const CompareReport &r);
 
+// Writes error_image(a, b) to `path` (through write_image: a temporary name,
+// then renamed) and prints where it is. Throws Error.
+void write_error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b, const std::string &path);
+
+// --fail LSB / --fail-percent P: true when at most P% of the pixels are off
+// by more than the report's fail_lsb; otherwise prints a FAIL line.
+bool within_thresholds(const CompareReport &r, int fail_lsb, double fail_percent);
+
 }  // namespace ll

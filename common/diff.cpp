@@ -7,25 +7,11 @@
 #include "compare.h"
 #include "runtime.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
-namespace {
-
-double number(const std::string &opt, const char *text, double lo, double hi) {
-    char *end = nullptr;
-    const double v = std::strtod(text, &end);
-    if (!*text || *end || !(v >= lo && v <= hi))
-        throw ll::Error(ll::kUsageError, opt + " " + text + ": not a number in [" +
-                                             std::to_string(lo).substr(0, 4) + ", " +
-                                             std::to_string(hi).substr(0, 5) + "]");
-    return v;
-}
-
-}  // namespace
 
 int main(int argc, char **argv) {
     ll::set_program_name(argv[0]);
@@ -50,9 +36,9 @@ int main(int argc, char **argv) {
                 diff_path = value();
                 ll::check_output_path(diff_path);
             } else if (a == "--fail") {
-                fail_lsb = static_cast<int>(number(a, value(), 0, 255));
+                fail_lsb = static_cast<int>(ll::parse_number(a, value(), 0, 255));
             } else if (a == "--fail-percent") {
-                fail_percent = number(a, value(), 0, 100);
+                fail_percent = ll::parse_number(a, value(), 0, 100);
             } else if (a.rfind("--", 0) == 0) {
                 throw ll::Error(ll::kUsageError, a + ": unknown option (see --help)");
             } else if (nfiles < 2) {
@@ -66,22 +52,8 @@ int main(int argc, char **argv) {
         auto b = ll::read_rgb8(files[1]);
         auto r = ll::compare_images(a, b, files[0], files[1], fail_lsb);
         std::fputs(ll::format_report(r).c_str(), stdout);
-        if (!diff_path.empty()) {
-            auto e = ll::error_image(a, b);
-            ll::Image img;
-            img.width = e.spec().width;
-            img.height = e.spec().height;
-            img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-            e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
-            ll::write_image(img, diff_path);
-            std::printf("error image:         %s\n", diff_path.c_str());
-        }
-        const double allowed = fail_percent / 100.0 * static_cast<double>(r.pixels);
-        if (static_cast<double>(r.beyond_fail) > allowed) {
-            std::printf("FAIL: %lld pixels off by more than %d LSB; at most %.0f allowed\n",
-                        r.beyond_fail, fail_lsb, allowed);
-            status = 1;
-        }
+        if (!diff_path.empty()) ll::write_error_image(a, b, diff_path);
+        if (!ll::within_thresholds(r, fail_lsb, fail_percent)) status = 1;
     });
     return status;
 }

@@ -128,22 +128,9 @@ int run_compare() {
                 other.c_str(), format_report(r).c_str());
     if (!o.diff_path.empty()) {
         check_output_path(o.diff_path);
-        auto e = error_image(a, b);
-        Image img;
-        img.width = e.spec().width;
-        img.height = e.spec().height;
-        img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-        e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
-        write_image(img, o.diff_path);
-        std::printf("error image:         %s\n", o.diff_path.c_str());
+        write_error_image(a, b, o.diff_path);
     }
-    const double allowed = o.fail_percent / 100.0 * static_cast<double>(r.pixels);
-    if (static_cast<double>(r.beyond_fail) > allowed) {
-        std::printf("FAIL: %lld pixels off by more than %d LSB; at most %.0f allowed\n", r.beyond_fail,
-                    o.fail_lsb, allowed);
-        return 1;
-    }
-    return 0;
+    return within_thresholds(r, o.fail_lsb, o.fail_percent) ? 0 : 1;
 }
 
 void reshape_to_window() {

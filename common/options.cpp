@@ -99,21 +99,22 @@ std::string usage_text() {
            "Exit status: 0 ok, 1 the machine can't (library, display, disk), 2 bad usage.\n";
 }
 
+double parse_number(const std::string &opt, const std::string &text, double lo, double hi) {
+    char *end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end || !(v >= lo && v <= hi))
+        throw Error(kUsageError, opt + " " + text + ": not a number from " +
+                                     std::to_string(static_cast<long long>(lo)) + " to " +
+                                     std::to_string(static_cast<long long>(hi)));
+    return v;
+}
+
 Options parse_options(int *argcp, char **argv) {
     Options o;
     if (!argcp || !argv) return o;
     set_program_name(argv[0]);
     std::vector<char *> rest;
     if (*argcp > 0) rest.push_back(argv[0]);
-    auto number = [](const std::string &opt, const std::string &text, double lo, double hi) {
-        char *end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end || !(v >= lo && v <= hi))
-            throw Error(kUsageError, opt + " " + text + ": not a number from " +
-                                         std::to_string(static_cast<long long>(lo)) + " to " +
-                                         std::to_string(static_cast<long long>(hi)));
-        return v;
-    };
 
     const std::vector<std::string> valid = {"osmesa", "egl", "glfw", "reference"};
     for (int i = 1; i < *argcp; i++) {
@@ -180,13 +181,13 @@ Options parse_options(int *argcp, char **argv) {
             o.diff_path = value;
         } else if (key == "--fail") {
             take_value();
-            o.fail_lsb = static_cast<int>(number(key, value, 0, 255));
+            o.fail_lsb = static_cast<int>(parse_number(key, value, 0, 255));
         } else if (key == "--fail-percent") {
             take_value();
-            o.fail_percent = number(key, value, 0, 100);
+            o.fail_percent = parse_number(key, value, 0, 100);
         } else if (key == "--frames") {
             take_value();
-            const double f = number(key, value, 1, 100000);
+            const double f = parse_number(key, value, 1, 100000);
             if (f != static_cast<int>(f)) throw Error(kUsageError, "--frames " + value + ": not a whole number");
             o.frames = static_cast<int>(f);
         } else {

@@ -78,6 +78,10 @@ struct Options {
 Options parse_options(int *argcp, char **argv);
 std::string usage_text();
 
+// The number `text` given to option `opt`, which must lie in [lo, hi];
+// throws Error(kUsageError) with a sentence otherwise.
+double parse_number(const std::string &opt, const std::string &text, double lo, double hi);
+
 // Checks that `path` can be written as an image: a known extension and a
 // directory that exists and is writable. Throws Error otherwise.
 void check_output_path(const std::string &path);

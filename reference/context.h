@@ -75,7 +75,6 @@ struct ProcessedVertex {
     Vec4 eye;           // eye coordinates
     Vec4 front, back;   // primary colours (lit or current), clamped
     Vec4 front_secondary{0, 0, 0, 0}, back_secondary{0, 0, 0, 0};  // separate specular
-    bool edge = true;
     bool from_clipping = false;  // made by clip.cpp (its window position is computed without FMA)
 };
 

@@ -42,11 +42,6 @@ int mul_norm8(int c, int f) {
     return (t + (t >> 8) + 0x80) >> 8;
 }
 
-int to_unorm8(float c) {
-    // RNE(fl(255·c)) after clamping (lp_bld_conv.c).
-    return static_cast<int>(std::lrint(clamp01(c) * 255.0f));
-}
-
 // §4.1.8, Table 4.2: the four channels' factors for f, as 8-bit values;
 // 1 − x is 255 − x.
 void factors(GLenum f, const int src[4], const int dst[4], int out[4]) {

@@ -32,14 +32,16 @@ inline bool depth_test(Context &ctx, size_t at, uint32_t depth) {
     return pass;
 }
 
+// A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
+inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }
+
 // §4.1.8-§4.2.2 blending, the colour mask and the write.
 void write_color_slow(Context &ctx, size_t at, const Vec4 &color);
 inline void write_color(Context &ctx, size_t at, const Vec4 &color) {
     if (ctx.blend || !(ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] && ctx.color_writemask[3]))
         return write_color_slow(ctx, at, color);
     uint8_t *px = &ctx.color[at * 4];
-    // RNE(fl(255·c)) after clamping (lp_bld_conv.c).
-    for (int k = 0; k < 4; k++) px[k] = static_cast<uint8_t>(std::lrint(clamp01(color[k]) * 255.0f));
+    for (int k = 0; k < 4; k++) px[k] = static_cast<uint8_t>(to_unorm8(color[k]));
 }
 
 }  // namespace ll::ref

@@ -19,13 +19,9 @@
 
 namespace ll::ref {
 
-const Derived &derive(Context &ctx);
-
-void light_vertex(const Context &ctx, const Vec4 &eye, const float n[3], int face,
-                  const Vec4 &current_color, Vec4 &primary, Vec4 &secondary) {
-    (void)current_color;  // GL_COLOR_MATERIAL has already written it into the material
+void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
+                  Vec4 &primary, Vec4 &secondary) {
     const Material &m = ctx.material[face];
-    const Derived &d = const_cast<Context &>(ctx).derived;  // valid: process_vertex derived it
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
 

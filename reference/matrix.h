@@ -17,7 +17,9 @@ Mat4 frustum(float l, float r, float b, float t, float n, float f);
 // The inverse used for normals (the upper 3x3 of its transpose transforms n).
 Mat4 inverse(const Mat4 &m);
 
-// M·v for a column vector.
+// M·v for a column vector, each row summed left to right: Q_i = M[i]·v0 +
+// M[4+i]·v1 + M[8+i]·v2 + M[12+i]·v3 (Mesa's TRANSFORM_POINT, and the
+// order of the vertex program's MUL/MAD chain).
 Vec4 transform(const Mat4 &m, const Vec4 &v);
 
 // The stack glMatrixMode selects.

@@ -14,11 +14,13 @@ struct VertexInput {
 };
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in);
 
-// lighting.cpp (§2.14.1): the lit colour of one face. `normal` is the eye
+// lighting.cpp (§2.14.1): the lit colour of one face, from the state `d`
+// derived for this vertex. `eye` and `normal` are in lighting space, the
 // normal already flipped for the back face; `secondary` receives the
 // specular term when GL_SEPARATE_SPECULAR_COLOR is on (else it is zero).
-void light_vertex(const Context &ctx, const Vec4 &eye, const float normal[3], int face,
-                  const Vec4 &current_color, Vec4 &primary, Vec4 &secondary);
+// GL_COLOR_MATERIAL has already written the current colour into the material.
+void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float normal[3], int face,
+                  Vec4 &primary, Vec4 &secondary);
 
 // primitive.cpp (§2.6.1): a glBegin/glEnd batch or a glDrawArrays/Elements
 // call, split into points, lines and triangles.

@@ -15,71 +15,60 @@ namespace ll::ref {
 
 namespace {
 
+// A filled triangle: inside the view volume it goes straight to the
+// rasterizer; otherwise it is clipped (§2.12) and the pieces are drawn as
+// triangles (v[i−1], v[i], v[0]), as Mesa's clipper emits them. Each piece
+// decides its facing, culling and colours in raster_triangle.
+void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, const ProcessedVertex &c, bool flat) {
+    if (point_inside(a) && point_inside(b) && point_inside(c)) {
+        raster_triangle(ctx, to_window(ctx, a), to_window(ctx, b), to_window(ctx, c), flat);
+        return;
+    }
+    const std::vector<ProcessedVertex> poly = clip_polygon({a, b, c});
+    std::vector<WindowVertex> wv;
+    for (const auto &p : poly) wv.push_back(to_window(ctx, p));
+    for (std::size_t i = 2; i < wv.size(); i++) raster_triangle(ctx, wv[i - 1], wv[i], wv[0], flat);
+}
+
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
                    const ProcessedVertex &c, const ProcessedVertex &provoking) {
     const bool is_flat = ctx.shade_model == GL_FLAT;
-    const bool filled_fast = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL && !is_flat &&
-                             point_inside(a) && point_inside(b) && point_inside(c);
-    if (filled_fast) {  // the common case, without copies
-        raster_triangle(ctx, to_window(ctx, a), to_window(ctx, b), to_window(ctx, c), false);
-        return;
-    }
-    std::vector<ProcessedVertex> poly = {a, b, c};
+    const bool filled = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL;
+    if (filled && !is_flat) return fill(ctx, a, b, c, false);  // the common case, without copies
+    ProcessedVertex v[3] = {a, b, c};
     if (is_flat) {
         // §2.14.7: every vertex takes the provoking vertex's colours.
-        for (auto &p : poly) {
+        for (auto &p : v) {
             p.front = provoking.front;
             p.back = provoking.back;
             p.front_secondary = provoking.front_secondary;
             p.back_secondary = provoking.back_secondary;
         }
     }
-    const bool filled = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL;
-    int face = 0;
-    if (!filled) {
-        // glPolygonMode needs the facing before the triangle becomes lines or
-        // points. Mesa's draw module decides it from the float window
-        // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), zero area culled,
-        // det < 0 counter-clockwise (our y runs down).
-        WindowVertex w[3];
-        for (int i = 0; i < 3; i++) w[i] = to_window(ctx, poly[i]);
-        const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
-        const float det = ex * fy - ey * fx;
-        if (det == 0.0f) return;
-        const bool front = (ctx.front_face == GL_CCW) == (det < 0);
-        if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
-            return;
-        face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
-        if (ctx.polygon_mode[front ? 0 : 1] == GL_FILL) {
-            poly = clip_polygon(poly);
-            for (std::size_t i = 2; i < poly.size(); i++)
-                raster_triangle(ctx, to_window(ctx, poly[i - 1]), to_window(ctx, poly[i]), to_window(ctx, poly[0]), is_flat);
-            return;
-        }
-        const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
-        poly = clip_polygon(poly);
-        std::vector<WindowVertex> wv;
-        for (auto &p : poly) wv.push_back(to_window(ctx, p));
-        if (mode == GL_LINE) {
-            for (std::size_t i = 0; i < wv.size(); i++) raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
-        } else {
-            for (auto &p : wv) raster_point(ctx, p, face);
-        }
+    if (filled) return fill(ctx, v[0], v[1], v[2], is_flat);
+
+    // glPolygonMode needs the facing before the triangle becomes lines or
+    // points. Mesa's draw module decides it from the float window
+    // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), zero area culled,
+    // det < 0 counter-clockwise (our y runs down).
+    WindowVertex w[3];
+    for (int i = 0; i < 3; i++) w[i] = to_window(ctx, v[i]);
+    const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
+    const float det = ex * fy - ey * fx;
+    if (det == 0.0f) return;
+    const bool front = (ctx.front_face == GL_CCW) == (det < 0);
+    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
         return;
-    }
-    // Inside the view volume: no clipping to do.
-    if (point_inside(poly[0]) && point_inside(poly[1]) && point_inside(poly[2])) {
-        raster_triangle(ctx, to_window(ctx, poly[0]), to_window(ctx, poly[1]), to_window(ctx, poly[2]), is_flat);
-        return;
-    }
-    // §2.12: clip as a polygon; the pieces are drawn as triangles
-    // (v[i−1], v[i], v[0]), as Mesa's clipper emits them, each deciding its
-    // facing and colours in raster_triangle.
-    poly = clip_polygon(poly);
-    if (poly.size() < 3) return;
+    const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
+    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat);
+    const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
     std::vector<WindowVertex> wv;
-    for (auto &p : poly) wv.push_back(to_window(ctx, p));
-    for (std::size_t i = 2; i < wv.size(); i++) raster_triangle(ctx, wv[i - 1], wv[i], wv[0], is_flat);
+    for (const auto &p : clip_polygon({v[0], v[1], v[2]})) wv.push_back(to_window(ctx, p));
+    if (mode == GL_LINE) {
+        for (std::size_t i = 0; i < wv.size(); i++) raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
+    } else {
+        for (const auto &p : wv) raster_point(ctx, p, face);
+    }
 }
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {

@@ -85,6 +85,46 @@ Edge make_edge(long long xi, long long yi, long long xj, long long yj) {
 // ⌊a/b⌋ for b > 0.
 long long floor_div(long long a, long long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
+// The fragment colour over one primitive: GL_FLAT's constant (the
+// provoking vertex's), or planes of the primary and secondary colours
+// premultiplied by 1/w and divided back per pixel (perspective-correct).
+struct ColorPlanes {
+    bool flat = false, perspective = false, secondary = false;
+    Vec4 constant{}, constant_secondary{};
+    Plane w, c[4], s[3];
+    Vec4 at(float fx, float fy) const {
+        if (flat) return secondary ? color_sum(constant, constant_secondary) : constant;
+        // With every 1/w exactly 1 the divide is by exactly 1: skipped, same result.
+        const float oow = perspective ? 1.0f / w.at(fx, fy) : 1.0f;
+        Vec4 col;
+        for (int k = 0; k < 4; k++) col[k] = c[k].at(fx, fy) * oow;
+        if (secondary) {
+            Vec4 s2{0, 0, 0, 0};
+            for (int k = 0; k < 3; k++) s2[k] = s[k].at(fx, fy) * oow;
+            col = color_sum(col, s2);
+        }
+        return col;
+    }
+};
+
+// `plane_of(value)` builds the primitive's plane of value(vertex).
+template <class PlaneOf>
+ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int face, const WindowVertex &provoking,
+                         PlaneOf plane_of) {
+    ColorPlanes cp;
+    cp.flat = flat;
+    cp.perspective = perspective;
+    cp.secondary = uses_secondary(ctx);
+    cp.constant = provoking.color[face];
+    cp.constant_secondary = provoking.secondary[face];
+    if (flat) return cp;
+    cp.w = plane_of([](const WindowVertex &v) { return v.inv_w; });
+    for (int k = 0; k < 4; k++) cp.c[k] = plane_of([&](const WindowVertex &v) { return v.color[face][k] * v.inv_w; });
+    for (int k = 0; k < 3 && cp.secondary; k++)
+        cp.s[k] = plane_of([&](const WindowVertex &v) { return v.secondary[face][k] * v.inv_w; });
+    return cp;
+}
+
 // util_iround: round half away from zero (lines and points snap this way).
 int iround(float f) { return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f); }
 
@@ -164,26 +204,13 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     s.dy20o = dy20 * ooa;
     s.dx01o = dx01 * ooa;
     s.dy01o = dy01 * ooa;
-    const float w_values[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
-    // With every 1/w exactly 1 (no perspective) the divide by the
-    // interpolated 1/w is a division by exactly 1: skip it, same result.
-    const bool perspective = !(w_values[0] == 1.0f && w_values[1] == 1.0f && w_values[2] == 1.0f);
-    const Plane w_plane = s.plane(w_values);
-    const float z_values[3] = {v[0]->z, v[1]->z, v[2]->z};
-    const Plane z_plane = s.plane(z_values);
-    const bool secondary = uses_secondary(ctx);
-    // Colours are perspective-interpolated: a·(1/w) per vertex, divided back per pixel.
-    Plane color_plane[4], secondary_plane[3];
-    for (int k = 0; k < 4 && !flat; k++) {
-        float values[3];
-        for (int i = 0; i < 3; i++) values[i] = v[i]->color[face][k] * v[i]->inv_w;
-        color_plane[k] = s.plane(values);
-    }
-    for (int k = 0; k < 3 && secondary && !flat; k++) {
-        float values[3];
-        for (int i = 0; i < 3; i++) values[i] = v[i]->secondary[face][k] * v[i]->inv_w;
-        secondary_plane[k] = s.plane(values);
-    }
+    const bool perspective = !(v[0]->inv_w == 1.0f && v[1]->inv_w == 1.0f && v[2]->inv_w == 1.0f);
+    auto plane_of = [&](auto value) {
+        const float values[3] = {value(*v[0]), value(*v[1]), value(*v[2])};
+        return s.plane(values);
+    };
+    const Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
+    const ColorPlanes colors = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
 
     for (int py = y0; py <= y1; py++) {
         // Each edge keeps the pixels with A − k·px > 0, A = c + dcdy·256·py,
@@ -202,32 +229,15 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         for (int px = static_cast<int>(lo); px <= hi; px++) {
             const float fx = static_cast<float>(px);
             const uint32_t depth = depth24(z_plane.at(fx, fy));
-            auto color_at = [&] {
-                Vec4 col;
-                if (flat) {
-                    // GL_FLAT: a constant, the provoking (last) vertex's colour.
-                    col = v[2]->color[face];
-                    if (secondary) col = color_sum(col, v[2]->secondary[face]);
-                } else {
-                    const float oow = perspective ? 1.0f / w_plane.at(fx, fy) : 1.0f;
-                    for (int k = 0; k < 4; k++) col[k] = color_plane[k].at(fx, fy) * oow;
-                    if (secondary) {
-                        Vec4 s2{0, 0, 0, 0};
-                        for (int k = 0; k < 3; k++) s2[k] = secondary_plane[k].at(fx, fy) * oow;
-                        col = color_sum(col, s2);
-                    }
-                }
-                return col;
-            };
             if (px == g_trace_x && py == g_trace_y) {
-                fragment(ctx, px, py, depth, color_at());  // the traced, slow path
+                fragment(ctx, px, py, depth, colors.at(fx, fy));  // the traced, slow path
                 continue;
             }
             // The depth test first (as llvmpipe's early depth test): colours
             // are only computed for fragments that pass.
             const size_t at = row_at + px;
             if (!depth_test(ctx, at, depth)) continue;
-            write_color(ctx, at, color_at());
+            write_color(ctx, at, colors.at(fx, fy));
         }
     }
 }
@@ -239,13 +249,12 @@ float frac(float f) { return f - std::floor(f); }
 bool positive(float v) { return v >= 0.0f; }
 
 // §3.4.1's diamond-exit rule, decided as llvmpipe decides it: does the
-// segment produce a fragment at its first end point (`start`) and at its
-// last (`end`)? `along`/`across` are the end point's offsets from its
-// pixel centre along the major and the minor axis, `d_along`/`d_across`
-// the segment's first-minus-last deltas, `frac_across` the end point's
-// fractional minor coordinate, `slope` d_across/d_along. `end_inclusive`
-// is llvmpipe's one asymmetry: a y-major line's end counts an
-// intersection at exactly 0.
+// segment produce a fragment at its first end point (draws_start) and at
+// its last (draws_end)? xoff/yoff are the end point's offsets from its
+// pixel centre, dx/dy the segment's first-minus-last deltas, frac_minor the
+// end point's fractional minor-axis coordinate, slope d(minor)/d(major).
+// llvmpipe's one asymmetry: a y-major line's end counts an intersection at
+// exactly 0.
 bool draws_start(float xoff, float yoff, float dx, float dy, float frac_minor, float slope, bool x_major) {
     if (std::fabs(xoff) + std::fabs(yoff) < 0.5f) return true;  // starts inside the diamond
     if (x_major) {
@@ -355,12 +364,10 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
         p.a0 = a1 - (p.dadx * (a.x - 0.5f) + p.dady * (a.y - 0.5f));
         return p;
     };
-    const Plane w_plane = plane(a.inv_w, b.inv_w), z_plane = plane(a.z, b.z);
-    const bool perspective = !(a.inv_w == 1.0f && b.inv_w == 1.0f);
-    const bool secondary = uses_secondary(ctx);
-    Plane cp[4], sp[3];
-    for (int k = 0; k < 4; k++) cp[k] = plane(a.color[face][k] * a.inv_w, b.color[face][k] * b.inv_w);
-    for (int k = 0; k < 3; k++) sp[k] = plane(a.secondary[face][k] * a.inv_w, b.secondary[face][k] * b.inv_w);
+    const Plane z_plane = plane(a.z, b.z);
+    // GL_FLAT: the segment's second vertex's colour (§2.14.7).
+    const ColorPlanes colors = color_planes(ctx, flat, !(a.inv_w == 1.0f && b.inv_w == 1.0f), face, b,
+                                            [&](auto value) { return plane(value(a), value(b)); });
 
     for (int py = by0; py <= by1; py++) {
         for (int px = bx0; px <= bx1; px++) {
@@ -369,19 +376,7 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
                 inside = e[i].c + e[i].dcdy * 256 * py - e[i].dcdx * 256 * px > 0;
             if (!inside) continue;
             const float fx = static_cast<float>(px), fy = static_cast<float>(py);
-            Vec4 col;
-            if (flat) {
-                col = b.color[face];  // the segment's second vertex (§2.14.7)
-                if (secondary) col = color_sum(col, b.secondary[face]);
-            } else {
-                const float oow = perspective ? 1.0f / w_plane.at(fx, fy) : 1.0f;
-                for (int k = 0; k < 4; k++) col[k] = cp[k].at(fx, fy) * oow;
-                if (secondary) {
-                    Vec4 s2{0, 0, 0, 0};
-                    for (int k = 0; k < 3; k++) s2[k] = sp[k].at(fx, fy) * oow;
-                    col = color_sum(col, s2);
-                }
-            }
+            const Vec4 col = colors.at(fx, fy);
             fragment(ctx, px, py, depth24(z_plane.at(fx, fy)), col);
         }
     }

@@ -14,17 +14,8 @@
 
 namespace ll::ref {
 
-namespace {
-
-// Mesa's TRANSFORM_POINT: Q_i = M[i]·p0 + M[4+i]·p1 + M[8+i]·p2 + M[12+i]·p3.
-Vec4 transform_point(const Mat4 &m, const float p[4]) {
-    Vec4 q;
-    for (int i = 0; i < 4; i++) q[i] = m[i] * p[0] + m[4 + i] * p[1] + m[8 + i] * p[2] + m[12 + i] * p[3];
-    return q;
-}
-
-}  // namespace
-
+// The state the vertex stage derives from the GL state (Derived), kept
+// until the next state change.
 const Derived &derive(Context &ctx) {
     Derived &d = ctx.derived;
     if (d.valid) return d;
@@ -68,10 +59,7 @@ const Derived &derive(Context &ctx) {
         s.attenuated = s.positional && (l.constant_attenuation != 1.0f || l.linear_attenuation != 0.0f ||
                                         l.quadratic_attenuation != 0.0f);
         Vec4 p = l.position;
-        if (!need_eye) {
-            const float e[4] = {p[0], p[1], p[2], p[3]};
-            p = transform_point(d.inverse, e);
-        }
+        if (!need_eye) p = transform(d.inverse, p);  // Mesa's TRANSFORM_POINT by the inverse
         if (s.positional) {
             const float w_inv = 1.0f / p[3];
             for (int k = 0; k < 3; k++) p[k] *= w_inv;
@@ -96,10 +84,10 @@ const Derived &derive(Context &ctx) {
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     ProcessedVertex out;
     const Derived &d = derive(ctx);
-    const float v[4] = {in.position[0], in.position[1], in.position[2], in.position[3]};
+    const Vec4 &v = in.position;
     // §2.11: clip = P·M·v. Mesa: ((x·C0 + y·C1) + z·C2) + w·C3 with C = P·M.
-    out.clip = transform_point(d.mvp, v);
-    out.eye = transform_point(ctx.modelview.stack.back(), v);
+    out.clip = transform(d.mvp, v);
+    out.eye = transform(ctx.modelview.stack.back(), v);
 
     if (!ctx.lighting) {
         // §2.14: with lighting off the colour is the current colour, clamped.
@@ -107,28 +95,21 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
         return out;
     }
     // §2.11.3: n_e = n·M⁻¹, i.e. component k = n · (column k of M⁻¹), as a DP3.
+    // Object-space lighting: the normal as given, the vertex as given.
     float n[3];
-    float vpos[4];
-    if (d.eye_space) {
-        for (int k = 0; k < 3; k++) n[k] = dp3(in.normal, &d.inverse[4 * k]);
-        for (int k = 0; k < 4; k++) vpos[k] = out.eye[k];
-    } else {
-        // Object-space lighting: the normal as given, the vertex as given.
-        for (int k = 0; k < 3; k++) n[k] = in.normal[k];
-        for (int k = 0; k < 4; k++) vpos[k] = v[k];
-    }
+    for (int k = 0; k < 3; k++) n[k] = d.eye_space ? dp3(in.normal, &d.inverse[4 * k]) : in.normal[k];
+    const Vec4 &eye = d.eye_space ? out.eye : v;
     if (ctx.normalize) {
         normalize_vp(n);  // GL_NORMALIZE wins over GL_RESCALE_NORMAL
     } else if (ctx.rescale_normal == d.eye_space) {
         // Mesa multiplies by the rescale factor when both hold (or by 1).
         for (float &c : n) c *= ctx.rescale_normal ? d.normal_scale : 1.0f;
     }
-    const Vec4 eye{vpos[0], vpos[1], vpos[2], vpos[3]};
-    light_vertex(ctx, eye, n, 0, in.color, out.front, out.front_secondary);
+    light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary);
     if (ctx.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.
         const float nb[3] = {-n[0], -n[1], -n[2]};
-        light_vertex(ctx, eye, nb, 1, in.color, out.back, out.back_secondary);
+        light_vertex(ctx, d, eye, nb, 1, out.back, out.back_secondary);
     } else {
         out.back = out.front;
         out.back_secondary = out.front_secondary;

@@ -63,9 +63,9 @@ void submit_vertex(Context &ctx, const Vec4 &position) {
     ctx.begin_vertices.push_back(process_vertex(ctx, in));
 }
 
-void array_element(Context &ctx, GLint index) {
-    // §2.8: the normal and colour arrays set the current values first, then
-    // the vertex array issues the vertex.
+// §2.8: the enabled normal and colour arrays' element `index` becomes the
+// current normal and colour.
+static void load_current_values(Context &ctx, GLint index) {
     if (ctx.normal_array.enabled)
         for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
     if (ctx.color_array.enabled) {
@@ -74,6 +74,11 @@ void array_element(Context &ctx, GLint index) {
         for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n);
         set_current_color(ctx, c);
     }
+}
+
+void array_element(Context &ctx, GLint index) {
+    // §2.8: the current values first, then the vertex array issues the vertex.
+    load_current_values(ctx, index);
     if (ctx.vertex_array.enabled) {
         const int n = ctx.vertex_array.size;
         Vec4 p{0, 0, 0, 1};
@@ -96,14 +101,7 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
             if (ctx.begin_vertices.empty()) return;  // no vertex array: nothing drawn
             it = cache.emplace(index, ctx.begin_vertices.back()).first;
         } else {
-            // The current values still follow the arrays (§2.8).
-            if (ctx.normal_array.enabled)
-                for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
-            if (ctx.color_array.enabled) {
-                Vec4 c{0, 0, 0, 1};
-                for (int i = 0; i < ctx.color_array.size; i++) c[i] = fetch(ctx.color_array, index, i, ctx.color_array.size);
-                set_current_color(ctx, c);
-            }
+            load_current_values(ctx, index);  // the current values still follow the arrays
         }
         verts.push_back(it->second);
     }
