@@ -26,10 +26,13 @@ option(LIGHTLAB_TESTS "Build the test suite" ${LIGHTLAB_TOP_LEVEL})
 find_package(PkgConfig REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake package config names
 # /usr/include/opencv4, which only exists once libopencv-dev is installed.
+# Only the plugin liblightlab-oiio.so links it (common/image.h says why).
 pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
 if(NOT OIIO_FOUND)
-  message(FATAL_ERROR "lightlab needs OpenImageIO to write images: install libopenimageio-dev")
+  message(FATAL_ERROR "lightlab needs OpenImageIO for formats other than PNG and for comparisons: install libopenimageio-dev")
 endif()
+# PNG, the default format, is written by the runtime itself through libpng.
+find_package(PNG REQUIRED)
 
 # --- backends: each needs only its headers at build time; the libraries of
 # osmesa and egl are opened at run time, so a binary runs where they are absent.
@@ -95,4 +98,9 @@ file(WRITE ${CMAKE_BINARY_DIR}/backends.txt "${_backends}\n")
 if(LIGHTLAB_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Benchmarks' helpers (ci/bench runs them; nothing here is a test).
+if(LIGHTLAB_TESTS)
+  add_subdirectory(bench)
 endif()

@@ -7,6 +7,7 @@ add_library(lightlab_runtime STATIC
   glu.cpp
   geometry.cpp
   image.cpp
+  png.cpp
   compare.cpp
   backends/registry.cpp
   backends/reference.cpp
@@ -39,7 +40,7 @@ endif()
 # glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is
 # built) lets sqrt and lrint be single instructions; it changes no result.
 target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -fno-math-errno -Wall)
-target_link_libraries(lightlab_runtime PUBLIC PkgConfig::OIIO m ${CMAKE_DL_LIBS})
+target_link_libraries(lightlab_runtime PUBLIC PNG::PNG m ${CMAKE_DL_LIBS})
 # Demos are C and link with the C driver when the project that adds them has
 # no C++ enabled in its own scope (a student's project(... C)): name the C++
 # runtime the static library needs.
@@ -62,6 +63,24 @@ if(glfw IN_LIST LIGHTLAB_BACKENDS)
   target_compile_definitions(lightlab_runtime PRIVATE LIGHTLAB_HAVE_GLFW)
   target_link_libraries(lightlab_runtime PRIVATE glfw)
 endif()
+
+# liblightlab-oiio.so: OpenImageIO behind a dlopen, for every format but PNG
+# and for comparisons. Programs never link it: linking OpenImageIO costs
+# ~0.45 s per process. It lands beside the programs (bin/), where the
+# runtime looks first; its build path is the runtime's fallback.
+add_library(lightlab-oiio MODULE oiio_plugin.cpp)
+set_target_properties(lightlab-oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set_target_properties(lightlab-oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+else()
+  set_target_properties(lightlab-oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
+target_link_libraries(lightlab-oiio PRIVATE PkgConfig::OIIO)
+target_compile_options(lightlab-oiio PRIVATE -Wall)
+set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LIGHTLAB_OIIO_PLUGIN_PATH=\"$<TARGET_FILE:lightlab-oiio>\"")
+# Every program of this build can find the plugin once it is built.
+add_dependencies(lightlab_runtime lightlab-oiio)
 
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
 add_executable(lightlab-diff diff.cpp)

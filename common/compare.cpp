@@ -1,68 +1,50 @@
 #include "compare.h"
 
+#include "image.h"
+#include "oiio_plugin.h"
 #include "runtime.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 namespace ll {
 
-OIIO::ImageBuf read_rgb8(const std::string &path) {
-    OIIO::ImageBuf in(path);
-    if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8))
-        throw Error(kUsageError, path + ": cannot read it as an image (" + in.geterror() + ")");
-    if (in.nchannels() < 3)
-        throw Error(kUsageError, path + ": has " + std::to_string(in.nchannels()) +
-                                     " channel(s); lightlab compares RGB images");
-    if (in.nchannels() == 3) return in;
-    return OIIO::ImageBufAlgo::channels(in, 3, {0, 1, 2});
-}
-
-CompareReport compare_images(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b,
-                             const std::string &name_a, const std::string &name_b, int fail_lsb) {
-    const auto &sa = a.spec(), &sb = b.spec();
-    if (sa.width != sb.width || sa.height != sb.height)
-        throw Error(kUsageError, "the images differ in size: " + name_a + " is " +
-                                     std::to_string(sa.width) + "x" + std::to_string(sa.height) +
-                                     ", " + name_b + " is " + std::to_string(sb.width) + "x" +
-                                     std::to_string(sb.height));
+CompareReport compare_images(const Image &a, const Image &b, const std::string &name_a,
+                             const std::string &name_b, int fail_lsb) {
+    if (a.width != b.width || a.height != b.height)
+        throw Error(kUsageError, "the images differ in size: " + name_a + " is " + std::to_string(a.width) + "x" +
+                                     std::to_string(a.height) + ", " + name_b + " is " + std::to_string(b.width) +
+                                     "x" + std::to_string(b.height));
     CompareReport r;
-    r.pixels = static_cast<long long>(sa.width) * sa.height;
-    // OpenImageIO counts, per pixel, "warn" (some channel > warnthresh) and
-    // "fail" (some channel > failthresh); half an LSB separates the steps.
-    const double lsb = 1.0 / 255.0;
-    auto differ = OIIO::ImageBufAlgo::compare(a, b, /*failthresh=*/1.5 * lsb, /*warnthresh=*/0.5 * lsb);
-    r.identical = r.pixels - static_cast<long long>(differ.nwarn);
-    r.beyond_one_lsb = static_cast<long long>(differ.nfail);
-    auto custom = OIIO::ImageBufAlgo::compare(a, b, (fail_lsb + 0.5) * lsb, 0.5 * lsb);
-    r.beyond_fail = static_cast<long long>(custom.nfail);
-    r.max_error_lsb = static_cast<int>(std::lround(differ.maxerror / lsb));
-    r.max_x = differ.maxx;
-    r.max_y = differ.maxy;
-    r.max_channel = differ.maxc;
-    r.mean = differ.meanerror;
-    r.rms = differ.rms_error;
-    r.psnr = differ.PSNR;
+    r.pixels = static_cast<long long>(a.width) * a.height;
+    if (a.rgb == b.rgb) {
+        // The same bytes: nothing differs, so there is nothing to measure.
+        r.identical = r.pixels;
+        r.psnr = std::numeric_limits<double>::infinity();
+        return r;
+    }
+    char why[1024] = "";
+    if (!oiio("comparing " + name_a + " and " + name_b)
+             .compare_rgb8(a.rgb.data(), b.rgb.data(), a.width, a.height, fail_lsb, &r, why, sizeof why))
+        throw Error(kRuntimeFailure, "comparing " + name_a + " and " + name_b + ": " + why);
     return r;
 }
 
-OIIO::ImageBuf error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b) {
-    const auto &s = a.spec();
-    OIIO::ImageBuf out(OIIO::ImageSpec(s.width, s.height, 3, OIIO::TypeDesc::UINT8));
-    std::vector<unsigned char> pa(static_cast<size_t>(s.width) * s.height * 3), pb(pa.size()), po(pa.size());
-    a.get_pixels(OIIO::ROI(0, s.width, 0, s.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, pa.data());
-    b.get_pixels(OIIO::ROI(0, s.width, 0, s.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, pb.data());
-    for (size_t p = 0; p < pa.size(); p += 3) {
+Image error_image(const Image &a, const Image &b) {
+    Image out;
+    out.width = a.width;
+    out.height = a.height;
+    out.rgb.resize(a.rgb.size());
+    const unsigned char green[3] = {0, 200, 0}, yellow[3] = {255, 220, 0}, red[3] = {255, 0, 0};
+    for (size_t p = 0; p + 2 < a.rgb.size() && p + 2 < b.rgb.size(); p += 3) {
         int worst = 0;
-        for (int c = 0; c < 3; c++) worst = std::max(worst, std::abs(pa[p + c] - pb[p + c]));
-        const unsigned char green[3] = {0, 200, 0}, yellow[3] = {255, 220, 0}, red[3] = {255, 0, 0};
+        for (int c = 0; c < 3; c++) worst = std::max(worst, std::abs(a.rgb[p + c] - b.rgb[p + c]));
         const unsigned char *col = worst == 0 ? green : worst == 1 ? yellow : red;
-        for (int c = 0; c < 3; c++) po[p + c] = col[c];
+        for (int c = 0; c < 3; c++) out.rgb[p + c] = col[c];
     }
-    out.set_pixels(OIIO::ROI(0, s.width, 0, s.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, po.data());
     return out;
 }
 
@@ -82,14 +64,8 @@ std::string format_report(const CompareReport &r) {
     return buf;
 }
 
-void write_error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b, const std::string &path) {
-    const OIIO::ImageBuf e = error_image(a, b);
-    Image img;
-    img.width = e.spec().width;
-    img.height = e.spec().height;
-    img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
-    e.get_pixels(e.roi(), OIIO::TypeDesc::UINT8, img.rgb.data());
-    write_image(img, path);
+void write_error_image(const Image &a, const Image &b, const std::string &path) {
+    write_image(error_image(a, b), path, "--diff");
     std::printf("error image:         %s\n", path.c_str());
 }
 

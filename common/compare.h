@@ -1,13 +1,14 @@
 // Comparing two images, for lightlab-diff, --compare and the tests. The
-// metrics are OpenImageIO's (ImageBufAlgo::compare); this adds the counts a
-// conformance report needs and the dEQP-style error image.
+// metrics are OpenImageIO's (ImageBufAlgo::compare, through the plugin: see
+// image.h); this adds the counts a conformance report needs and the
+// dEQP-style error image.
 #pragma once
-
-#include <OpenImageIO/imagebuf.h>
 
 #include <string>
 
 namespace ll {
+
+struct Image;
 
 struct CompareReport {
     long long pixels = 0;          // width * height
@@ -19,24 +20,21 @@ struct CompareReport {
     double mean = 0, rms = 0, psnr = 0;         // OpenImageIO's, on values in [0,1]
 };
 
-// Reads an image as 8-bit RGB; throws ll::Error(2) with a sentence when it
-// can't ("A.png: cannot read it (...)").
-OIIO::ImageBuf read_rgb8(const std::string &path);
-
-// Throws ll::Error(2) when the sizes differ, naming both.
-CompareReport compare_images(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b,
-                             const std::string &name_a, const std::string &name_b,
-                             int fail_lsb = 0);
+// Throws ll::Error(2) when the sizes differ, naming both. Two images with
+// the same bytes are reported identical without OpenImageIO (every metric
+// is then zero and PSNR infinite); any other pair is measured by it.
+CompareReport compare_images(const Image &a, const Image &b, const std::string &name_a,
+                             const std::string &name_b, int fail_lsb = 0);
 
 // Green where equal, yellow within 1 LSB, red beyond.
-OIIO::ImageBuf error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b);
+Image error_image(const Image &a, const Image &b);
 
 // The report as lines of text, for a terminal.
 std::string format_report(const CompareReport &r);
 
 // Writes error_image(a, b) to `path` (through write_image: a temporary name,
 // then renamed) and prints where it is. Throws Error.
-void write_error_image(const OIIO::ImageBuf &a, const OIIO::ImageBuf &b, const std::string &path);
+void write_error_image(const Image &a, const Image &b, const std::string &path);
 
 // --fail LSB / --fail-percent P: true when at most P% of the pixels are off
 // by more than the report's fail_lsb; otherwise prints a FAIL line.

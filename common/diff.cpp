@@ -1,6 +1,7 @@
 // lightlab-diff A B [--diff FILE] [--fail LSB] [--fail-percent P]
 //
-// Compares two images pixel by pixel (OpenImageIO's ImageBufAlgo::compare)
+// Compares two images pixel by pixel (OpenImageIO's ImageBufAlgo::compare,
+// through lightlab's plugin)
 // and says how they agree. Exit 0 when at most P% of the pixels are off by
 // more than LSB (defaults 0 and 0: the images must be identical), 1 when
 // more are, 2 for usage errors (a missing file, images of different sizes).
@@ -34,7 +35,7 @@ int main(int argc, char **argv) {
                 std::exit(0);
             } else if (a == "--diff") {
                 diff_path = value();
-                ll::check_output_path(diff_path);
+                ll::check_output_path(diff_path, "--diff");
             } else if (a == "--fail") {
                 fail_lsb = static_cast<int>(ll::parse_number(a, value(), 0, 255));
             } else if (a == "--fail-percent") {
@@ -48,8 +49,8 @@ int main(int argc, char **argv) {
             }
         }
         if (nfiles != 2) throw ll::Error(ll::kUsageError, "two images are needed (see --help)");
-        auto a = ll::read_rgb8(files[0]);
-        auto b = ll::read_rgb8(files[1]);
+        const ll::Image a = ll::read_image(files[0]);
+        const ll::Image b = ll::read_image(files[1]);
         auto r = ll::compare_images(a, b, files[0], files[1], fail_lsb);
         std::fputs(ll::format_report(r).c_str(), stdout);
         if (!diff_path.empty()) ll::write_error_image(a, b, diff_path);

@@ -122,14 +122,11 @@ int run_compare() {
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
                                          " failed (its message is above)");
-    auto a = read_rgb8(out), b = read_rgb8(other);
+    const Image a = read_image(out), b = read_image(other);
     CompareReport r = compare_images(a, b, out, other, o.fail_lsb);
     std::printf("compare: %s (%s) vs %s (%s)\n%s", g.backend->name(), out.c_str(), o.compare_backend.c_str(),
                 other.c_str(), format_report(r).c_str());
-    if (!o.diff_path.empty()) {
-        check_output_path(o.diff_path);
-        write_error_image(a, b, o.diff_path);
-    }
+    if (!o.diff_path.empty()) write_error_image(a, b, o.diff_path);
     return within_thresholds(r, o.fail_lsb, o.fail_percent) ? 0 : 1;
 }
 
@@ -153,6 +150,7 @@ void glutInit(int *argcp, char **argv) {
     guarded([&] {
         g.options = parse_options(argcp, argv);
         if (!g.options.output.empty()) check_output_path(g.options.output);
+        if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
         g.initialised = true;
         g.start = std::chrono::steady_clock::now();
     });

@@ -1,8 +1,6 @@
 // lightlab's command-line options, taken out of argv by glutInit.
 #include "runtime.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -203,36 +201,22 @@ Options parse_options(int *argcp, char **argv) {
     return o;
 }
 
-void check_output_path(const std::string &path) {
-    // The extension decides the format; OpenImageIO knows which it can write.
+void check_output_path(const std::string &path, const std::string &option) {
+    check_image_extension(path, option);  // the extension decides the format
     const size_t slash = path.rfind('/');
-    const size_t dot = path.rfind('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash) ||
-        dot + 1 == path.size())
-        throw Error(kUsageError, "--output " + path +
-                                     ": no image extension (use .png, .tif, .exr or .jpg)");
-    const std::string ext = path.substr(dot + 1);
-    {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) {
-            OIIO::geterror();  // clear OpenImageIO's message; ours says it
-            throw Error(kUsageError, "--output " + path + ": unknown image extension '." + ext +
-                                         "' (use .png, .tif, .exr or .jpg)");
-        }
-    }
     const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
     struct stat st {};
     if (stat(dir.c_str(), &st) != 0)
-        throw Error(kRuntimeFailure, "--output " + path + ": directory " + dir +
+        throw Error(kRuntimeFailure, option + " " + path + ": directory " + dir +
                                          " does not exist (create it first)");
     if (!S_ISDIR(st.st_mode))
-        throw Error(kRuntimeFailure, "--output " + path + ": " + dir + " is not a directory");
+        throw Error(kRuntimeFailure, option + " " + path + ": " + dir + " is not a directory");
     if (access(dir.c_str(), W_OK) != 0)
-        throw Error(kRuntimeFailure, "--output " + path + ": directory " + dir +
+        throw Error(kRuntimeFailure, option + " " + path + ": directory " + dir +
                                          " is not writable (" + std::strerror(errno) + ")");
     struct stat fst {};
     if (stat(path.c_str(), &fst) == 0 && S_ISDIR(fst.st_mode))
-        throw Error(kRuntimeFailure, "--output " + path + ": is a directory");
+        throw Error(kRuntimeFailure, option + " " + path + ": is a directory");
 }
 
 }  // namespace ll

@@ -4,6 +4,8 @@
 
 #include <lightlab/glut.h>
 
+#include "image.h"
+
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -83,8 +85,9 @@ std::string usage_text();
 double parse_number(const std::string &opt, const std::string &text, double lo, double hi);
 
 // Checks that `path` can be written as an image: a known extension and a
-// directory that exists and is writable. Throws Error otherwise.
-void check_output_path(const std::string &path);
+// directory that exists and is writable. Throws Error otherwise, its
+// sentence starting with "<option> <path>".
+void check_output_path(const std::string &path, const std::string &option = "--output");
 
 // ---------------------------------------------------------------- backends
 struct WindowRequest {
@@ -140,20 +143,5 @@ std::unique_ptr<Backend> make_reference_backend();  // always built
 std::vector<std::string> built_backends();
 // True when glfw is built and a display answers (used for the default).
 bool display_reachable();
-
-// ---------------------------------------------------------------- images
-// 8-bit RGB, top row first.
-struct Image {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgb;
-};
-
-// Reads the current read buffer (w x h at the origin) as an Image, turning
-// GL's bottom-up rows into top-row-first.
-Image read_framebuffer(int width, int height);
-
-// Writes through OpenImageIO to a temporary name beside `path`, then renames,
-// so a failure never leaves a partial or stale file. Throws Error.
-void write_image(const Image &image, const std::string &path);
 
 }  // namespace ll

@@ -28,7 +28,7 @@ if(NOT FREEGLUT_FOUND OR NOT LIBGL OR NOT LIBGLU)
 endif()
 
 add_library(lltest_support STATIC support.cpp)
-target_link_libraries(lltest_support PUBLIC GTest::gtest lightlab_runtime PkgConfig::OIIO)
+target_link_libraries(lltest_support PUBLIC GTest::gtest lightlab_runtime)
 target_compile_definitions(lltest_support PUBLIC
   LIGHTLAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   LIGHTLAB_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")

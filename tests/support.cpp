@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imagebufalgo.h>
+#include "../common/runtime.h"
 
 #include <cerrno>
 #include <chrono>
@@ -102,20 +102,24 @@ std::vector<std::string> list_dir(const std::string &dir) {
     return names;
 }
 
-OIIO::ImageBuf load(const std::string &path) {
-    OIIO::ImageBuf in(path);
-    if (!in.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
-        ADD_FAILURE() << path << ": cannot read it: " << in.geterror();
+ll::Image load(const std::string &path) {
+    try {
+        return ll::read_image(path);
+    } catch (const std::exception &e) {
+        ADD_FAILURE() << e.what();
         return {};
     }
-    if (in.nchannels() > 3) return OIIO::ImageBufAlgo::channels(in, 3, {0, 1, 2});
-    return in;
 }
 
-void pixel(const OIIO::ImageBuf &img, int x, int y, int rgb[3]) {
-    float f[3] = {0, 0, 0};
-    img.getpixel(x, y, f, 3);
-    for (int c = 0; c < 3; c++) rgb[c] = static_cast<int>(f[c] * 255.0f + 0.5f);
+void pixel(const ll::Image &img, int x, int y, int rgb[3]) {
+    for (int c = 0; c < 3; c++) rgb[c] = -1;
+    if (x < 0 || y < 0 || x >= img.width || y >= img.height) {
+        ADD_FAILURE() << "pixel (" << x << "," << y << ") is outside the " << img.width << "x" << img.height
+                      << " image";
+        return;
+    }
+    const size_t at = (static_cast<size_t>(y) * img.width + x) * 3;
+    for (int c = 0; c < 3; c++) rgb[c] = img.rgb[at + c];
 }
 
 std::vector<std::string> lines(const std::string &text) {

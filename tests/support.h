@@ -1,7 +1,7 @@
 // Test plumbing: run a program as a user would, read the images it wrote.
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
+#include "../common/image.h"
 
 #include <map>
 #include <string>
@@ -26,9 +26,11 @@ std::string fresh_dir(const std::string &name);
 std::vector<std::string> list_dir(const std::string &dir);
 
 // An 8-bit RGB image; fails the current test when it can't be read.
-OIIO::ImageBuf load(const std::string &path);
+// (lightlab's own reader: PNG through libpng, other formats through the
+// OpenImageIO plugin.)
+ll::Image load(const std::string &path);
 // The pixel at (x, y), top row 0.
-void pixel(const OIIO::ImageBuf &img, int x, int y, int rgb[3]);
+void pixel(const ll::Image &img, int x, int y, int rgb[3]);
 
 // Lines of text, without the newline.
 std::vector<std::string> lines(const std::string &text);

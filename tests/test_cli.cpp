@@ -102,8 +102,8 @@ TEST(CliOutput, FormatsByExtension) {
         auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--size", "64x48", "--output", f});
         EXPECT_EQ(r.exit_code, 0) << ext << ": " << r.err;
         auto img = lltest::load(f);
-        EXPECT_EQ(img.spec().width, 64) << ext;
-        EXPECT_EQ(img.spec().height, 48) << ext;
+        EXPECT_EQ(img.width, 64) << ext;
+        EXPECT_EQ(img.height, 48) << ext;
     }
     EXPECT_EQ(lltest::list_dir(dir).size(), 4u) << "no temporary files may remain";
 }

@@ -99,7 +99,7 @@ TEST(Conformance, MatchesTheReference) {
     std::printf("allowed: %lld pixels, %d LSB: %s\n", allowed, allowed_lsb, e ? e->reason : "bit-identical");
     if (differing > allowed || r.max_error_lsb > allowed_lsb) {
         const std::string diff = dir + "/" + g_program + ".error.png";
-        ll::error_image(a, b).write(diff);
+        ll::write_image(ll::error_image(a, b), diff);
         ADD_FAILURE() << g_program << " on " << config << ": " << differing << " pixels differ (allowed "
                       << allowed << "), largest error " << r.max_error_lsb << " LSB (allowed " << allowed_lsb
                       << ") at (" << r.max_x << "," << r.max_y << ")\n  Mesa image:      " << mesa

@@ -12,8 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdlib>
 
 namespace {
@@ -43,8 +41,7 @@ void expect_identical(const std::string &a, const std::string &b, const std::str
                 b.c_str(), r.identical, r.pixels, r.max_error_lsb);
     if (r.identical != r.pixels) {
         const std::string diff = dir + "/" + g_demo + ".error.png";
-        auto e = ll::error_image(ia, ib);
-        e.write(diff);
+        ll::write_image(ll::error_image(ia, ib), diff);
         ADD_FAILURE() << a << " and " << b << " differ:\n"
                       << ll::format_report(r) << "error image: " << diff;
     }
@@ -56,8 +53,8 @@ TEST(Demo, BackendsGiveIdenticalImagesOfTheRightSize) {
     for (const auto &f : {os, egl, glfw}) {
         auto img = lltest::load(f);
         // Every slide program asks for glutInitWindowSize(900, 900).
-        EXPECT_EQ(img.spec().width, 900) << f;
-        EXPECT_EQ(img.spec().height, 900) << f;
+        EXPECT_EQ(img.width, 900) << f;
+        EXPECT_EQ(img.height, 900) << f;
     }
     expect_identical(os, egl, dir);
     expect_identical(os, glfw, dir);
@@ -67,8 +64,8 @@ TEST(Demo, SizeOptionSetsTheFramebuffer) {
     const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-size");
     for (const std::string backend : {"osmesa", "egl"}) {
         auto img = lltest::load(render(backend, dir, {"--size", "320x200"}));
-        EXPECT_EQ(img.spec().width, 320) << backend;
-        EXPECT_EQ(img.spec().height, 200) << backend;
+        EXPECT_EQ(img.width, 320) << backend;
+        EXPECT_EQ(img.height, 200) << backend;
     }
 }
 

@@ -1,0 +1,66 @@
+// Images: the framebuffer read back, written to files and read from them.
+//
+// PNG, the default and what every figure uses, goes through libpng in the
+// runtime itself. Every other format, and the comparison metrics, go through
+// OpenImageIO, which lives in a plugin (liblightlab-oiio.so, oiio_plugin.cpp)
+// opened with dlopen only when such a path is taken: linking OpenImageIO
+// costs a process ~0.45 s of dynamic loading (Debian's brings 263 shared
+// libraries: OpenCV, ffmpeg, libheif...), a hundred times a frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ll {
+
+// 8-bit RGB, top row first.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+};
+
+// Reads the current read buffer (w x h at the origin) as an Image, turning
+// GL's bottom-up rows into top-row-first.
+Image read_framebuffer(int width, int height);
+
+// Writes `image` to `path` in the format its extension names (.png through
+// libpng; anything else through OpenImageIO), to a temporary name beside it
+// first and then renamed, so a failure never leaves a partial or stale file.
+// The same image always gives the same bytes (see image.cpp). Throws Error,
+// its sentence starting with "<option> <path>".
+void write_image(const Image &image, const std::string &path, const std::string &option = "--output");
+
+// Reads an image as 8-bit RGB (PNG through libpng, anything else through
+// OpenImageIO). Alpha, where the file has it, is dropped, not multiplied in.
+// Throws Error(kUsageError) with a sentence when it can't.
+Image read_image(const std::string &path);
+
+// Throws Error(kUsageError) unless `path` ends in an extension lightlab can
+// write; the sentence starts with "<option> <path>" and lists the extensions
+// that work. PNG is answered without loading OpenImageIO.
+void check_image_extension(const std::string &path, const std::string &option);
+
+// The extensions lightlab writes, ".png" first, then OpenImageIO's (loads it).
+std::vector<std::string> writable_extensions();
+
+// ---- PNG through libpng (png.cpp) -------------------------------------------
+// True when the path's extension is .png (any case).
+bool is_png_path(const std::string &path);
+
+// zlib level and row filter for write_png; kPngSettings (png.cpp) says
+// which lightlab uses, and why.
+struct PngSettings {
+    int level;    // zlib compression level, 0-9
+    int filters;  // libpng PNG_FILTER_* mask: one filter, or several for libpng's per-row choice
+    int strategy; // zlib strategy (Z_DEFAULT_STRATEGY, Z_FILTERED, Z_RLE...)
+};
+extern const PngSettings kPngSettings;
+
+// Encodes `image` into `fd` (an open, empty file). Returns "" on success,
+// else why it failed (libpng's message or the system's).
+std::string write_png(const Image &image, int fd, const PngSettings &settings = kPngSettings);
+
+// Decodes the PNG at `path` into 8-bit RGB. Returns "" on success, else why.
+std::string read_png(const std::string &path, Image *out);
+
+}  // namespace ll

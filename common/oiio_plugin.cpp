@@ -1,0 +1,170 @@
+// liblightlab-oiio.so: every image format but PNG, and the comparison
+// metrics, through OpenImageIO. The runtime opens this plugin only when it
+// needs it (image.h says why); oiio_plugin.h is the whole interface.
+#include "oiio_plugin.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace {
+
+void set_why(char *why, size_t size, const std::string &text) {
+    if (!why || size == 0) return;
+    std::snprintf(why, size, "%s", text.c_str());
+}
+
+// OpenImageIO's writers that cannot give a lightlab image back as a file,
+// or not the same file twice. Measured with OpenImageIO 2.4 (Debian 12).
+bool excluded(const std::string &format, const std::string &ext) {
+    static const std::set<std::string> formats = {
+        "null",   // discards the image
+        "term",   // draws the image on the terminal; writes no file
+        "zfile",  // depth maps: one channel only
+        "ico",    // at most 256x256 pixels
+        "sgi",    // 2.4 leaves uninitialised bytes in the header: two runs differ
+        "rla",    // stores the time of writing from the clock, ignoring DateTime
+    };
+    // .pgm and .pbm are grey and bitmap formats; OpenImageIO writes a colour
+    // (P6) file under those names. .ppm and .pnm are kept.
+    return formats.count(format) || ext == "pgm" || ext == "pbm";
+}
+
+const std::string &writable_list() {
+    static const std::string list = [] {
+        std::set<std::string> writers;
+        std::stringstream outputs(OIIO::get_string_attribute("output_format_list"));
+        for (std::string f; std::getline(outputs, f, ',');) writers.insert(f);
+        // "format:ext,ext;format:ext..."
+        std::set<std::string> exts;
+        std::stringstream formats(OIIO::get_string_attribute("extension_list"));
+        for (std::string entry; std::getline(formats, entry, ';');) {
+            const size_t colon = entry.find(':');
+            if (colon == std::string::npos) continue;
+            const std::string format = entry.substr(0, colon);
+            if (!writers.count(format)) continue;
+            std::stringstream e(entry.substr(colon + 1));
+            for (std::string ext; std::getline(e, ext, ',');) {
+                if (ext.empty() || excluded(format, ext)) continue;
+                // Some extensions are read-only aliases (.dib, .j2c, .pfm):
+                // keep those a writer answers to.
+                if (auto out = OIIO::ImageOutput::create("x." + ext)) exts.insert(ext);
+                else OIIO::geterror();
+            }
+        }
+        std::string joined;
+        for (const auto &e : exts) joined += (joined.empty() ? "" : " ") + e;
+        return joined;
+    }();
+    return list;
+}
+
+const char *writable_extensions() { return writable_list().c_str(); }
+
+int write_rgb8(const char *path, const char *format_path, int w, int h, const unsigned char *rgb,
+               const char *datetime, char *why, size_t why_size) {
+    try {
+        auto out = OIIO::ImageOutput::create(format_path);
+        if (!out) {
+            set_why(why, why_size, "OpenImageIO has no writer for it (" + OIIO::geterror() + ")");
+            return 0;
+        }
+        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+        // TIFF, OpenEXR and DPX store a date; without one OpenImageIO takes
+        // the clock's, and two runs differ.
+        if (datetime) spec.attribute("DateTime", datetime);
+        if (out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close()) return 1;
+        std::string message = out->geterror();
+        set_why(why, why_size, message.empty() ? std::string(std::strerror(errno)) : message);
+        return 0;
+    } catch (const std::exception &e) {
+        set_why(why, why_size, e.what());
+        return 0;
+    }
+}
+
+int read_rgb8(const char *path, int *w, int *h, unsigned char **rgb, char *why, size_t why_size) {
+    try {
+        // Colours as stored: OpenImageIO would otherwise multiply them by alpha.
+        OIIO::ImageSpec config;
+        config.attribute("oiio:UnassociatedAlpha", 1);
+        auto in = OIIO::ImageInput::open(path, &config);
+        if (!in) {
+            std::string message = OIIO::geterror();
+            set_why(why, why_size, message.empty() ? "not an image OpenImageIO can read" : message);
+            return 0;
+        }
+        const OIIO::ImageSpec &spec = in->spec();
+        if (spec.nchannels < 3) {
+            set_why(why, why_size, "has " + std::to_string(spec.nchannels) + " channel(s); lightlab compares RGB images");
+            return 0;
+        }
+        const size_t bytes = static_cast<size_t>(spec.width) * spec.height * 3;
+        auto *pixels = static_cast<unsigned char *>(std::malloc(bytes ? bytes : 1));
+        if (!pixels) {
+            set_why(why, why_size, "out of memory");
+            return 0;
+        }
+        if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels)) {
+            std::free(pixels);
+            std::string message = in->geterror();
+            set_why(why, why_size, message.empty() ? "cannot read its pixels" : message);
+            return 0;
+        }
+        *w = spec.width;
+        *h = spec.height;
+        *rgb = pixels;
+        return 1;
+    } catch (const std::exception &e) {
+        set_why(why, why_size, e.what());
+        return 0;
+    }
+}
+
+int compare_rgb8(const unsigned char *a, const unsigned char *b, int w, int h, int fail_lsb,
+                 ll::CompareReport *r, char *why, size_t why_size) {
+    try {
+        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+        const OIIO::ImageBuf ia(spec, const_cast<unsigned char *>(a)), ib(spec, const_cast<unsigned char *>(b));
+        r->pixels = static_cast<long long>(w) * h;
+        // OpenImageIO counts, per pixel, "warn" (some channel > warnthresh)
+        // and "fail" (some channel > failthresh); half an LSB separates the steps.
+        const double lsb = 1.0 / 255.0;
+        auto differ = OIIO::ImageBufAlgo::compare(ia, ib, /*failthresh=*/1.5 * lsb, /*warnthresh=*/0.5 * lsb);
+        r->identical = r->pixels - static_cast<long long>(differ.nwarn);
+        r->beyond_one_lsb = static_cast<long long>(differ.nfail);
+        auto custom = OIIO::ImageBufAlgo::compare(ia, ib, (fail_lsb + 0.5) * lsb, 0.5 * lsb);
+        r->beyond_fail = static_cast<long long>(custom.nfail);
+        r->max_error_lsb = static_cast<int>(std::lround(differ.maxerror / lsb));
+        r->max_x = differ.maxx;
+        r->max_y = differ.maxy;
+        r->max_channel = differ.maxc;
+        r->mean = differ.meanerror;
+        r->rms = differ.rms_error;
+        r->psnr = differ.PSNR;
+        // (CompareResults::error only says that some pixel failed; a real
+        // error is left on the images.)
+        if (ia.has_error() || ib.has_error()) {
+            set_why(why, why_size, ia.geterror() + ib.geterror());
+            return 0;
+        }
+        return 1;
+    } catch (const std::exception &e) {
+        set_why(why, why_size, e.what());
+        return 0;
+    }
+}
+
+const LightlabOiioApi kApi = {LIGHTLAB_OIIO_ABI, writable_extensions, write_rgb8, read_rgb8, compare_rgb8};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const LightlabOiioApi *lightlab_oiio_api(void) { return &kApi; }

@@ -1,0 +1,43 @@
+// The door between the runtime and OpenImageIO: liblightlab-oiio.so
+// (oiio_plugin.cpp) exports one function, lightlab_oiio_api(), returning this
+// table; the runtime opens the plugin with dlopen the first time it needs a
+// format other than PNG or a comparison (image.cpp, oiio()). Plain C types
+// and no exceptions cross it: each call returns 1 on success, or 0 with the
+// reason in `why`.
+#pragma once
+
+#include "compare.h"
+
+#include <cstddef>
+#include <string>
+
+extern "C" {
+
+#define LIGHTLAB_OIIO_ABI 1
+
+struct LightlabOiioApi {
+    int abi;  // LIGHTLAB_OIIO_ABI of the plugin's build
+    // The extensions OpenImageIO can write an 8-bit RGB image as, lower
+    // case, without dots, separated by spaces ("avif bmp dpx exr ...").
+    const char *(*writable_extensions)(void);
+    // Writes w x h RGB pixels (top row first) to `path` in the format named
+    // by `format_path`'s extension. `datetime` ("YYYY:MM:DD HH:MM:SS") is
+    // the date for formats that store one.
+    int (*write_rgb8)(const char *path, const char *format_path, int w, int h, const unsigned char *rgb,
+                      const char *datetime, char *why, size_t why_size);
+    // Reads `path` as 8-bit RGB: *rgb is malloc'd (the caller frees it).
+    int (*read_rgb8)(const char *path, int *w, int *h, unsigned char **rgb, char *why, size_t why_size);
+    // ImageBufAlgo::compare on two w x h RGB images: fills *report.
+    int (*compare_rgb8)(const unsigned char *a, const unsigned char *b, int w, int h, int fail_lsb,
+                        ll::CompareReport *report, char *why, size_t why_size);
+};
+
+const LightlabOiioApi *lightlab_oiio_api(void);
+}
+
+namespace ll {
+// The runtime's side (image.cpp): the plugin's table, opened on first use;
+// throws Error(kRuntimeFailure) "<what>: needs OpenImageIO ..." when the
+// plugin can't be opened.
+const LightlabOiioApi &oiio(const std::string &what);
+}  // namespace ll
