@@ -151,6 +151,7 @@ void check_image_extension(const std::string &path, const std::string &option) {
         throw Error(kUsageError, option + " " + path + ": no image extension " + extensions_hint());
     if (ext == "png") return;
     const std::string what = option + " " + path;
+    oiio(what);  // the plugin, or a sentence saying why not
     bool known = false;
     for (const std::string &e : writable_extensions()) known |= (e == "." + ext);
     if (!known) {
@@ -161,11 +162,15 @@ void check_image_extension(const std::string &path, const std::string &option) {
 }
 
 void write_image(const Image &image, const std::string &path, const std::string &option) {
-    // A temporary name in the same directory, so that rename is atomic.
+    // A temporary name in the same directory, so that rename is atomic, and
+    // with the same extension last: some writers (JPEG 2000's) choose their
+    // codec by the name they are given.
     const size_t slash = path.rfind('/');
     const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
     const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    const std::string tmp = dir + "." + base + ".tmp" + std::to_string(getpid());
+    const size_t dot = base.rfind('.');
+    const std::string tmp = dir + "." + base.substr(0, dot) + ".tmp" + std::to_string(getpid()) +
+                            (dot == std::string::npos ? "" : base.substr(dot));
     auto fail = [&](const std::string &why) {
         std::remove(tmp.c_str());
         throw Error(kRuntimeFailure, option + " " + path + ": cannot write the image (" + why + ")");

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 
 namespace {
 
@@ -32,6 +33,7 @@ bool excluded(const std::string &format, const std::string &ext) {
         "ico",    // at most 256x256 pixels
         "sgi",    // 2.4 leaves uninitialised bytes in the header: two runs differ
         "rla",    // stores the time of writing from the clock, ignoring DateTime
+        "dpx",    // stores the name it was written under, a temporary one: two runs differ
     };
     // .pgm and .pbm are grey and bitmap formats; OpenImageIO writes a colour
     // (P6) file under those names. .ppm and .pnm are kept.
@@ -81,7 +83,13 @@ int write_rgb8(const char *path, const char *format_path, int w, int h, const un
         // TIFF, OpenEXR and DPX store a date; without one OpenImageIO takes
         // the clock's, and two runs differ.
         if (datetime) spec.attribute("DateTime", datetime);
-        if (out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close()) return 1;
+        if (out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close()) {
+            // A writer that fails without saying so leaves an empty file.
+            struct stat st {};
+            if (stat(path, &st) == 0 && st.st_size > 0) return 1;
+            set_why(why, why_size, "OpenImageIO's writer left an empty file");
+            return 0;
+        }
         std::string message = out->geterror();
         set_why(why, why_size, message.empty() ? std::string(std::strerror(errno)) : message);
         return 0;

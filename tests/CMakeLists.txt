@@ -52,6 +52,15 @@ target_link_libraries(test_cli PRIVATE lltest_support GTest::gtest_main)
 add_test(NAME cli COMMAND $<TARGET_FILE:test_cli>)
 set_tests_properties(cli PROPERTIES LABELS cli)
 
+# --- image files: no OpenImageIO on the PNG path, every format, same bytes -----
+add_executable(test_images test_images.cpp)
+target_link_libraries(test_images PRIVATE lltest_support GTest::gtest_main)
+add_dependencies(test_images spotlight lightlab-diff)
+add_test(NAME images COMMAND $<TARGET_FILE:test_images>)
+# COST: ctest -j starts the longest tests first (a fresh clone has no
+# timings of its own yet); these two take most of the suite's time.
+set_tests_properties(images PROPERTIES LABELS cli COST 25)
+
 # --- every registered demo: backends, probes, freeglut ------------------------
 add_executable(test_demos test_demos.cpp)
 target_link_libraries(test_demos PRIVATE lltest_support)
@@ -75,13 +84,12 @@ add_test(NAME student.add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DLIGHTLAB_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_BINARY_DIR}/test-output/student -DOIIOTOOL=${OIIOTOOL}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/student/run.cmake)
-set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli)
+set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli COST 30)
 
-# --- the README's picture is generated: docs/contact-sheet.png must equal a
-# fresh ci/render-figures run (regenerate it with: ci/render-figures && cp
-# figures/contact-sheet.png docs/) ------------------------------------------
+# --- the figures: the same bytes from two runs into two folders, and the
+# README's picture is what the programs render today ------------------------
 add_test(NAME docs.contact-sheet
-         COMMAND bash -c "'${PROJECT_SOURCE_DIR}/ci/render-figures' '${CMAKE_BINARY_DIR}' '${CMAKE_BINARY_DIR}/test-output/figures' && '$<TARGET_FILE:lightlab-diff>' '${PROJECT_SOURCE_DIR}/docs/contact-sheet.png' '${CMAKE_BINARY_DIR}/test-output/figures/contact-sheet.png'")
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
 
 # --- conformance programs: what the demos don't reach -------------------------

@@ -1,0 +1,180 @@
+// test_images: the image files lightlab writes, as a user gets them.
+//  - A PNG run (the figures' path) never maps OpenImageIO: the dynamic
+//    loader's own record of a real run (LD_DEBUG=files) lists no
+//    libOpenImageIO and no plugin, on every offscreen backend.
+//  - Every extension the unknown-extension sentence names really works:
+//    written, read back at the right size, lossless formats pixel for pixel.
+//  - Two runs give the same bytes, in every format; SOURCE_DATE_EPOCH is
+//    the date that TIFF stores.
+//  - --compare and lightlab-diff measure differing images (through the
+//    plugin) and report identical ones as such.
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+const std::string kDemo = "spotlight";
+
+std::string slurp(const std::string &path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+// The libraries the loader opened for a run, from LD_DEBUG=files (which it
+// prints on stderr, one "file=<name> [0];  needed by ..." or "... dynamically
+// loaded by ..." line per library).
+std::vector<std::string> loaded_libraries(const lltest::Result &r) {
+    std::vector<std::string> libs;
+    for (const std::string &line : lltest::lines(r.err)) {
+        const size_t at = line.find("file=");
+        if (at == std::string::npos) continue;
+        const size_t end = line.find_first_of(" \t", at);
+        libs.push_back(line.substr(at + 5, end == std::string::npos ? std::string::npos : end - at - 5));
+    }
+    return libs;
+}
+
+bool any_contains(const std::vector<std::string> &libs, const std::string &part) {
+    for (const auto &l : libs)
+        if (l.find(part) != std::string::npos) return true;
+    return false;
+}
+
+TEST(Images, APngRunDoesNotLoadOpenImageIO) {
+    const std::string dir = lltest::fresh_dir("images/no-oiio");
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", backend, "--output", dir + "/f.png"}, dir,
+                             {{"LD_DEBUG", "files"}});
+        ASSERT_EQ(r.exit_code, 0) << backend;
+        const auto libs = loaded_libraries(r);
+        // The record is real: the C library and, for Mesa, Mesa itself are in it.
+        EXPECT_TRUE(any_contains(libs, "libc.so")) << backend << ": no LD_DEBUG record in:\n" << r.err.substr(0, 2000);
+        if (backend == "osmesa") EXPECT_TRUE(any_contains(libs, "libOSMesa")) << backend;
+        EXPECT_FALSE(any_contains(libs, "libOpenImageIO")) << backend << " --output f.png loaded OpenImageIO";
+        EXPECT_FALSE(any_contains(libs, "liblightlab-oiio")) << backend << " --output f.png loaded the plugin";
+    }
+    // The same record shows the plugin where it is needed: a TIFF.
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--output", dir + "/f.tif"}, dir,
+                         {{"LD_DEBUG", "files"}});
+    ASSERT_EQ(r.exit_code, 0);
+    const auto libs = loaded_libraries(r);
+    EXPECT_TRUE(any_contains(libs, "liblightlab-oiio")) << "--output f.tif did not load the plugin";
+    EXPECT_TRUE(any_contains(libs, "libOpenImageIO")) << "--output f.tif did not load OpenImageIO";
+}
+
+// The extensions of "(lightlab writes .png .avif ...)" in the unknown-extension sentence.
+std::vector<std::string> advertised_extensions() {
+    const std::string dir = lltest::fresh_dir("images/list");
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--output", dir + "/x.nosuch"}, dir);
+    EXPECT_EQ(r.exit_code, 2);
+    const std::string key = "(lightlab writes ";
+    const size_t at = r.err.find(key), end = r.err.find(')', at);
+    EXPECT_NE(at, std::string::npos) << r.err;
+    std::vector<std::string> exts;
+    if (at == std::string::npos || end == std::string::npos) return exts;
+    std::stringstream s(r.err.substr(at + key.size(), end - at - key.size()));
+    for (std::string e; s >> e;) exts.push_back(e.substr(1));  // without the dot
+    return exts;
+}
+
+// Formats that keep 8-bit RGB exactly; the others (JPEG's family, WebP,
+// HEIF/AVIF, GIF's palette, Radiance HDR's shared exponent) are lossy by
+// design and are checked for size only.
+bool lossless(const std::string &ext) {
+    for (const char *e : {"jpg", "jpeg", "jpe", "jif", "jfif", "jfi", "webp", "heic", "heif", "heics", "avif", "gif",
+                          "hdr", "rgbe"})
+        if (ext == e) return false;
+    return true;
+}
+
+TEST(Images, EveryAdvertisedExtensionWritesTheSameBytesTwice) {
+    const auto exts = advertised_extensions();
+    // The four the README names, at least, and PNG first.
+    ASSERT_FALSE(exts.empty());
+    EXPECT_EQ(exts[0], "png");
+    for (const char *must : {"tif", "exr", "jpg", "bmp", "ppm", "webp"})
+        EXPECT_NE(std::find(exts.begin(), exts.end(), must), exts.end()) << "." << must << " is not listed";
+    const std::string dir = lltest::fresh_dir("images/formats");
+    auto render = [&](const std::string &file) {
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "64x48", "--output", file}, dir,
+                             {{"SOURCE_DATE_EPOCH", "<unset>"}});
+        EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+        EXPECT_TRUE(r.err.empty()) << file << ": " << r.err;
+    };
+    const auto first_pass = std::chrono::steady_clock::now();
+    for (const auto &e : exts) render(dir + "/a." + e);
+    // A date taken from the clock would differ between the passes: at least
+    // a second and a half lies between each format's two runs.
+    std::this_thread::sleep_until(first_pass + std::chrono::milliseconds(1500));
+    for (const auto &e : exts) render(dir + "/b." + e);
+
+    const ll::Image png = lltest::load(dir + "/a.png");
+    ASSERT_EQ(png.width, 64);
+    for (const auto &e : exts) {
+        SCOPED_TRACE("." + e);
+        const ll::Image img = lltest::load(dir + "/a." + e);
+        EXPECT_EQ(img.width, 64);
+        EXPECT_EQ(img.height, 48);
+        if (lossless(e)) EXPECT_TRUE(img.rgb == png.rgb) << "." << e << " changed the pixels";
+        const std::string a = slurp(dir + "/a." + e), b = slurp(dir + "/b." + e);
+        EXPECT_FALSE(a.empty());
+        EXPECT_TRUE(a == b) << "two runs wrote different ." << e << " files";
+    }
+    EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size()) << "no temporary file may remain";
+}
+
+TEST(Images, TiffStoresSourceDateEpoch) {
+    const std::string dir = lltest::fresh_dir("images/date");
+    for (auto [epoch, date] : std::vector<std::pair<std::string, std::string>>{
+             {"1700000000", "2023:11:14 22:13:20"}, {"<unset>", "1970:01:01 00:00:00"}}) {
+        const std::string f = dir + "/d.tif";
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "16x16", "--output", f}, dir,
+                             {{"SOURCE_DATE_EPOCH", epoch}});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        // TIFF's DateTime tag is ASCII, "YYYY:MM:DD HH:MM:SS".
+        EXPECT_NE(slurp(f).find(date), std::string::npos) << "SOURCE_DATE_EPOCH=" << epoch << ": no " << date;
+    }
+}
+
+TEST(Images, CompareAndDiffMeasureDifferences) {
+    const std::string dir = lltest::fresh_dir("images/compare");
+    // llvmpipe and the reference agree bit for bit (the conformance tests),
+    // softpipe differs from both on a few pixels of this demo by 1 LSB.
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--compare", "osmesa", "--output",
+                          dir + "/c.png"},
+                         dir, {{"GALLIUM_DRIVER", "softpipe"}, {"LD_DEBUG", "files"}});
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("compare: reference"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("pixels identical:    810000 of 810000"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("largest error:       1 LSB"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("FAIL:"), std::string::npos) << r.out;
+    EXPECT_TRUE(any_contains(loaded_libraries(r), "libOpenImageIO")) << "the metrics are OpenImageIO's";
+
+    // lightlab-diff: identical, different within --fail, different beyond, and a TIFF against a PNG.
+    const std::string ref = dir + "/c.png", soft = dir + "/c.osmesa.png";
+    auto same = lltest::run({lltest::bin("lightlab-diff"), ref, ref});
+    EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+    EXPECT_NE(same.out.find("pixels identical:    810000 of 810000"), std::string::npos) << same.out;
+    auto differ = lltest::run({lltest::bin("lightlab-diff"), ref, soft, "--diff", dir + "/e.png"});
+    EXPECT_EQ(differ.exit_code, 1) << differ.out << differ.err;
+    EXPECT_NE(differ.out.find("PSNR:"), std::string::npos) << differ.out;
+    const ll::Image e = lltest::load(dir + "/e.png");
+    EXPECT_EQ(e.width, 900);
+    auto within = lltest::run({lltest::bin("lightlab-diff"), ref, soft, "--fail", "1"});
+    EXPECT_EQ(within.exit_code, 0) << within.out << within.err;
+    auto tif = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--output", dir + "/c.tif"});
+    ASSERT_EQ(tif.exit_code, 0) << tif.err;
+    auto cross = lltest::run({lltest::bin("lightlab-diff"), ref, dir + "/c.tif"});
+    EXPECT_EQ(cross.exit_code, 0) << cross.out << cross.err;
+}
+
+}  // namespace
