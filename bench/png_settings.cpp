@@ -1,3 +1,4 @@
+// bench-png-settings --lightlab: prints lightlab's level and filter.
 // bench-png-settings FILE.png...: how long libpng takes to encode the given
 // images, and how large they get, for zlib levels and PNG row filters. The
 // measurement behind kPngSettings (common/png.cpp); ci/bench runs it on the
@@ -17,6 +18,17 @@
 #include <vector>
 
 int main(int argc, char **argv) {
+    if (argc == 2 && std::string(argv[1]) == "--lightlab") {
+        // lightlab's settings, for bench-floor: "LEVEL FILTER".
+        const char *filter = ll::kPngSettings.filters == PNG_FILTER_NONE    ? "none"
+                             : ll::kPngSettings.filters == PNG_FILTER_SUB   ? "sub"
+                             : ll::kPngSettings.filters == PNG_FILTER_UP    ? "up"
+                             : ll::kPngSettings.filters == PNG_FILTER_AVG   ? "avg"
+                             : ll::kPngSettings.filters == PNG_FILTER_PAETH ? "paeth"
+                                                                            : "several";
+        std::printf("%d %s\n", ll::kPngSettings.level, filter);
+        return 0;
+    }
     if (argc < 2) {
         std::fprintf(stderr, "usage: bench-png-settings FILE.png...\n");
         return 2;

@@ -32,4 +32,15 @@ string(REGEX MATCH "Stats Avg: ([0-9.]+) ([0-9.]+) ([0-9.]+)" m "${stats}")
 if(NOT m OR CMAKE_MATCH_1 LESS_EQUAL CMAKE_MATCH_2)
   message(FATAL_ERROR "red-cone.png's centre is not red: ${stats}")
 endif()
+# Other formats go through the OpenImageIO plugin, built in the student's
+# own tree beside the program: a TIFF is written and is 400x400 too.
+execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend osmesa --output "${WORK}/red-cone.tif"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "red-cone --output red-cone.tif failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${OIIOTOOL} --info "${WORK}/red-cone.tif" OUTPUT_VARIABLE info)
+if(NOT info MATCHES "400 x  ?400")
+  message(FATAL_ERROR "red-cone.tif is not 400x400: ${info}")
+endif()
 message(STATUS "student project: built and rendered red-cone.png (centre RGB ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3})")
