@@ -74,13 +74,38 @@ void fill_gl_table(const std::string &backend,
 
 void set_gl_table(const GlTable &table) { gl = table; }
 
+// ---- what the exported functions note before they call the table
+namespace {
+bool g_inside_begin_end = false;
+}
+
+bool inside_begin_end() { return g_inside_begin_end; }
+
+// Nothing, for every entry but the two specialised below.
+template <int Entry, typename... Args>
+inline void before(Args...) {}
+
+template <>
+inline void before<k_Begin, GLenum>(GLenum mode) {
+    // GL accepts GL_POINTS (0) to GL_POLYGON (9), once, outside a pair.
+    if (mode <= GL_POLYGON) g_inside_begin_end = true;
+}
+
+template <>
+inline void before<k_End>() {
+    g_inside_begin_end = false;
+}
+
 }  // namespace ll
 
 // The functions a demo links against: each forwards to the table. Their
 // prototypes are the ones in <GL/gl.h>.
 extern "C" {
 #define LL_GL(ret, name, params, args) \
-    ret APIENTRY gl##name params { return ll::gl.name args; }
+    ret APIENTRY gl##name params {          \
+        ll::before<ll::k_##name> args;      \
+        return ll::gl.name args;            \
+    }
 #include "gl_entry_points.h"
 #undef LL_GL
 }

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <spawn.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 extern char **environ;
@@ -37,11 +38,21 @@ struct Glut {
     std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     std::vector<Timer> timers;
     // The frame to save: taken in glutSwapBuffers (before the swap) or, for a
-    // single-buffered program that never swaps, after display returns.
+    // single-buffered program that never swaps, after display returns, and
+    // written at once: the program may end itself right after its swap.
     bool want_capture = false;
     bool captured = false;
+    bool written = false;
+    bool in_main_loop = false;
     Image frame;
-} g;
+};
+
+// Never destroyed: a program may end with exit() anywhere (in a callback,
+// between glBegin and glEnd), and by the time static destructors would run,
+// Mesa's own exit handlers have already torn down what a backend's
+// destructor would touch (destroying the context then crashed OSMesa and
+// hung EGL). The process's end releases it all.
+Glut &g = *new Glut;
 
 void require_init(const char *function) {
     if (!g.initialised)
@@ -81,20 +92,41 @@ std::string choose_backend() {
     return "glfw";
 }
 
-void capture_frame() {
+void capture_frame(const char *where) {
     if (!g.want_capture || g.captured) return;
+    if (inside_begin_end())
+        throw Error(kRuntimeFailure, std::string(where) +
+                                         ": reached between glBegin and glEnd (a glEnd is missing?): GL cannot "
+                                         "read the frame back there, so --output " + g.options.output +
+                                         " is not written");
     int w = 0, h = 0;
     g.backend->size(&w, &h);
     g.frame = read_framebuffer(w, h);
     g.captured = true;
+    write_image(g.frame, g.options.output);
+    g.written = true;
 }
 
-// Writes the captured frame to its file; true when the program should exit.
+// The frame is in its file (taken now if the program never swapped); true
+// when the program should exit.
 bool finish_frame() {
     if (!g.want_capture) return false;
-    capture_frame();
-    write_image(g.frame, g.options.output);
+    capture_frame("the end of the display callback");
     return true;
+}
+
+// Runs at exit(): when the program ended itself inside the main loop before
+// its frame was complete, the image it was asked for cannot exist. Say so,
+// and make the exit status say so too.
+void at_exit() {
+    if (exiting_by_lightlab() || !g.in_main_loop || !g.want_capture || g.written) return;
+    std::fflush(stdout);
+    std::fprintf(stderr,
+                 "%s: --output %s: not written: the program called exit() before its first frame was "
+                 "complete (at glutSwapBuffers, or at the end of the display callback when GLUT_SINGLE)\n",
+                 program_name().c_str(), g.options.output.c_str());
+    std::fflush(stderr);
+    _exit(kRuntimeFailure);
 }
 
 // --compare BACKEND: the same program, run again on BACKEND at the same
@@ -151,6 +183,7 @@ void glutInit(int *argcp, char **argv) {
         g.options = parse_options(argcp, argv);
         if (!g.options.output.empty()) check_output_path(g.options.output);
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
+        if (!g.initialised) std::atexit(at_exit);
         g.initialised = true;
         g.start = std::chrono::steady_clock::now();
     });
@@ -223,7 +256,7 @@ void glutPostRedisplay(void) { g.redisplay = true; }
 void glutSwapBuffers(void) {
     guarded([] {
         require_window("glutSwapBuffers");
-        capture_frame();
+        capture_frame("glutSwapBuffers");
         g.backend->swap_buffers();
     });
 }
@@ -236,6 +269,7 @@ void glutMainLoop(void) {
         if (!g.callbacks.display)
             throw Error(kRuntimeFailure,
                         "glutMainLoop: no display callback registered (call glutDisplayFunc first)");
+        g.in_main_loop = true;
         if (g.backend->offscreen()) {
             reshape_to_window();
             // --frames N: N frames in this process; the first is a warm-up
@@ -261,8 +295,7 @@ void glutMainLoop(void) {
             finish_frame();
             int status = 0;
             if (!g.options.compare_backend.empty()) status = run_compare();
-            std::fflush(stdout);
-            std::exit(status);
+            leave(status);
         }
         // A window: the backend delivers events; timers run from the idle path.
         Callbacks cb = g.callbacks;
@@ -285,8 +318,7 @@ void glutMainLoop(void) {
             g.captured = false;
             return false;
         });
-        std::fflush(stdout);
-        std::exit(0);
+        leave(0);
     });
 }
 

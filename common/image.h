@@ -30,6 +30,10 @@ Image read_framebuffer(int width, int height);
 // its sentence starting with "<option> <path>".
 void write_image(const Image &image, const std::string &path, const std::string &option = "--output");
 
+// The file an output path names: `path` itself, or, when it is a symbolic
+// link, the file the link leads to (written through, the link kept).
+std::string resolve_output_path(const std::string &path);
+
 // Reads an image as 8-bit RGB (PNG through libpng, anything else through
 // OpenImageIO). Alpha, where the file has it, is dropped, not multiplied in.
 // Throws Error(kUsageError) with a sentence when it can't.
@@ -56,9 +60,18 @@ struct PngSettings {
 };
 extern const PngSettings kPngSettings;
 
-// Encodes `image` into `fd` (an open, empty file). Returns "" on success,
-// else why it failed (libpng's message or the system's).
+// The largest width or height lightlab renders or reads (osmesa's limit).
+constexpr unsigned kMaxImageSide = 16384;
+
+// Encodes `image` as PNG into `bytes`. Returns "" on success, else why
+// it failed (libpng's message).
+std::string encode_png(const Image &image, std::vector<unsigned char> *bytes,
+                       const PngSettings &settings = kPngSettings);
+// encode_png, then every byte into `fd`. Returns "" on success, else why.
 std::string write_png(const Image &image, int fd, const PngSettings &settings = kPngSettings);
+// Writes all of `data` to `fd`, through EINTR and short writes. Returns ""
+// on success, else why (a full disk: "No space left on device").
+std::string write_all(int fd, const unsigned char *data, size_t size);
 
 // Decodes the PNG at `path` into 8-bit RGB. Returns "" on success, else why.
 std::string read_png(const std::string &path, Image *out);

@@ -3,6 +3,7 @@
 // needs it (image.h says why); oiio_plugin.h is the whole interface.
 #include "oiio_plugin.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
@@ -14,13 +15,29 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/stat.h>
 
 namespace {
 
+// One line: OpenImageIO joins the messages it queued with newlines.
 void set_why(char *why, size_t size, const std::string &text) {
     if (!why || size == 0) return;
-    std::snprintf(why, size, "%s", text.c_str());
+    std::string line;
+    for (char c : text) {
+        if (c != '\n' && c != '\r') line += c;
+        else if (!line.empty() && line.back() != ' ') line += "; ";
+    }
+    while (!line.empty() && (line.back() == ' ' || line.back() == ';')) line.pop_back();
+    std::snprintf(why, size, "%s", line.c_str());
+}
+
+OIIO::ImageSpec rgb8_spec(int w, int h, const char *datetime) {
+    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+    // TIFF and OpenEXR store a date; without one OpenImageIO takes the
+    // clock's, and two runs differ.
+    if (datetime) spec.attribute("DateTime", datetime);
+    return spec;
 }
 
 // OpenImageIO's writers that cannot give a lightlab image back as a file,
@@ -71,6 +88,46 @@ const std::string &writable_list() {
 
 const char *writable_extensions() { return writable_list().c_str(); }
 
+int encode_rgb8(const char *format_path, int w, int h, const unsigned char *rgb, const char *datetime,
+                unsigned char **bytes, size_t *size, char *why, size_t why_size) {
+    try {
+        auto out = OIIO::ImageOutput::create(format_path);
+        if (!out) {
+            set_why(why, why_size, "OpenImageIO has no writer for it (" + OIIO::geterror() + ")");
+            return 0;
+        }
+        if (!out->supports("ioproxy")) return -1;
+        // In memory: the runtime writes the bytes and checks every write,
+        // which some of OpenImageIO's writers do not (BMP and Targa on a full
+        // disk leave a short file and report success; libjpeg exits).
+        std::vector<unsigned char> buffer;
+        OIIO::Filesystem::IOVecOutput memory(buffer);
+        OIIO::Filesystem::IOProxy *proxy = &memory;
+        OIIO::ImageSpec spec = rgb8_spec(w, h, datetime);
+        spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        if (!(out->open(format_path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close())) {
+            const std::string message = out->geterror();
+            set_why(why, why_size, message.empty() ? "OpenImageIO's writer failed" : message);
+            return 0;
+        }
+        if (buffer.empty()) {
+            set_why(why, why_size, "OpenImageIO's writer gave no bytes");
+            return 0;
+        }
+        *bytes = static_cast<unsigned char *>(std::malloc(buffer.size()));
+        if (!*bytes) {
+            set_why(why, why_size, "out of memory");
+            return 0;
+        }
+        std::memcpy(*bytes, buffer.data(), buffer.size());
+        *size = buffer.size();
+        return 1;
+    } catch (const std::exception &e) {
+        set_why(why, why_size, e.what());
+        return 0;
+    }
+}
+
 int write_rgb8(const char *path, const char *format_path, int w, int h, const unsigned char *rgb,
                const char *datetime, char *why, size_t why_size) {
     try {
@@ -79,10 +136,7 @@ int write_rgb8(const char *path, const char *format_path, int w, int h, const un
             set_why(why, why_size, "OpenImageIO has no writer for it (" + OIIO::geterror() + ")");
             return 0;
         }
-        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-        // TIFF, OpenEXR and DPX store a date; without one OpenImageIO takes
-        // the clock's, and two runs differ.
-        if (datetime) spec.attribute("DateTime", datetime);
+        const OIIO::ImageSpec spec = rgb8_spec(w, h, datetime);
         if (out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close()) {
             // A writer that fails without saying so leaves an empty file.
             struct stat st {};
@@ -171,7 +225,8 @@ int compare_rgb8(const unsigned char *a, const unsigned char *b, int w, int h, i
     }
 }
 
-const LightlabOiioApi kApi = {LIGHTLAB_OIIO_ABI, writable_extensions, write_rgb8, read_rgb8, compare_rgb8};
+const LightlabOiioApi kApi = {LIGHTLAB_OIIO_ABI, sizeof(LightlabOiioApi), sizeof(ll::CompareReport),
+                              writable_extensions, encode_rgb8, write_rgb8, read_rgb8, compare_rgb8};
 
 }  // namespace
 

@@ -13,16 +13,24 @@
 
 extern "C" {
 
-#define LIGHTLAB_OIIO_ABI 1
+#define LIGHTLAB_OIIO_ABI 2
 
 struct LightlabOiioApi {
     int abi;  // LIGHTLAB_OIIO_ABI of the plugin's build
+    // sizeof(LightlabOiioApi) and sizeof(ll::CompareReport) as the plugin
+    // was built: a layout change that forgot the ABI number still shows.
+    size_t api_size, report_size;
     // The extensions OpenImageIO can write an 8-bit RGB image as, lower
     // case, without dots, separated by spaces ("avif bmp dpx exr ...").
     const char *(*writable_extensions)(void);
-    // Writes w x h RGB pixels (top row first) to `path` in the format named
-    // by `format_path`'s extension. `datetime` ("YYYY:MM:DD HH:MM:SS") is
-    // the date for formats that store one.
+    // Encodes w x h RGB pixels (top row first) in memory, in the format named
+    // by `format_path`'s extension: *bytes is malloc'd (the caller frees it).
+    // `datetime` ("YYYY:MM:DD HH:MM:SS") is the date for formats that store
+    // one. Returns -1 when that format's writer cannot write to memory
+    // (libheif's, FITS): then write_rgb8.
+    int (*encode_rgb8)(const char *format_path, int w, int h, const unsigned char *rgb, const char *datetime,
+                       unsigned char **bytes, size_t *size, char *why, size_t why_size);
+    // The same, written by OpenImageIO itself to the file `path`.
     int (*write_rgb8)(const char *path, const char *format_path, int w, int h, const unsigned char *rgb,
                       const char *datetime, char *why, size_t why_size);
     // Reads `path` as 8-bit RGB: *rgb is malloc'd (the caller frees it).

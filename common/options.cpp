@@ -45,10 +45,22 @@ void set_program_name(const char *argv0) {
     g_program = slash ? slash + 1 : argv0;
 }
 
+namespace {
+bool g_leaving = false;
+}
+
+void leave(int status) {
+    g_leaving = true;
+    std::fflush(stdout);
+    std::exit(status);
+}
+
+bool exiting_by_lightlab() { return g_leaving; }
+
 void die(int code, const std::string &message) {
     std::fflush(stdout);
     std::fprintf(stderr, "%s: %s\n", g_program.c_str(), message.c_str());
-    std::exit(code);
+    leave(code);
 }
 
 void guarded(const std::function<void()> &body) {
@@ -98,9 +110,12 @@ std::string usage_text() {
 }
 
 double parse_number(const std::string &opt, const std::string &text, double lo, double hi) {
+    // Decimal only: strtod would also take "0x10", "inf" and leading blanks.
+    bool decimal = !text.empty() && ((text[0] >= '0' && text[0] <= '9') || text[0] == '.');
+    for (char c : text) decimal &= (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
     char *end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end || !(v >= lo && v <= hi))
+    const double v = decimal ? std::strtod(text.c_str(), &end) : 0.0;
+    if (!decimal || *end || !(v >= lo && v <= hi))
         throw Error(kUsageError, opt + " " + text + ": not a number from " +
                                      std::to_string(static_cast<long long>(lo)) + " to " +
                                      std::to_string(static_cast<long long>(hi)));
@@ -138,7 +153,7 @@ Options parse_options(int *argcp, char **argv) {
         };
         if (key == "--help") {
             std::fputs(usage_text().c_str(), stdout);
-            std::exit(0);
+            leave(0);
         } else if (key == "--info") {
             o.info = true;
         } else if (key == "--backend") {
@@ -203,8 +218,17 @@ Options parse_options(int *argcp, char **argv) {
 
 void check_output_path(const std::string &path, const std::string &option) {
     check_image_extension(path, option);  // the extension decides the format
-    const size_t slash = path.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+    // A symbolic link is written through: its target's directory is the one
+    // that must take the new file.
+    const std::string target = resolve_output_path(path);
+    const size_t slash = target.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : target.substr(0, slash));
+    const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
+    long name_max = pathconf(dir.c_str(), _PC_NAME_MAX);
+    if (name_max <= 0) name_max = 255;
+    if (static_cast<long>(base.size()) > name_max)
+        throw Error(kUsageError, option + " " + path + ": the file name is " + std::to_string(base.size()) +
+                                     " bytes long; the directory takes at most " + std::to_string(name_max));
     struct stat st {};
     if (stat(dir.c_str(), &st) != 0)
         throw Error(kRuntimeFailure, option + " " + path + ": directory " + dir +

@@ -50,7 +50,10 @@ struct PngIo {
 
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
     auto *io = static_cast<PngIo *>(png_get_error_ptr(png));
-    if (io->error.empty()) io->error = message;
+    try {
+        if (io->error.empty()) io->error = message;
+    } catch (const std::bad_alloc &) {
+    }
     png_longjmp(png, 1);
 }
 
@@ -60,7 +63,15 @@ void on_warning(png_structp, png_const_charp) {}
 
 void on_write(png_structp png, png_bytep data, png_size_t length) {
     auto *io = static_cast<PngIo *>(png_get_io_ptr(png));
-    io->bytes.insert(io->bytes.end(), data, data + length);
+    // No C++ exception may cross libpng's C frames, and no longjmp may leave
+    // a catch block: note the failure, then jump.
+    bool stored = true;
+    try {
+        io->bytes.insert(io->bytes.end(), data, data + length);
+    } catch (const std::bad_alloc &) {
+        stored = false;
+    }
+    if (!stored) png_error(png, "out of memory");
 }
 
 void on_flush(png_structp) {}
@@ -75,7 +86,24 @@ void on_read(png_structp png, png_bytep data, png_size_t length) {
 
 bool is_png_path(const std::string &path) { return lower_extension(path) == "png"; }
 
+std::string write_all(int fd, const unsigned char *data, size_t size) {
+    size_t done = 0;
+    while (done < size) {
+        const ssize_t n = ::write(fd, data + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return n < 0 ? std::strerror(errno) : "the disk took no more bytes";
+        done += static_cast<size_t>(n);
+    }
+    return "";
+}
+
 std::string write_png(const Image &image, int fd, const PngSettings &settings) {
+    std::vector<unsigned char> bytes;
+    const std::string why = encode_png(image, &bytes, settings);
+    return why.empty() ? write_all(fd, bytes.data(), bytes.size()) : why;
+}
+
+std::string encode_png(const Image &image, std::vector<unsigned char> *bytes, const PngSettings &settings) {
     PngIo io;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &io, on_error, on_warning);
     if (!png) return "out of memory";
@@ -104,15 +132,7 @@ std::string write_png(const Image &image, int fd, const PngSettings &settings) {
         png_write_row(png, const_cast<png_bytep>(&image.rgb[static_cast<size_t>(y) * row]));
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
-
-    // Every byte written, or a reason: a full disk shows up here.
-    size_t done = 0;
-    while (done < io.bytes.size()) {
-        const ssize_t n = ::write(fd, io.bytes.data() + done, io.bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return n < 0 ? std::strerror(errno) : "the disk took no more bytes";
-        done += static_cast<size_t>(n);
-    }
+    *bytes = std::move(io.bytes);
     return "";
 }
 
@@ -140,6 +160,10 @@ std::string read_png(const std::string &path, Image *out) {
     }
     png_set_read_fn(png, &io, on_read);
     png_set_sig_bytes(png, 8);
+    // Nothing larger than lightlab renders: a 60-byte file may claim
+    // 30000x30000 pixels, and its rows would be allocated before the data
+    // is found missing.
+    png_set_user_limits(png, kMaxImageSide, kMaxImageSide);
     png_read_info(png, info);
     const int type = png_get_color_type(png, info);
     if (!(type & PNG_COLOR_MASK_COLOR)) {
@@ -159,7 +183,13 @@ std::string read_png(const std::string &path, Image *out) {
     if (png_get_rowbytes(png, info) != static_cast<size_t>(w) * 3) png_error(png, "unexpected pixel layout");
     out->width = static_cast<int>(w);
     out->height = static_cast<int>(h);
-    out->rgb.assign(static_cast<size_t>(w) * h * 3, 0);
+    bool allocated = true;
+    try {
+        out->rgb.assign(static_cast<size_t>(w) * h * 3, 0);
+    } catch (const std::bad_alloc &) {
+        allocated = false;
+    }
+    if (!allocated) png_error(png, "too large for this machine's memory");
     rows.resize(h);
     for (png_uint_32 y = 0; y < h; y++) rows[y] = &out->rgb[static_cast<size_t>(y) * w * 3];
     png_read_image(png, rows.data());

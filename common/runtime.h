@@ -33,6 +33,18 @@ void set_program_name(const char *argv0);
 // Prints "<program>: <message>" on stderr and exits with `code`.
 [[noreturn]] void die(int code, const std::string &message);
 
+// Every exit lightlab itself decides (die, the end of an offscreen run, a
+// closed window) goes through here: stdout is flushed, and exiting_by_lightlab()
+// turns true, so that the atexit handler can tell it from a program's own
+// exit() (glut.cpp).
+[[noreturn]] void leave(int status);
+bool exiting_by_lightlab();
+
+// True between a glBegin that GL accepted and its glEnd (dispatch.cpp sees
+// both): the frame cannot be read back then (glReadPixels is
+// GL_INVALID_OPERATION inside glBegin/glEnd, GL 2.1 §2.6.3).
+bool inside_begin_end();
+
 // Runs `body`; an Error or any other exception becomes die(). Every extern "C"
 // entry point wraps its work in this, so no exception crosses into C code.
 void guarded(const std::function<void()> &body);
@@ -143,5 +155,11 @@ std::unique_ptr<Backend> make_reference_backend();  // always built
 std::vector<std::string> built_backends();
 // True when glfw is built and a display answers (used for the default).
 bool display_reachable();
+
+// Mesa's backends (osmesa, egl on Mesa) call this before Mesa sees the
+// environment: GALLIUM_DRIVER must be unset, llvmpipe or softpipe. Any other
+// value crashes OSMesaCreateContextExt (Mesa 22.3) or fails EGL with a
+// misleading hint, so it is refused here: Error(kUsageError).
+void check_gallium_driver();
 
 }  // namespace ll

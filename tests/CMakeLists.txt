@@ -134,3 +134,15 @@ add_test(NAME cli.missing-gl-call
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses-glTexImage2D)
 set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "undefined reference to .glTexImage2D'")
+
+# --- hostile programs: what a program may do to the runtime -------------------
+set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend)
+foreach(p ${LIGHTLAB_HOSTILE_PROGRAMS})
+  add_executable(${p} hostile/${p}.c)
+  target_link_libraries(${p} PRIVATE lightlab::runtime m)
+endforeach()
+add_executable(test_robust test_robust.cpp)
+target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_main)
+add_dependencies(test_robust ${LIGHTLAB_HOSTILE_PROGRAMS} spotlight lightlab-diff)
+add_test(NAME robust COMMAND $<TARGET_FILE:test_robust>)
+set_tests_properties(robust PROPERTIES LABELS cli COST 20)

@@ -3,12 +3,15 @@
 //    loader's own record of a real run (LD_DEBUG=files) lists no
 //    libOpenImageIO and no plugin, on every offscreen backend.
 //  - Every extension the unknown-extension sentence names really works:
-//    written, read back at the right size, lossless formats pixel for pixel.
-//  - Two runs give the same bytes, in every format; SOURCE_DATE_EPOCH is
-//    the date that TIFF stores.
+//    written, read back at the right size, lossless formats pixel for pixel,
+//    and two writes 1.5 s apart give the same bytes; two runs of the
+//    program do too, for the common formats. SOURCE_DATE_EPOCH is the date
+//    that TIFF stores.
 //  - --compare and lightlab-diff measure differing images (through the
 //    plugin) and report identical ones as such.
 #include "support.h"
+
+#include "../common/runtime.h"
 
 #include <gtest/gtest.h>
 
@@ -96,7 +99,7 @@ bool lossless(const std::string &ext) {
     return true;
 }
 
-TEST(Images, EveryAdvertisedExtensionWritesTheSameBytesTwice) {
+TEST(Images, EveryAdvertisedExtensionWorks) {
     const auto exts = advertised_extensions();
     // The four the README names, at least, and PNG first.
     ASSERT_FALSE(exts.empty());
@@ -104,21 +107,29 @@ TEST(Images, EveryAdvertisedExtensionWritesTheSameBytesTwice) {
     for (const char *must : {"tif", "exr", "jpg", "bmp", "ppm", "webp"})
         EXPECT_NE(std::find(exts.begin(), exts.end(), must), exts.end()) << "." << must << " is not listed";
     const std::string dir = lltest::fresh_dir("images/formats");
-    auto render = [&](const std::string &file) {
-        auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "64x48", "--output", file}, dir,
-                             {{"SOURCE_DATE_EPOCH", "<unset>"}});
-        EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
-        EXPECT_TRUE(r.err.empty()) << file << ": " << r.err;
-    };
-    const auto first_pass = std::chrono::steady_clock::now();
-    for (const auto &e : exts) render(dir + "/a." + e);
-    // A date taken from the clock would differ between the passes: at least
-    // a second and a half lies between each format's two runs.
-    std::this_thread::sleep_until(first_pass + std::chrono::milliseconds(1500));
-    for (const auto &e : exts) render(dir + "/b." + e);
-
-    const ll::Image png = lltest::load(dir + "/a.png");
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "64x48", "--output", dir + "/r.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ll::Image png = lltest::load(dir + "/r.png");
     ASSERT_EQ(png.width, 64);
+    // In this process, through the functions a program's --output goes
+    // through (check_output_path, write_image: one plugin load for all 30-odd
+    // formats instead of one a run), twice, a second and a half apart: a date
+    // from the clock would differ. TwoRunsGiveTheSameBytes does the same
+    // across processes for the common formats.
+    unsetenv("SOURCE_DATE_EPOCH");
+    const auto first_pass = std::chrono::steady_clock::now();
+    for (const char *pass : {"a", "b"}) {
+        if (std::string(pass) == "b") std::this_thread::sleep_until(first_pass + std::chrono::milliseconds(1500));
+        for (const auto &e : exts) {
+            const std::string file = dir + "/" + pass + "." + e;
+            try {
+                ll::check_output_path(file);
+                ll::write_image(png, file);
+            } catch (const std::exception &x) {
+                ADD_FAILURE() << "." << e << ": " << x.what();
+            }
+        }
+    }
     for (const auto &e : exts) {
         SCOPED_TRACE("." + e);
         const ll::Image img = lltest::load(dir + "/a." + e);
@@ -127,6 +138,27 @@ TEST(Images, EveryAdvertisedExtensionWritesTheSameBytesTwice) {
         if (lossless(e)) EXPECT_TRUE(img.rgb == png.rgb) << "." << e << " changed the pixels";
         const std::string a = slurp(dir + "/a." + e), b = slurp(dir + "/b." + e);
         EXPECT_FALSE(a.empty());
+        EXPECT_TRUE(a == b) << "two writes gave different ." << e << " files";
+    }
+    EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size() + 1) << "no temporary file may remain";
+}
+
+TEST(Images, TwoRunsGiveTheSameBytes) {
+    const std::string dir = lltest::fresh_dir("images/runs");
+    const std::vector<std::string> exts = {"png", "tif", "exr", "jpg", "bmp", "webp"};
+    auto render = [&](const std::string &file) {
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "64x48", "--output", file}, dir,
+                             {{"SOURCE_DATE_EPOCH", "<unset>"}});
+        EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+        EXPECT_TRUE(r.err.empty()) << file << ": " << r.err;
+    };
+    const auto first_pass = std::chrono::steady_clock::now();
+    for (const auto &e : exts) render(dir + "/a." + e);
+    std::this_thread::sleep_until(first_pass + std::chrono::milliseconds(1500));
+    for (const auto &e : exts) render(dir + "/b." + e);
+    for (const auto &e : exts) {
+        const std::string a = slurp(dir + "/a." + e), b = slurp(dir + "/b." + e);
+        EXPECT_FALSE(a.empty()) << e;
         EXPECT_TRUE(a == b) << "two runs wrote different ." << e << " files";
     }
     EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size()) << "no temporary file may remain";

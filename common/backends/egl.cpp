@@ -51,7 +51,9 @@ public:
             throw Error(kRuntimeFailure, "--backend egl: cannot load " + library +
                                              " (install libegl1 and libegl-mesa0)");
         auto get_proc = reinterpret_cast<PFNEGLGETPROCADDRESSPROC>(dlsym(lib_, "eglGetProcAddress"));
-        if (!get_proc) throw Error(kRuntimeFailure, "--backend egl: libEGL.so.1 has no eglGetProcAddress");
+        if (!get_proc)
+            throw Error(kRuntimeFailure, "--backend egl: " + library +
+                                             " has no eglGetProcAddress (is it libEGL? unset LIGHTLAB_EGL_LIBRARY)");
         auto egl = [&](const char *n) {
             void *p = reinterpret_cast<void *>(get_proc(n));
             if (!p) p = dlsym(lib_, n);
@@ -83,8 +85,14 @@ public:
             EGLDeviceEXT devices[16];
             EGLint count = 0;
             query_devices(16, devices, &count);
+            const std::string digits = device_env;
+            bool number = digits.size() <= 3;
+            for (char c : digits) number &= (c >= '0' && c <= '9');
+            if (!number)
+                throw Error(kUsageError, "LIGHTLAB_EGL_DEVICE=" + digits +
+                                             ": not a device number (0, 1, ...; unset it for Mesa's surfaceless EGL)");
             const int want = std::atoi(device_env);
-            if (want < 0 || want >= count)
+            if (want >= count)
                 throw Error(kUsageError, std::string("LIGHTLAB_EGL_DEVICE=") + device_env +
                                              ": no such EGL device (this machine has " +
                                              std::to_string(count) + ", numbered from 0)");
@@ -92,6 +100,7 @@ public:
             description_ = std::string("EGL device ") + std::to_string(want) + " of " +
                            std::to_string(count);
         } else {
+            check_gallium_driver();
             if (!has("EGL_MESA_platform_surfaceless"))
                 throw Error(kRuntimeFailure,
                             "--backend egl: libEGL lacks EGL_MESA_platform_surfaceless (install "

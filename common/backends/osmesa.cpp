@@ -29,6 +29,7 @@ public:
     }
 
     void create(const WindowRequest &r) override {
+        check_gallium_driver();
         // LIGHTLAB_OSMESA_LIBRARY names another libOSMesa (a Mesa build of your own).
         const char *override_lib = std::getenv("LIGHTLAB_OSMESA_LIBRARY");
         std::vector<const char *> candidates = {"libOSMesa.so.8", "libOSMesa.so"};

@@ -3,6 +3,8 @@
 // runtime tells the user which package would bring them.
 #include "../runtime.h"
 
+#include <cstdlib>
+
 namespace ll {
 
 #ifndef LIGHTLAB_HAVE_OSMESA
@@ -15,6 +17,16 @@ std::unique_ptr<Backend> make_egl_backend() { return nullptr; }
 std::unique_ptr<Backend> make_glfw_backend() { return nullptr; }
 bool display_reachable() { return false; }
 #endif
+
+void check_gallium_driver() {
+    const char *driver = std::getenv("GALLIUM_DRIVER");
+    if (!driver || !*driver) return;
+    const std::string d = driver;
+    if (d == "llvmpipe" || d == "softpipe") return;
+    throw Error(kUsageError, "GALLIUM_DRIVER=" + d +
+                                 ": not a Mesa driver lightlab can render with (llvmpipe or softpipe; "
+                                 "unset it for llvmpipe)");
+}
 
 std::vector<std::string> built_backends() {
     std::vector<std::string> names;

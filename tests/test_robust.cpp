@@ -1,0 +1,250 @@
+// test_robust: nothing lost, nothing crashes, whatever the program or the
+// machine does. Each case failed before lightlab handled it:
+//  - a program that ends itself (exit in display, before or after its swap)
+//    or forgets a glEnd: no crash on any backend, and either the image or a
+//    sentence saying why there is none;
+//  - out of memory at 16384x16384 (ulimit -v): one sentence, no crash;
+//  - a full disk (simulated with ulimit -f, as any user can): the old image
+//    kept, one sentence, no temporary file, in PNG and OpenImageIO formats;
+//  - SIGINT, SIGTERM, SIGHUP while the image is being written: the old image
+//    kept and no temporary file; the process still dies of that signal;
+//  - an output path that is a symlink is written through; a link planted at
+//    the temporary name is never followed; a 251-byte name works;
+//  - lightlab-diff on hostile PNGs (truncated, a huge claimed size, alpha)
+//    answers in one line, or compares the colours as stored.
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <png.h>
+#include <zlib.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+std::string slurp(const std::string &path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+void put(const std::string &path, const std::string &content) { std::ofstream(path, std::ios::binary) << content; }
+
+// One line on stderr, starting "<program>: " and holding `message`.
+void expect_one_line(const lltest::Result &r, const std::string &program, const std::string &message) {
+    EXPECT_EQ(r.signal, 0) << "died of signal " << r.signal;
+    auto l = lltest::lines(r.err);
+    ASSERT_EQ(l.size(), 1u) << "stderr must be one line, was:\n" << r.err;
+    EXPECT_EQ(l[0].rfind(program + ": ", 0), 0u) << l[0];
+    EXPECT_NE(l[0].find(message), std::string::npos) << "expected \"" << message << "\" in: " << l[0];
+}
+
+// bash, for what only a shell sets up: ulimit, an ignored signal, $$.
+lltest::Result sh(const std::string &script, const std::string &cwd) {
+    return lltest::run({"/bin/bash", "-c", script}, cwd);
+}
+
+TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
+    const std::string dir = lltest::fresh_dir("robust/exit");
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        // Five times: the crash this guards against (Mesa's exit handlers
+        // running before the context's destruction) was 5 in 5 on osmesa.
+        for (int i = 0; i < 5; i++) {
+            auto r = lltest::run({lltest::bin("exit-in-display"), "--backend", backend, "--output", dir + "/e.png"},
+                                 dir, {}, 30);
+            EXPECT_FALSE(r.timed_out) << "hung at exit";
+            EXPECT_EQ(r.exit_code, 1);
+            expect_one_line(r, "exit-in-display", "not written: the program called exit() before its first frame");
+        }
+        EXPECT_TRUE(lltest::list_dir(dir).empty());
+        // exit() right after the swap: the frame was shown, so it is saved.
+        auto r = lltest::run({lltest::bin("exit-after-swap"), "--backend", backend, "--output", dir + "/s.png"}, dir,
+                             {}, 30);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(r.signal, 0);
+        const ll::Image img = lltest::load(dir + "/s.png");
+        int rgb[3];
+        lltest::pixel(img, 32, 32, rgb);  // inside the yellow triangle
+        EXPECT_EQ(rgb[0], 255);
+        EXPECT_EQ(rgb[2], 0);
+        lltest::pixel(img, 2, 2, rgb);  // the blue clear colour
+        EXPECT_EQ(rgb[2], 255);
+        EXPECT_EQ(rgb[0], 0);
+        unlink((dir + "/s.png").c_str());
+        // A glEnd forgotten: GL cannot read the frame back inside glBegin/glEnd.
+        auto m = lltest::run({lltest::bin("missing-glend"), "--backend", backend, "--output", dir + "/m.png"}, dir,
+                             {}, 30);
+        EXPECT_EQ(m.exit_code, 1);
+        expect_one_line(m, "missing-glend", "glutSwapBuffers: reached between glBegin and glEnd (a glEnd is missing?)");
+        EXPECT_TRUE(lltest::list_dir(dir).empty());
+    }
+}
+
+TEST(Robust, OutOfMemoryIsASentence) {
+    const std::string dir = lltest::fresh_dir("robust/memory");
+    // 16384x16384 needs 1 GiB for the colour buffer alone; 1.5 GiB of address
+    // space leaves Mesa room to start and none to render.
+    for (const std::string backend : {"osmesa", "reference"}) {
+        auto r = sh("ulimit -v 1500000; exec '" + lltest::bin("spotlight") + "' --backend " + backend +
+                        " --size 16384x16384 --output big.png",
+                    dir);
+        SCOPED_TRACE(backend);
+        EXPECT_EQ(r.exit_code, 1);
+        expect_one_line(r, "spotlight", "out of memory");
+        EXPECT_TRUE(lltest::list_dir(dir).empty());
+    }
+}
+
+TEST(Robust, AFullDiskKeepsTheOldImage) {
+    const std::string dir = lltest::fresh_dir("robust/full");
+    // ulimit -f caps a file at 8 KiB, as a full disk would; with SIGXFSZ
+    // ignored a write past it fails with EFBIG, as one past a full disk
+    // fails with ENOSPC. A 1000x1000 figure is larger in every format (WebP,
+    // the smallest, takes 14 KB).
+    for (const std::string ext : {"png", "jpg", "bmp", "tga", "tif", "exr", "webp"}) {
+        SCOPED_TRACE(ext);
+        const std::string file = "f." + ext;
+        put(dir + "/" + file, "the old image");
+        auto r = sh("trap '' XFSZ; ulimit -f 8; exec '" + lltest::bin("spotlight") +
+                        "' --backend reference --size 1000x1000 --output " + file,
+                    dir);
+        EXPECT_EQ(r.exit_code, 1);
+        expect_one_line(r, "spotlight", "--output " + file + ": cannot write the image (File too large)");
+        EXPECT_EQ(slurp(dir + "/" + file), "the old image");
+        EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{file}) << "a temporary file was left";
+        unlink((dir + "/" + file).c_str());
+    }
+}
+
+TEST(Robust, SignalsWhileWritingLeaveNoTemporaryFile) {
+    const std::string dir = lltest::fresh_dir("robust/signals");
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        SCOPED_TRACE(strsignal(sig));
+        put(dir + "/keep.png", "the old image");
+        // 6000x6000: about a second of rendering and encoding on the reference.
+        pid_t pid = fork();
+        if (pid == 0) {
+            if (chdir(dir.c_str()) != 0) _exit(126);
+            int null = open("/dev/null", O_WRONLY);
+            dup2(null, 2);
+            execl(lltest::bin("spotlight").c_str(), "spotlight", "--backend", "reference", "--size", "6000x6000",
+                  "--output", "keep.png", static_cast<char *>(nullptr));
+            _exit(127);
+        }
+        // The temporary file appears when writing starts: signal then.
+        bool seen = false;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (!seen && std::chrono::steady_clock::now() < deadline) {
+            for (const auto &n : lltest::list_dir(dir)) seen |= n.find(".tmp") != std::string::npos;
+            if (!seen) std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        EXPECT_TRUE(seen) << "the temporary file never appeared";
+        kill(pid, sig);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+        EXPECT_EQ(slurp(dir + "/keep.png"), "the old image");
+        EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"keep.png"}) << "a temporary file was left";
+    }
+}
+
+TEST(Robust, OutputPaths) {
+    const std::string dir = lltest::fresh_dir("robust/paths");
+    const std::string spotlight = lltest::bin("spotlight");
+    // Through a symbolic link: the target is replaced, the link stays.
+    put(dir + "/target.png", "old");
+    ASSERT_EQ(symlink("target.png", (dir + "/link.png").c_str()), 0);
+    auto r = lltest::run({spotlight, "--backend", "reference", "--size", "32x32", "--output", "link.png"}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    struct stat st {};
+    ASSERT_EQ(lstat((dir + "/link.png").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced by a file";
+    EXPECT_EQ(lltest::load(dir + "/target.png").width, 32);
+
+    // A link planted at the temporary name ($$ is the program's pid after
+    // exec) is not followed: its target is untouched.
+    put(dir + "/victim.txt", "untouched");
+    r = sh("ln -s victim.txt .z.tmp$$.png; exec '" + spotlight + "' --backend reference --size 8x8 --output z.png",
+           dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(slurp(dir + "/victim.txt"), "untouched");
+    EXPECT_EQ(lltest::load(dir + "/z.png").width, 8);
+
+    // A 251-byte stem (255 with ".png"): the temporary name is shortened.
+    const std::string longest = std::string(251, 'l') + ".png";
+    r = lltest::run({spotlight, "--backend", "reference", "--size", "8x8", "--output", longest}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(lltest::load(dir + "/" + longest).width, 8);
+}
+
+// A PNG written by hand: RGBA, or a header claiming `w` x `h` with no data.
+void write_rgba_png(const std::string &path, int w, int h, const unsigned char rgba[4]) {
+    FILE *f = std::fopen(path.c_str(), "wb");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    png_init_io(png, f);
+    png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    std::vector<unsigned char> row(static_cast<size_t>(w) * 4);
+    for (int x = 0; x < w; x++) std::memcpy(&row[static_cast<size_t>(x) * 4], rgba, 4);
+    for (int y = 0; y < h; y++) png_write_row(png, row.data());
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+}
+
+TEST(Robust, LightlabDiffOnHostileImages) {
+    const std::string dir = lltest::fresh_dir("robust/diff");
+    const std::string diff = lltest::bin("lightlab-diff");
+    const unsigned char opaque[4] = {200, 100, 50, 255}, half[4] = {200, 100, 50, 128};
+    write_rgba_png(dir + "/opaque.png", 16, 16, opaque);
+    write_rgba_png(dir + "/half.png", 16, 16, half);
+    // Alpha is not multiplied in: the colours as stored are equal.
+    auto r = lltest::run({diff, dir + "/opaque.png", dir + "/half.png"});
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+
+    // Truncated: one line, exit 2.
+    const std::string whole = slurp(dir + "/opaque.png");
+    put(dir + "/cut.png", whole.substr(0, whole.size() / 2));
+    r = lltest::run({diff, dir + "/opaque.png", dir + "/cut.png"});
+    EXPECT_EQ(r.exit_code, 2);
+    expect_one_line(r, "lightlab-diff", "cut.png: cannot read it as an image");
+
+    // A header claiming 30000x30000 pixels and no data: refused at once,
+    // before 2.7 GB of rows are allocated.
+    std::string huge = whole.substr(0, 33);  // signature and IHDR
+    const unsigned char side[4] = {0x00, 0x00, 0x75, 0x30};
+    huge.replace(16, 4, reinterpret_cast<const char *>(side), 4);
+    huge.replace(20, 4, reinterpret_cast<const char *>(side), 4);
+    const uLong crc = crc32(crc32(0, nullptr, 0), reinterpret_cast<const Bytef *>(huge.data() + 12), 17);
+    for (int i = 0; i < 4; i++) huge[29 + i] = static_cast<char>((crc >> (24 - 8 * i)) & 0xff);
+    put(dir + "/huge.png", huge + whole.substr(33));
+    const auto t0 = std::chrono::steady_clock::now();
+    r = lltest::run({diff, dir + "/opaque.png", dir + "/huge.png"});
+    EXPECT_EQ(r.exit_code, 2);
+    expect_one_line(r, "lightlab-diff", "huge.png: cannot read it as an image");
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5)) << "it decoded rows first";
+
+    // The plugin missing is not "the images differ" (1): it is 3.
+    const unsigned char other[4] = {10, 20, 30, 255};
+    write_rgba_png(dir + "/other.png", 16, 16, other);
+    r = lltest::run({diff, dir + "/opaque.png", dir + "/other.png"}, ".",
+                    {{"LIGHTLAB_OIIO_PLUGIN", "/nonexistent/liblightlab-oiio.so"}});
+    EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+    expect_one_line(r, "lightlab-diff", "needs OpenImageIO");
+}
+
+}  // namespace
