@@ -46,6 +46,18 @@ std::vector<std::string> loaded_libraries(const lltest::Result &r) {
     return libs;
 }
 
+// stderr without LD_DEBUG's lines ("  1234:\t..."): what the program said.
+std::string without_loader_lines(const std::string &err) {
+    std::string out;
+    for (const std::string &line : lltest::lines(err)) {
+        size_t i = 0;
+        while (i < line.size() && (line[i] == ' ' || (line[i] >= '0' && line[i] <= '9'))) i++;
+        if (i < line.size() && line[i] == ':' && i > 0) continue;
+        out += line + "\n";
+    }
+    return out;
+}
+
 bool any_contains(const std::vector<std::string> &libs, const std::string &part) {
     for (const auto &l : libs)
         if (l.find(part) != std::string::npos) return true;
@@ -57,7 +69,7 @@ TEST(Images, APngRunDoesNotLoadOpenImageIO) {
     for (const std::string backend : {"osmesa", "egl", "reference"}) {
         auto r = lltest::run({lltest::bin(kDemo), "--backend", backend, "--output", dir + "/f.png"}, dir,
                              {{"LD_DEBUG", "files"}});
-        ASSERT_EQ(r.exit_code, 0) << backend;
+        ASSERT_EQ(r.exit_code, 0) << backend << ": " << without_loader_lines(r.err);
         const auto libs = loaded_libraries(r);
         // The record is real: the C library and, for Mesa, Mesa itself are in it.
         EXPECT_TRUE(any_contains(libs, "libc.so")) << backend << ": no LD_DEBUG record in:\n" << r.err.substr(0, 2000);
