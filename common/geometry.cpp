@@ -63,8 +63,19 @@ void add_indexed_parts(Mesh &m, GLenum mode, int parts, int per_part, int first 
 
 // The sphere's vertices: the top pole, stacks-1 rings of `slices` vertices
 // from the top down, the bottom pole. Returns false where freeglut draws nothing.
+// Negative slices: freeglut 3.4's vertex count slices·(stacks−1)+2 (or its
+// index count) turns negative, its malloc fails, and fgError ends the
+// program with exit 1 (fg_geometry.c fghGenerateSphere, fghGenerateCone,
+// fghSphere). lightlab stops the same way, in a sentence.
+[[noreturn]] void negative_slices(const char *freeglut_function, int slices) {
+    throw Error(kRuntimeFailure, "slices = " + std::to_string(slices) +
+                                     ": freeglut stops here (\"Failed to allocate memory in " + freeglut_function +
+                                     "\"), and so does lightlab (give at least 1 slice)");
+}
+
 bool sphere_vertices(Mesh &m, float radius, int slices, int stacks) {
     if (slices == 0 || stacks < 2) return false;
+    if (slices < 0) negative_slices("fghGenerateSphere", slices);
     std::vector<float> sint1, cost1, sint2, cost2;
     circle_table(sint1, cost1, -slices, false);
     circle_table(sint2, cost2, stacks, true);
@@ -94,6 +105,7 @@ bool cone_vertices(Mesh &m, float base, float height, int slices, int stacks) {
     const float cosn = static_cast<float>(static_cast<double>(height) / len);
     const float sinn = static_cast<float>(static_cast<double>(base) / len);
     if (slices == 0 || stacks < 1) return false;
+    if (slices < 0) negative_slices("fghGenerateCone", slices);
 
     std::vector<float> sint, cost;
     circle_table(sint, cost, -slices, false);
@@ -286,6 +298,7 @@ void draw(const Mesh &m) {
     gl.VertexPointer(3, GL_FLOAT, 0, m.vertices.data());
     gl.NormalPointer(GL_FLOAT, 0, m.normals.data());
     for (const DrawCall &d : m.draws) {
+        if (d.count <= 0) continue;
         if (d.indexed)
             gl.DrawElements(d.mode, d.count, GL_UNSIGNED_SHORT, m.indices.data() + d.first);
         else

@@ -352,10 +352,15 @@ int glutGet(GLenum what) {
 int glutGetModifiers(void) { return g.backend ? g.backend->modifiers() : 0; }
 
 // The solids: freeglut exits when glutInit has not run; so does lightlab.
-#define LL_SOLID(fn, call)                      \
-    guarded([&] {                               \
-        require_window(fn);                     \
-        draw(call);                             \
+// A solid that freeglut refuses is a sentence naming the call.
+#define LL_SOLID(fn, call)                                                    \
+    guarded([&] {                                                             \
+        require_window(fn);                                                   \
+        try {                                                                 \
+            draw(call);                                                       \
+        } catch (const Error &e) {                                            \
+            throw Error(e.code, std::string(fn) + ": " + e.what());           \
+        }                                                                     \
     })
 
 void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) {

@@ -254,8 +254,11 @@ void APIENTRY Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
         set_error(c, GL_INVALID_VALUE);
         return;
     }
-    c.viewport[0] = x;
-    c.viewport[1] = y;
+    // Mesa clamps the origin to its viewport bounds, [-32768, 32767]
+    // (viewport.c clamp_viewport, GL_VIEWPORT_BOUNDS_RANGE), and the size to
+    // GL_MAX_VIEWPORT_DIMS; glGetIntegerv(GL_VIEWPORT) reads the clamped values.
+    c.viewport[0] = std::clamp(x, -32768, 32767);
+    c.viewport[1] = std::clamp(y, -32768, 32767);
     c.viewport[2] = std::min(w, 16384);
     c.viewport[3] = std::min(h, 16384);
 }
@@ -474,18 +477,21 @@ bool valid_type(GLenum t, bool allow_ubyte) {
 }
 void APIENTRY VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
     Context &c = current();
+    if (!outside_begin_end(c)) return;
     if (size < 2 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, false) || type == GL_BYTE) return set_error(c, GL_INVALID_ENUM);
     c.vertex_array = {c.vertex_array.enabled, size, type, stride, ptr};
 }
 void APIENTRY NormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr) {
     Context &c = current();
+    if (!outside_begin_end(c)) return;
     if (stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, false)) return set_error(c, GL_INVALID_ENUM);
     c.normal_array = {c.normal_array.enabled, 3, type, stride, ptr};
 }
 void APIENTRY ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
     Context &c = current();
+    if (!outside_begin_end(c)) return;
     if (size < 3 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, true) && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
         return set_error(c, GL_INVALID_ENUM);
@@ -502,10 +508,12 @@ ClientArray *client_array(Context &c, GLenum array) {
     }
 }
 void APIENTRY EnableClientState(GLenum array) {
+    if (!outside_begin_end(current())) return;
     if (ClientArray *a = client_array(current(), array)) a->enabled = true;
     else set_error(current(), GL_INVALID_ENUM);
 }
 void APIENTRY DisableClientState(GLenum array) {
+    if (!outside_begin_end(current())) return;
     if (ClientArray *a = client_array(current(), array)) a->enabled = false;
     else set_error(current(), GL_INVALID_ENUM);
 }
@@ -514,9 +522,17 @@ void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
     if (!outside_begin_end(c)) return;
     if (newer_mode(mode)) unsupported("glDrawArrays(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
-    if (count < 0 || first < 0) return set_error(c, GL_INVALID_VALUE);
+    // GL 2.1 §2.8 errs on a negative count only (a negative first is GL
+    // 3's error; Mesa's draw.c takes it too).
+    if (count < 0) return set_error(c, GL_INVALID_VALUE);
+    // With no vertex array no vertex is specified (§2.8): nothing to draw,
+    // and nothing to allocate for a count of 10^9.
+    if (!c.vertex_array.enabled) return;
+    // first + i wraps at 2^32 as Mesa's 32-bit index does (draw_llvm.c),
+    // never as signed overflow.
     std::vector<GLint> idx(count);
-    for (GLsizei i = 0; i < count; i++) idx[i] = first + i;
+    for (GLsizei i = 0; i < count; i++)
+        idx[i] = static_cast<GLint>(static_cast<uint32_t>(first) + static_cast<uint32_t>(i));
     draw_indices(c, mode, idx);
 }
 void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices) {
@@ -527,7 +543,7 @@ void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid
     if (count < 0) return set_error(c, GL_INVALID_VALUE);
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
         return set_error(c, GL_INVALID_ENUM);
-    if (!indices) return;
+    if (!indices || !c.vertex_array.enabled) return;
     std::vector<GLint> idx(count);
     for (GLsizei i = 0; i < count; i++)
         idx[i] = type == GL_UNSIGNED_BYTE    ? static_cast<const GLubyte *>(indices)[i]
@@ -611,8 +627,8 @@ void APIENTRY PointSize(GLfloat s) {
 }
 
 // ---------------------------------------------------------------- read back, queries
-void APIENTRY Flush() {}
-void APIENTRY Finish() {}
+void APIENTRY Flush() { outside_begin_end(current()); }
+void APIENTRY Finish() { outside_begin_end(current()); }
 void APIENTRY ReadBuffer(GLenum mode) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
@@ -629,19 +645,23 @@ void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
     if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(c, GL_INVALID_ENUM);
     if (format == GL_DEPTH_COMPONENT && type != GL_FLOAT) unsupported("glReadPixels(GL_DEPTH_COMPONENT, non-float)");
     if (format == GL_DEPTH_COMPONENT && !c.has_depth) return set_error(c, GL_INVALID_OPERATION);
+    if (!pixels) return;  // as Mesa (readpix.c): nothing to write to
     const int elem = type == GL_FLOAT ? 4 : 1;
     size_t row = static_cast<size_t>(w) * comps * elem;
     const int align = c.pack_alignment;
     row = (row + align - 1) / align * align;
     auto *out = static_cast<uint8_t *>(pixels);
-    for (int j = 0; j < h; j++) {
-        const int gy = y + j;                  // GL's row, from the bottom
-        const int sy = c.height - 1 - gy;      // the stored row, from the top
-        for (int i = 0; i < w; i++) {
-            const int gx = x + i;
-            if (gx < 0 || gx >= c.width || sy < 0 || sy >= c.height) continue;  // §4.3.2: undefined
-            const size_t at = static_cast<size_t>(sy) * c.width + gx;
-            uint8_t *dst = out + j * row + static_cast<size_t>(i) * comps * elem;
+    // Only the part inside the framebuffer is written (§4.3.2: the rest is
+    // undefined); in 64 bits, so that x + w near INT_MAX cannot overflow.
+    const long long i0 = std::max(0LL, -static_cast<long long>(x));
+    const long long i1 = std::min(static_cast<long long>(w), static_cast<long long>(c.width) - x);
+    const long long j0 = std::max(0LL, -static_cast<long long>(y));
+    const long long j1 = std::min(static_cast<long long>(h), static_cast<long long>(c.height) - y);
+    for (long long j = j0; j < j1; j++) {
+        const long long sy = c.height - 1 - (y + j);  // the stored row, from the top
+        for (long long i = i0; i < i1; i++) {
+            const size_t at = static_cast<size_t>(sy) * c.width + static_cast<size_t>(x + i);
+            uint8_t *dst = out + static_cast<size_t>(j) * row + static_cast<size_t>(i) * comps * elem;
             if (format == GL_DEPTH_COMPONENT) {
                 const float d = static_cast<float>(c.depth[at] / 16777215.0);
                 std::memcpy(dst, &d, 4);
@@ -674,6 +694,12 @@ void APIENTRY PixelStorei(GLenum pname, GLint v) {
 }
 GLenum APIENTRY GetError() {
     Context &c = current();
+    // §2.6.3: not allowed between glBegin and glEnd. It is then an error
+    // itself (kept unless one is pending), returns 0 and clears nothing.
+    if (c.in_begin_end) {
+        set_error(c, GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
+    }
     const GLenum e = c.error;
     c.error = GL_NO_ERROR;
     return e;
@@ -704,6 +730,7 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_MATRIX_MODE: return put({static_cast<double>(c.matrix_mode)});
     case GL_VIEWPORT: return put({double(c.viewport[0]), double(c.viewport[1]), double(c.viewport[2]), double(c.viewport[3])});
     case GL_MAX_VIEWPORT_DIMS: return put({16384, 16384});
+    case 0x825D: return put({-32768, 32767});  // GL_VIEWPORT_BOUNDS_RANGE: the origin's clamp (Viewport)
     case GL_DEPTH_RANGE: return put({c.depth_range[0], c.depth_range[1]});
     case GL_CURRENT_COLOR: return put4(c.current_color);
     case GL_CURRENT_NORMAL: return put({c.current_normal[0], c.current_normal[1], c.current_normal[2]});
@@ -777,6 +804,7 @@ void APIENTRY GetBooleanv(GLenum pname, GLboolean *p) {
     for (int i = 0; i < n; i++) p[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
 }
 const GLubyte *APIENTRY GetString(GLenum name) {
+    if (!outside_begin_end(current())) return nullptr;
     switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte *>("lightlab");
     case GL_RENDERER: return reinterpret_cast<const GLubyte *>("lightlab reference (CPU, GL 2.1 fixed-function subset)");

@@ -92,12 +92,26 @@ std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &po
 }
 
 bool clip_line(ProcessedVertex &a, ProcessedVertex &b) {
+    // Mesa's line clipper (draw_pipe_clip.c do_clip_line), not the polygon
+    // one: over the planes either end is outside of, t1 (from the far end)
+    // and t0 (from the near end) are the largest crossings; the line is
+    // gone when they meet (t0 + t1 >= 1) or a distance is not finite, and
+    // only the ends that were outside move. With an end far away (1e30)
+    // t rounds to 1 and Mesa drops the line, where crossing each plane in
+    // turn would keep it.
+    const unsigned ma = outside_mask(a), mb = outside_mask(b), mask = ma | mb;
+    float t0 = 0, t1 = 0;
     for (int k = 0; k < 6; k++) {
-        const float da = distance(a, k), db = distance(b, k);
-        if (da < 0 && db < 0) return false;
-        if (da < 0) a = crossing(b, db, a, da);
-        else if (db < 0) b = crossing(a, da, b, db);
+        if (!(mask & (1u << k))) continue;
+        const float dp0 = distance(a, k), dp1 = distance(b, k);
+        if (!std::isfinite(dp0) || !std::isfinite(dp1)) return false;
+        if (dp1 < 0.0f) { const float t = dp1 / (dp1 - dp0); t1 = t1 > t ? t1 : t; }
+        if (dp0 < 0.0f) { const float t = dp0 / (dp0 - dp1); t0 = t0 > t ? t0 : t; }
+        if (t0 + t1 >= 1.0f) return false;
     }
+    const ProcessedVertex a0 = a, b0 = b;
+    if (ma) a = interpolate(t0, a0, b0);
+    if (mb) b = interpolate(t1, b0, a0);
     return true;
 }
 

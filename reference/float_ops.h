@@ -11,6 +11,22 @@
 
 namespace ll::ref {
 
+// Denormals flushed to zero, as Mesa's draw module runs the vertex stage
+// (draw_pt.c draw_vbo: util_fpstate_set_denorms_to_zero, util/u_math.c)
+// and llvmpipe its setup (lp_rast.c): for the scope of one of these, float
+// results and inputs below 2^-126 are 0. It shows only at the extremes: a
+// clip parameter 1.5/1.6e38 flushes to 0 and the clipped triangle collapses.
+class FlushDenormals {
+public:
+    FlushDenormals();
+    ~FlushDenormals();
+    FlushDenormals(const FlushDenormals &) = delete;
+    FlushDenormals &operator=(const FlushDenormals &) = delete;
+
+private:
+    unsigned long saved_ = 0;
+};
+
 // llvmpipe's JIT fuses a·b + c (llvm.fmuladd) only where gallivm asks for
 // it, and only on a CPU with FMA (lp_bld_arit.c lp_build_fmuladd).
 bool cpu_has_fma();

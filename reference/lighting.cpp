@@ -90,12 +90,12 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
         // n·VP > 0 (f_i), else 0. With shininess 0 and no attenuation Mesa
         // uses 1 where n·VP > 0; with attenuation its LIT sees the replicated
         // dot, giving (n·VP)^(n·VP).
-        float lit_y = std::max(n_dot_vp, 0.0f), lit_z;
+        float lit_y = std::fmax(n_dot_vp, 0.0f), lit_z;
         if (d.shininess_zero && !has_att) {
             lit_z = 0.0f < n_dot_vp ? 1.0f : 0.0f;
         } else {
             const float exponent = d.shininess_zero ? n_dot_vp : std::clamp(m.shininess, -128.0f, 128.0f);
-            lit_z = (0.0f >= n_dot_vp) ? 0.0f : pow_llvmpipe(std::max(n_dot_h, 0.0f), exponent);
+            lit_z = (0.0f >= n_dot_vp) ? 0.0f : pow_llvmpipe(std::fmax(n_dot_h, 0.0f), exponent);
         }
         for (int k = 0; k < 3; k++) {
             const float ambient = l.ambient[k] * m.ambient[k];    // a_cm·a_cli  (k_a·I_la)

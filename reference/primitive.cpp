@@ -7,6 +7,7 @@
 //   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,c), (a,c,d) with d's flat colour
 //   (measured: the other diagonal changed 71% of alpha-blend's pixels);
 //   polygons: like fans, but flat colour from vertex 0 (§2.14.7).
+#include "float_ops.h"
 #include "pipeline.h"
 
 #include <cstddef>
@@ -89,6 +90,7 @@ void draw_point(Context &ctx, const ProcessedVertex &p) {
 }  // namespace
 
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) {
+    const FlushDenormals ftz;  // clipping and setup, as draw and lp_setup run them
     const int n = static_cast<int>(v.size());
     switch (mode) {
     case GL_POINTS:

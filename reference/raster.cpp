@@ -17,6 +17,7 @@
 #include "pipeline.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 // This file is compiled twice: as itself (a·b + c rounded twice) and as
@@ -125,8 +126,14 @@ ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int fa
     return cp;
 }
 
-// util_iround: round half away from zero (lines and points snap this way).
-int iround(float f) { return f >= 0.0f ? static_cast<int>(f + 0.5f) : static_cast<int>(f - 0.5f); }
+// util_iround: round half away from zero (lines and points snap this way),
+// saturated to int's range (callers reject non-finite coordinates first).
+int iround(float f) {
+    const float r = f >= 0.0f ? f + 0.5f : f - 0.5f;
+    if (!(r > -2147483648.0f)) return INT_MIN;
+    if (r >= 2147483648.0f) return INT_MAX;
+    return static_cast<int>(r);
+}
 
 }  // namespace
 
@@ -161,6 +168,12 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
 
 void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b, const WindowVertex &c, bool flat) {
     const WindowVertex *v[3] = {&a, &b, &c};
+    // A NaN or infinite vertex reaches here past the clipper (NaN fails
+    // every clip test, so nothing clips it). llvmpipe snaps it to INT_MIN
+    // (cvtps2dq) and, measured, draws nothing of such a triangle: nor does
+    // the reference.
+    for (const WindowVertex *w : v)
+        if (!std::isfinite(w->x) || !std::isfinite(w->y)) return;
     // Snap: X = RNE(256·(x − ½)), so pixel (px, py) samples at (256·px, 256·py).
     long long X[3], Y[3];
     for (int i = 0; i < 3; i++) {
@@ -226,6 +239,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         }
         const float fy = static_cast<float>(py);
         const size_t row_at = static_cast<size_t>(py) * ctx.width;
+        if (lo > hi) continue;  // an empty span: nothing to cast into px
         for (int px = static_cast<int>(lo); px <= hi; px++) {
             const float fx = static_cast<float>(px);
             const uint32_t depth = depth24(z_plane.at(fx, fy));
@@ -284,6 +298,8 @@ bool draws_end(float xoff, float yoff, float dx, float dy, float frac_minor, flo
 }  // namespace
 
 void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face) {
+    if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
+        return;  // as a NaN triangle: nothing
     // §3.4.1, width 1. llvmpipe (lp_setup_line.c) draws a segment as a
     // parallelogram one pixel wide across its minor axis, rasterized with
     // the triangles' edge rule, and moves its two ends along the line by
@@ -383,11 +399,13 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
 }
 
 void raster_point(Context &ctx, const WindowVertex &p, int face) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;  // as a NaN triangle: nothing
     // §3.3, size 1: the pixel containing the point, after llvmpipe snaps it
     // to 1/256 (rounding halves away from zero): (⌊x⌋, ⌊y⌋) of the snapped point.
-    const int X = iround(256.0f * p.x), Y = iround(256.0f * p.y) - 1;
-    if (X < 0 || Y < 0) return;
-    const int px = X >> 8, py = Y >> 8;
+    // (Y is one less than the rounded y, taken only once that is positive.)
+    const int X = iround(256.0f * p.x), Y1 = iround(256.0f * p.y);
+    if (X < 0 || Y1 < 1) return;
+    const int px = X >> 8, py = (Y1 - 1) >> 8;
     if (px >= ctx.width || py >= ctx.height) return;
     // The colour is the vertex's, through llvmpipe's perspective divide.
     Vec4 col;

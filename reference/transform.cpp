@@ -84,6 +84,9 @@ const Derived &derive(Context &ctx) {
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     ProcessedVertex out;
     const Derived &d = derive(ctx);
+    // After derive(): Mesa computes the matrices on the CPU, in full floats;
+    // the vertex stage runs with denormals flushed.
+    const FlushDenormals ftz;
     const Vec4 &v = in.position;
     // §2.11: clip = P·M·v. Mesa: ((x·C0 + y·C1) + z·C2) + w·C3 with C = P·M.
     out.clip = transform(d.mvp, v);

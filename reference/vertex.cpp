@@ -16,7 +16,11 @@ float fetch(const ClientArray &a, GLint index, int i, int components) {
     const int type_size = a.type == GL_DOUBLE ? 8 : a.type == GL_FLOAT || a.type == GL_INT || a.type == GL_UNSIGNED_INT ? 4
                           : a.type == GL_SHORT || a.type == GL_UNSIGNED_SHORT ? 2 : 1;
     const GLsizei stride = a.stride ? a.stride : components * type_size;
-    const char *p = static_cast<const char *>(a.pointer) + static_cast<size_t>(index) * stride + i * type_size;
+    // The byte offset in 32 bits, wrapping, as draw_llvm.c computes it
+    // ("This mul can overflow. Wraparound is ok."): an index past INT_MAX
+    // lands where Mesa's does, never 16 GB away.
+    const int32_t offset = static_cast<int32_t>(static_cast<uint32_t>(index) * static_cast<uint32_t>(stride));
+    const char *p = static_cast<const char *>(a.pointer) + offset + i * type_size;
     switch (a.type) {
     case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
     case GL_DOUBLE: { double v; std::memcpy(&v, p, 8); return static_cast<float>(v); }

@@ -146,3 +146,32 @@ target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_m
 add_dependencies(test_robust ${LIGHTLAB_HOSTILE_PROGRAMS} spotlight lightlab-diff)
 add_test(NAME robust COMMAND $<TARGET_FILE:test_robust>)
 set_tests_properties(robust PROPERTIES LABELS cli COST 20)
+
+# --- absurd input: NaN, huge coordinates, out-of-range calls -----------------
+# The first group prints a pixel summary (count, box, hash) per case; it must
+# be the same on Mesa and on the reference. The second group (draw-arrays,
+# read-pixels, solids) runs where Mesa itself crashes or reads outside the
+# program's arrays: the reference alone must survive it, sanitizers included.
+set(LIGHTLAB_ABSURD_SAME nan huge far-lines viewport errors inside nan-position nan-depth)
+set(LIGHTLAB_ABSURD_SURVIVE draw-arrays read-pixels solids)
+set(LIGHTLAB_ABSURD_SURVIVE_TARGETS "")
+foreach(p ${LIGHTLAB_ABSURD_SAME} ${LIGHTLAB_ABSURD_SURVIVE})
+  list(APPEND LIGHTLAB_ABSURD_SURVIVE_TARGETS absurd-${p})
+  add_executable(absurd-${p} absurd/absurd-${p}.c)
+  target_link_libraries(absurd-${p} PRIVATE lightlab::runtime m)
+  add_dependencies(test_conformance absurd-${p})
+endforeach()
+foreach(p ${LIGHTLAB_ABSURD_SAME})
+  add_test(NAME conformance.absurd-${p}.osmesa-llvmpipe
+           COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} osmesa)
+  set_tests_properties(conformance.absurd-${p}.osmesa-llvmpipe PROPERTIES LABELS conformance)
+  # Through EGL, llvmpipe keeps denormals where OSMesa flushes them: a clip
+  # parameter of 1.5/1.6e38 survives and the huge triangles draw (measured,
+  # Mesa 22.3). The reference follows OSMesa; those two are osmesa-only.
+  if(NOT p STREQUAL "huge" AND NOT p STREQUAL "far-lines")
+    add_test(NAME conformance.absurd-${p}.egl-llvmpipe
+             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} egl)
+    set_tests_properties(conformance.absurd-${p}.egl-llvmpipe PROPERTIES LABELS conformance)
+  endif()
+endforeach()
+add_dependencies(test_robust ${LIGHTLAB_ABSURD_SURVIVE_TARGETS})

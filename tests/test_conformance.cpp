@@ -97,9 +97,24 @@ TEST(Conformance, MatchesTheReference) {
     const long long differing = r.pixels - r.identical;
     std::printf("%s on %s vs reference:\n%s", g_program.c_str(), config.c_str(), ll::format_report(r).c_str());
     std::printf("allowed: %lld pixels, %d LSB: %s\n", allowed, allowed_lsb, e ? e->reason : "bit-identical");
-    if (differing > allowed || r.max_error_lsb > allowed_lsb) {
-        const std::string diff = dir + "/" + g_program + ".error.png";
-        ll::write_image(ll::error_image(a, b), diff);
+    const bool pass = differing <= allowed && r.max_error_lsb <= allowed_lsb;
+    const std::string diff = dir + "/" + g_program + ".error.png";
+    if (differing > 0) ll::write_image(ll::error_image(a, b), diff);
+    // One line for ci/report (build/report/index.html), tab-separated:
+    // program, config, status, pixels, identical, largest error, x, y,
+    // allowed pixels, allowed LSB, reason, Mesa image, reference image,
+    // error image (empty when identical), the trace command for the worst pixel.
+    if (FILE *f = std::fopen((dir + "/result.tsv").c_str(), "w")) {
+        std::fprintf(f, "%s\t%s\t%s\t%lld\t%lld\t%d\t%d\t%d\t%lld\t%d\t%s\t%s\t%s\t%s\t%s\n", g_program.c_str(),
+                     config.c_str(), pass ? "pass" : "FAIL", r.pixels, r.identical, r.max_error_lsb, r.max_x, r.max_y,
+                     allowed, allowed_lsb, e ? e->reason : "bit-identical", mesa.c_str(), ref.c_str(),
+                     differing > 0 ? diff.c_str() : "",
+                     ("LIGHTLAB_TRACE_PIXEL=" + std::to_string(r.max_x) + "," + std::to_string(r.max_y) + " " +
+                      lltest::bin(g_program) + " --backend reference")
+                         .c_str());
+        std::fclose(f);
+    }
+    if (!pass) {
         ADD_FAILURE() << g_program << " on " << config << ": " << differing << " pixels differ (allowed "
                       << allowed << "), largest error " << r.max_error_lsb << " LSB (allowed " << allowed_lsb
                       << ") at (" << r.max_x << "," << r.max_y << ")\n  Mesa image:      " << mesa
@@ -137,8 +152,40 @@ int main(int argc, char **argv) {
         std::printf("%d passed, %d failed\n", 3 - failures, failures);
         return failures ? 1 : 0;
     }
+    if (argc == 4 && std::string(argv[1]) == "same-output") {
+        // An absurd-input program (tests/absurd/): each line is one case's
+        // pixel summary (count, box, centre, hash, glGetError); Mesa's lines
+        // and the reference's must be the same, line for line.
+        const std::string program = argv[2], backend = argv[3];
+        const std::string dir = lltest::fresh_dir("conformance/" + program + "." + backend);
+        auto mesa = lltest::run({lltest::bin(program), "--backend", backend, "--output", dir + "/mesa.png"});
+        auto ref = lltest::run({lltest::bin(program), "--backend", "reference", "--output", dir + "/reference.png"});
+        if (mesa.exit_code != 0 || mesa.signal || ref.exit_code != 0 || ref.signal) {
+            std::printf("FAIL: %s exited %d (signal %d) on %s, %d (signal %d) on the reference:\n%s%s\n", program.c_str(),
+                        mesa.exit_code, mesa.signal, backend.c_str(), ref.exit_code, ref.signal, mesa.err.c_str(),
+                        ref.err.c_str());
+            std::printf("0 passed, 1 failed\n");
+            return 1;
+        }
+        const auto a = lltest::lines(mesa.out), b = lltest::lines(ref.out);
+        int passed = 0, failed = 0;
+        for (size_t i = 0; i < std::max(a.size(), b.size()); i++) {
+            const std::string la = i < a.size() ? a[i] : "(no line)", lb = i < b.size() ? b[i] : "(no line)";
+            if (la == lb) {
+                passed++;
+            } else {
+                failed++;
+                std::printf("FAIL: case %zu differs\n  %-9s %s\n  %-9s %s\n", i + 1, backend.c_str(), la.c_str(),
+                            "reference", lb.c_str());
+            }
+        }
+        std::printf("%s on %s vs the reference: %zu cases\n%d passed, %d failed\n", program.c_str(), backend.c_str(),
+                    a.size(), passed, failed);
+        return failed ? 1 : 0;
+    }
     if (argc != 4) {
-        std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors\n");
+        std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors | "
+                             "same-output <program> <backend>\n");
         return 2;
     }
     g_program = argv[1];

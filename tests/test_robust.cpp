@@ -11,7 +11,10 @@
 //  - an output path that is a symlink is written through; a link planted at
 //    the temporary name is never followed; a 251-byte name works;
 //  - lightlab-diff on hostile PNGs (truncated, a huge claimed size, alpha)
-//    answers in one line, or compares the colours as stored.
+//    answers in one line, or compares the colours as stored;
+//  - absurd GL calls where Mesa itself crashes or reads outside the
+//    program's arrays (tests/absurd/): the reference survives each, and
+//    freeglut's refusals of negative slices are sentences.
 #include "support.h"
 
 #include <gtest/gtest.h>
@@ -245,6 +248,37 @@ TEST(Robust, LightlabDiffOnHostileImages) {
                     {{"LIGHTLAB_OIIO_PLUGIN", "/nonexistent/liblightlab-oiio.so"}});
     EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
     expect_one_line(r, "lightlab-diff", "needs OpenImageIO");
+}
+
+TEST(Robust, AbsurdCallsOnTheReference) {
+    const std::string dir = lltest::fresh_dir("robust/absurd");
+    struct Run {
+        const char *program, *cases;  // CASE values, space-separated
+        int exit_code;
+    };
+    // draw-arrays: first near INT_MAX (the index wraps as Mesa's does), 10^9
+    // points with no array (nothing to draw, nothing allocated), draws inside
+    // glBegin/glEnd. read-pixels: NULL, INT_MAX-wide and far-off rectangles
+    // into buffers of the size GL asks for (cases 3, 4, 6 and 7 hand GL a
+    // buffer smaller than w·h·4, the program's own fault, left out).
+    // solids: zero and negative counts.
+    const Run runs[] = {{"absurd-draw-arrays", "1 2 3 4 5 6 7", 0},
+                        {"absurd-read-pixels", "1 2 5 8 9 10", 0},
+                        {"absurd-solids", "2 3 4 8", 0},
+                        {"absurd-solids", "1 5 6 7 9", 1}};
+    for (const Run &run : runs) {
+        std::stringstream cases(run.cases);
+        for (std::string c; cases >> c;) {
+            SCOPED_TRACE(std::string(run.program) + " CASE=" + c);
+            auto r = lltest::run({lltest::bin(run.program), "--backend", "reference", "--output", dir + "/a.png"}, dir,
+                                 {{"CASE", c}}, 60);
+            EXPECT_FALSE(r.timed_out);
+            EXPECT_EQ(r.signal, 0) << r.err;
+            EXPECT_EQ(r.exit_code, run.exit_code) << r.out << r.err;
+            if (run.exit_code == 1)
+                expect_one_line(r, run.program, "freeglut stops here (\"Failed to allocate memory in fgh");
+        }
+    }
 }
 
 }  // namespace

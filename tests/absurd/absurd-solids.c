@@ -1,0 +1,33 @@
+#include "probe.h"
+void display(void) {
+    clear_all();
+    glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    const char *which = getenv("CASE") ? getenv("CASE") : "1";
+    printf("CASE=%s\n", which); fflush(stdout);
+    int c = atoi(which);
+    switch (c) {
+    case 1: glutWireSphere(1, -5, 4); break;
+    case 2: glutSolidSphere(1, 0, 0); break;
+    case 3: glutSolidTorus(1, 2, -3, 0); break;
+    case 4: glutSolidCone(1, 2, 8, -3); break;
+    case 5: glutSolidSphere(1, -5, 4); break;
+    case 6: glutSolidCone(1, 2, -8, 3); break;
+    case 7: glutWireCone(1, 2, -8, 3); break;
+    case 8: glutSolidTorus(0.2, 0.5, 4, -3); break;
+    case 9: glutSolidSphere(1, -1, 2); break;
+    case 10: glutWireSphere(1, -1, 2); break;
+    case 11: glutSolidSphere(1, 300, 300); break;
+    case 12: glutSolidCone(1, 2, -1, 1); break;
+    case 13: glutWireTorus(0.2, 0.5, -4, 3); break;
+    case 14: glutSolidSphere(0.5, 8, 1); break;
+    case 15: glutSolidCone(0.5, 1, 8, 0); break;
+    case 16: glutWireCone(0.5, 1, 0, 3); break;
+    case 17: glutSolidSphere(0.5, INT_MIN, 3); break;
+    case 18: glutSolidSphere(0.5, 70000, 2); break;
+    case 19: glutSolidSphere(NAN, 8, 8); break;
+    }
+    glDisable(GL_LIGHTING);
+    summary("solid");
+    glutSwapBuffers();
+}
+MAIN("f")
