@@ -256,13 +256,15 @@ TEST(Robust, AbsurdCallsOnTheReference) {
         const char *program, *cases;  // CASE values, space-separated
         int exit_code;
     };
-    // draw-arrays: first near INT_MAX (the index wraps as Mesa's does), 10^9
-    // points with no array (nothing to draw, nothing allocated), draws inside
-    // glBegin/glEnd. read-pixels: NULL, INT_MAX-wide and far-off rectangles
+    // draw-arrays: first near INT_MAX with no array, 10^9 points with no
+    // array (nothing to draw, nothing allocated), draws inside glBegin/glEnd
+    // (case 3 reads past its own 3-element array: the reference wraps the
+    // offset to where Mesa reads, 36 bytes before it, but no implementation
+    // can make that read safe; left out). read-pixels: NULL, INT_MAX-wide and far-off rectangles
     // into buffers of the size GL asks for (cases 3, 4, 6 and 7 hand GL a
     // buffer smaller than w·h·4, the program's own fault, left out).
     // solids: zero and negative counts.
-    const Run runs[] = {{"absurd-draw-arrays", "1 2 3 4 5 6 7", 0},
+    const Run runs[] = {{"absurd-draw-arrays", "1 2 4 5 6 7", 0},
                         {"absurd-read-pixels", "1 2 5 8 9 10", 0},
                         {"absurd-solids", "2 3 4 8", 0},
                         {"absurd-solids", "1 5 6 7 9", 1}};

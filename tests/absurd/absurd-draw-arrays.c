@@ -1,3 +1,8 @@
+/*
+ * glDrawArrays and glDrawElements with absurd counts and firsts (CASE=1..7):
+ * near INT_MAX, 10^9 vertices with no array, negative values, inside
+ * glBegin/glEnd.
+ */
 #include "probe.h"
 static float arr[] = {-0.8f, -0.8f, 0, 0.8f, -0.8f, 0, 0, 0.8f, 0};
 void display(void) {

@@ -1,3 +1,7 @@
+/*
+ * glGetError and other commands that GL 2.1 section 2.6.3 forbids between
+ * glBegin and glEnd: the error each gives, and what is still drawn.
+ */
 #include "probe.h"
 static void verts(void) {
     glColor3f(1, 0, 0); glVertex3f(-0.8f, -0.8f, 0);

@@ -1,3 +1,8 @@
+/*
+ * Triangles and lines with one end far away (1e36 to 3e38): Mesa's line
+ * clipper drops a line whose clip parameters meet, and the flushed denormal
+ * collapses a clipped triangle.
+ */
 #include "probe.h"
 void display(void) {
     const float xs[] = {1e36f, 5e36f, 1.0e37f, 1.05e37f, 1.07e37f, 2e37f, 1e38f, 1.6e38f, 1.8e38f, 3e38f};

@@ -1,3 +1,8 @@
+/*
+ * Huge coordinates (1e30, 3e38), huge viewport origins, tiny and infinite
+ * matrices: clipping and setup with denormals flushed, the viewport origin
+ * clamped to [-32768, 32767].
+ */
 #include "probe.h"
 static void t3(float ax, float ay, float bx, float by, float cx, float cy) {
     glBegin(GL_TRIANGLES);

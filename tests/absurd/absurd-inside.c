@@ -1,3 +1,7 @@
+/*
+ * Commands inside glBegin/glEnd that are errors there, and the primitive
+ * that is still drawn around them.
+ */
 #include "probe.h"
 static float f[16];
 #define T(name, call) do { while (glGetError()) {} glBegin(GL_TRIANGLES); call; glEnd(); GLenum e_ = glGetError(); printf("%-28s inside Begin/End -> 0x%04X\n", name, e_); } while (0)

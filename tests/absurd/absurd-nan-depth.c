@@ -1,3 +1,6 @@
+/*
+ * NaN depth: nothing drawn.
+ */
 #include "probe.h"
 void display(void) {
     GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, NAN, 1};

@@ -1,3 +1,6 @@
+/*
+ * A NaN in the modelview translation under lighting: nothing drawn.
+ */
 #include <lightlab/glut.h>
 #include <stdio.h>
 #include <stdlib.h>

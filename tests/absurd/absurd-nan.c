@@ -1,3 +1,9 @@
+/*
+ * NaN and infinite vertex coordinates (in glBegin/glEnd, glDrawArrays, lines
+ * and points), NaN and infinite normals under lighting, NaN in the matrices:
+ * llvmpipe draws nothing of a primitive with a NaN vertex and lights a NaN
+ * normal to ambient.
+ */
 #include "probe.h"
 static void tri_with(float bx, float by, float bz) {
     glBegin(GL_TRIANGLES);

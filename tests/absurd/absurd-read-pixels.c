@@ -1,3 +1,7 @@
+/*
+ * glReadPixels with a NULL pointer, INT_MAX-wide and far-off rectangles
+ * (CASE=1..10; 3, 4, 6 and 7 pass a buffer smaller than GL asks for).
+ */
 #define _GNU_SOURCE
 #include "probe.h"
 #include <sys/mman.h>
@@ -104,6 +108,7 @@ void display(void) {
         printf("ReadPixels(0,0,40000,3): err=0x%04X row0[0]=%d row1 at 160000: %d,%d,%d,%d row1 at 256: %d\n", glGetError(), buf[0],
                buf[160000], buf[160001], buf[160002], buf[160003], buf[256]);
         fflush(stdout);
+        free(buf);
     }
     glutSwapBuffers();
 }

@@ -1,3 +1,8 @@
+/*
+ * freeglut's solids with zero and negative slices, stacks, sides and rings
+ * (CASE=1..9): freeglut 3.4 exits on negative slices, draws nothing on the
+ * rest.
+ */
 #include "probe.h"
 void display(void) {
     clear_all();

@@ -1,3 +1,7 @@
+/*
+ * glViewport with huge, negative and out-of-range origins and sizes: what
+ * GL_VIEWPORT reads back, and what is drawn.
+ */
 #include "probe.h"
 static void vp(const char *tag, GLint x, GLint y, GLsizei w, GLsizei h) {
     clear_all();

@@ -1,3 +1,8 @@
+/*
+ * The absurd-input programs' plumbing: a 64x64 window, and summary(), which
+ * prints one line per case (lit pixels, their box, the centre pixel, a hash
+ * of all pixels, glGetError) so that two backends compare case by case.
+ */
 #include <lightlab/glut.h>
 #include <stdio.h>
 #include <math.h>
