@@ -1,0 +1,106 @@
+// fuzz-player CALLS.txt [lightlab options]: a lightlab program whose display
+// callback makes the calls listed in CALLS.txt (calls.h), in order, then
+// swaps. lightlab-fuzz runs it on the reference and on Mesa.
+#include "calls.h"
+
+#include <cstring>
+#include <fstream>
+
+namespace {
+
+std::vector<fuzz::Call> g_calls;
+
+[[noreturn]] void bad(const fuzz::Call &c, const char *why) {
+    std::fprintf(stderr, "fuzz-player: %s: %s\n", fuzz::format_call(c).c_str(), why);
+    std::exit(2);
+}
+
+GLenum E(const fuzz::Call &c, size_t i) {
+    GLenum v = 0;
+    if (i >= c.args.size() || !fuzz::enum_value(c.args[i], &v)) bad(c, "not an enum this player knows");
+    return v;
+}
+
+float F(const fuzz::Call &c, size_t i) {
+    if (i >= c.args.size()) bad(c, "missing a number");
+    char *end = nullptr;
+    const double v = std::strtod(c.args[i].c_str(), &end);
+    if (*end) bad(c, "not a number");
+    return static_cast<float>(v);  // as C converts a double literal passed to a float parameter
+}
+
+int I(const fuzz::Call &c, size_t i) { return static_cast<int>(F(c, i)); }
+
+void vec(const fuzz::Call &c, size_t from, GLfloat out[4]) {
+    for (size_t k = 0; k < 4; k++) out[k] = from + k < c.args.size() ? F(c, from + k) : 0.0f;
+}
+
+void play(const fuzz::Call &c) {
+    const std::string &n = c.name;
+    GLfloat v[4];
+    if (n == "glClearColor") glClearColor(F(c, 0), F(c, 1), F(c, 2), F(c, 3));
+    else if (n == "glClear") glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    else if (n == "glEnable") glEnable(E(c, 0));
+    else if (n == "glDisable") glDisable(E(c, 0));
+    else if (n == "glShadeModel") glShadeModel(E(c, 0));
+    else if (n == "glMatrixMode") glMatrixMode(E(c, 0));
+    else if (n == "glLoadIdentity") glLoadIdentity();
+    else if (n == "glPushMatrix") glPushMatrix();
+    else if (n == "glPopMatrix") glPopMatrix();
+    else if (n == "glOrtho") glOrtho(F(c, 0), F(c, 1), F(c, 2), F(c, 3), F(c, 4), F(c, 5));
+    else if (n == "glFrustum") glFrustum(F(c, 0), F(c, 1), F(c, 2), F(c, 3), F(c, 4), F(c, 5));
+    else if (n == "gluPerspective") gluPerspective(F(c, 0), F(c, 1), F(c, 2), F(c, 3));
+    else if (n == "gluLookAt") gluLookAt(F(c, 0), F(c, 1), F(c, 2), F(c, 3), F(c, 4), F(c, 5), F(c, 6), F(c, 7), F(c, 8));
+    else if (n == "glTranslatef") glTranslatef(F(c, 0), F(c, 1), F(c, 2));
+    else if (n == "glRotatef") glRotatef(F(c, 0), F(c, 1), F(c, 2), F(c, 3));
+    else if (n == "glScalef") glScalef(F(c, 0), F(c, 1), F(c, 2));
+    else if (n == "glLightfv") { vec(c, 2, v); glLightfv(E(c, 0), E(c, 1), v); }
+    else if (n == "glLightf") glLightf(E(c, 0), E(c, 1), F(c, 2));
+    else if (n == "glLightModelfv") { vec(c, 1, v); glLightModelfv(E(c, 0), v); }
+    else if (n == "glLightModeli") glLightModeli(E(c, 0), I(c, 1));
+    else if (n == "glMaterialfv") { vec(c, 2, v); glMaterialfv(E(c, 0), E(c, 1), v); }
+    else if (n == "glMaterialf") glMaterialf(E(c, 0), E(c, 1), F(c, 2));
+    else if (n == "glColorMaterial") glColorMaterial(E(c, 0), E(c, 1));
+    else if (n == "glBlendFunc") glBlendFunc(E(c, 0), E(c, 1));
+    else if (n == "glCullFace") glCullFace(E(c, 0));
+    else if (n == "glFrontFace") glFrontFace(E(c, 0));
+    else if (n == "glDepthFunc") glDepthFunc(E(c, 0));
+    else if (n == "glBegin") glBegin(E(c, 0));
+    else if (n == "glEnd") glEnd();
+    else if (n == "glVertex3f") glVertex3f(F(c, 0), F(c, 1), F(c, 2));
+    else if (n == "glNormal3f") glNormal3f(F(c, 0), F(c, 1), F(c, 2));
+    else if (n == "glColor4f") glColor4f(F(c, 0), F(c, 1), F(c, 2), F(c, 3));
+    else if (n == "glutSolidSphere") glutSolidSphere(F(c, 0), I(c, 1), I(c, 2));
+    else if (n == "glutSolidCube") glutSolidCube(F(c, 0));
+    else if (n == "glutSolidCone") glutSolidCone(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
+    else if (n == "glutSolidTorus") glutSolidTorus(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
+    else bad(c, "not a call this player knows");
+}
+
+void display(void) {
+    for (const fuzz::Call &c : g_calls) play(c);
+    glutSwapBuffers();
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    glutInit(&argc, argv);
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: fuzz-player CALLS.txt [--backend ...] [--output ...]\n");
+        return 2;
+    }
+    std::ifstream in(argv[1]);
+    if (!in) {
+        std::fprintf(stderr, "fuzz-player: %s: cannot read it\n", argv[1]);
+        return 2;
+    }
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#') g_calls.push_back(fuzz::parse_call(line));
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
+    glutInitWindowSize(128, 128);
+    glutCreateWindow("fuzz");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
