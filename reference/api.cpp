@@ -363,6 +363,37 @@ void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
                                                : static_cast<GLfloat>(v[i]);
     LightModelfv(pname, p);
 }
+// Does GL_COLOR_MATERIAL make face f's property `prop` follow the current colour?
+bool tracked(const Context &c, int f, GLenum prop) {
+    if (!c.color_material) return false;
+    const GLenum face = c.color_material_face, mode = c.color_material_mode;
+    if (!(face == GL_FRONT_AND_BACK || (face == GL_FRONT && f == 0) || (face == GL_BACK && f == 1))) return false;
+    return mode == prop || (mode == GL_AMBIENT_AND_DIFFUSE && (prop == GL_AMBIENT || prop == GL_DIFFUSE));
+}
+
+void set_material(Material &m, GLenum prop, const Vec4 &v) {
+    switch (prop) {
+    case GL_AMBIENT: m.ambient = v; break;
+    case GL_DIFFUSE: m.diffuse = v; break;
+    case GL_SPECULAR: m.specular = v; break;
+    case GL_EMISSION: m.emission = v; break;
+    default: m.shininess = v[0]; break;  // GL_SHININESS
+    }
+}
+
+// A draw begins: the glMaterial values made since the last one are applied
+// again, after a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in
+// between (measured on Mesa 22.3: tests/conformance/material-order.c).
+void apply_pending_material(Context &c) {
+    for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
+    if (!c.pending_material.empty()) c.derived.valid = false;
+    c.pending_material.clear();
+    // Then a glColor made while GL_COLOR_MATERIAL was on, which Mesa keeps
+    // as a current attribute too, and applies after the materials.
+    if (c.color_since_draw) track_color_material(c);
+    c.color_since_draw = false;
+}
+
 void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     // Allowed between glBegin and glEnd (§2.6.3).
     Context &c = current();
@@ -370,19 +401,27 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     if (!p) return;
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
     if (pname == GL_SHININESS && (p[0] < 0 || p[0] > 128)) return set_error(c, GL_INVALID_VALUE);
+    if (pname == GL_COLOR_INDEXES) unsupported("glMaterial(GL_COLOR_INDEXES)");
+    if (pname != GL_AMBIENT && pname != GL_DIFFUSE && pname != GL_SPECULAR && pname != GL_EMISSION &&
+        pname != GL_AMBIENT_AND_DIFFUSE && pname != GL_SHININESS)
+        return set_error(c, GL_INVALID_ENUM);
+    const Vec4 v{p[0], p[1], p[2], p[3]};
     for (int f = 0; f < 2; f++) {
         if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
-        Material &m = c.material[f];
-        const Vec4 v{p[0], p[1], p[2], p[3]};
-        switch (pname) {
-        case GL_AMBIENT: m.ambient = v; break;
-        case GL_DIFFUSE: m.diffuse = v; break;
-        case GL_SPECULAR: m.specular = v; break;
-        case GL_EMISSION: m.emission = v; break;
-        case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = v; break;
-        case GL_SHININESS: m.shininess = p[0]; break;
-        case GL_COLOR_INDEXES: unsupported("glMaterial(GL_COLOR_INDEXES)");
-        default: return set_error(c, GL_INVALID_ENUM);
+        for (GLenum prop : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS}) {
+            if (!(prop == pname || (pname == GL_AMBIENT_AND_DIFFUSE && (prop == GL_AMBIENT || prop == GL_DIFFUSE))))
+                continue;
+            // §2.14.3: a property GL_COLOR_MATERIAL tracks is the current
+            // colour; a glMaterial of it outside glBegin/glEnd changes
+            // nothing (Mesa's material.c drops it the same way).
+            if (!c.in_begin_end && tracked(c, f, prop)) continue;
+            set_material(c.material[f], prop, v);
+            // Mesa departs from GL 2.1 here (§2.14.3 applies glMaterial at
+            // once): Mesa 22.3's vbo keeps it as a current attribute and
+            // applies it again at the next draw, so that it wins over a
+            // glEnable(GL_COLOR_MATERIAL), glColorMaterial or glColor that
+            // came in between (measured; DESIGN.md lists it as a quirk).
+            if (!c.in_begin_end) c.pending_material.push_back({f, prop, v});
         }
     }
 }
@@ -457,6 +496,7 @@ void APIENTRY Begin(GLenum mode) {
     if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
     if (newer_mode(mode)) unsupported("glBegin(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
+    apply_pending_material(c);
     c.in_begin_end = true;
     c.begin_mode = mode;
     c.begin_vertices.clear();
@@ -527,6 +567,7 @@ void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
     if (count < 0) return set_error(c, GL_INVALID_VALUE);
     // With no vertex array no vertex is specified (§2.8): nothing to draw,
     // and nothing to allocate for a count of 10^9.
+    apply_pending_material(c);
     if (!c.vertex_array.enabled) return;
     // first + i wraps at 2^32 as Mesa's 32-bit index does (draw_llvm.c),
     // never as signed overflow.
@@ -543,6 +584,7 @@ void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid
     if (count < 0) return set_error(c, GL_INVALID_VALUE);
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
         return set_error(c, GL_INVALID_ENUM);
+    apply_pending_material(c);
     if (!indices || !c.vertex_array.enabled) return;
     std::vector<GLint> idx(count);
     for (GLsizei i = 0; i < count; i++)

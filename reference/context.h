@@ -130,6 +130,18 @@ struct Context {
     bool lighting = false;
     Light lights[kMaxLights];
     Material material[2];  // [0] front, [1] back
+    // glMaterial made outside glBegin/glEnd since the last draw, applied
+    // again at the next draw (Mesa's order: see Materialfv in api.cpp).
+    struct PendingMaterial {
+        int face;      // 0 front, 1 back
+        GLenum pname;  // one property: GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS
+        Vec4 value;
+    };
+    std::vector<PendingMaterial> pending_material;
+    // A glColor outside glBegin/glEnd while GL_COLOR_MATERIAL was on, since
+    // the last draw: Mesa applies it to the material after the pending
+    // glMaterial values, at the draw.
+    bool color_since_draw = false;
     Vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1};  // a_cs
     bool light_model_local_viewer = false;          // v_bs
     bool light_model_two_side = false;              // t_bs

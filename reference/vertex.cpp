@@ -57,6 +57,7 @@ void track_color_material(Context &ctx) {
 void set_current_color(Context &ctx, const Vec4 &color) {
     ctx.current_color = color;
     track_color_material(ctx);
+    if (ctx.color_material && !ctx.in_begin_end) ctx.color_since_draw = true;
 }
 
 void submit_vertex(Context &ctx, const Vec4 &position) {

@@ -62,6 +62,9 @@ const Expected kExpected[] = {
     {"color-material", "osmesa-softpipe", 25600, 253,
      "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
     {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+    {"material-order", "osmesa-softpipe", 16, 204,
+     "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
+     "the rest differ by 1 LSB as elsewhere"},
 };
 
 const Expected *expected_for(const std::string &program, const std::string &config) {
