@@ -93,6 +93,14 @@ void array_element(Context &ctx, GLint index) {
 }
 
 void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) {
+    // §2.8 leaves the current normal undefined after a draw from a normal
+    // array; Mesa 22.3 leaves it as it was (measured by lightlab-fuzz: a
+    // glutSolidSphere, then glBegin with no glNormal). So does the reference.
+    struct KeepNormal {
+        Context &ctx;
+        float saved[3];
+        ~KeepNormal() { std::memcpy(ctx.current_normal, saved, sizeof saved); }
+    } keep{ctx, {ctx.current_normal[0], ctx.current_normal[1], ctx.current_normal[2]}};
     // The vertex stage runs once per distinct index (its result only depends
     // on the index), then assembly sees the vertices in index order.
     std::map<GLint, ProcessedVertex> cache;

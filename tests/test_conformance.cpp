@@ -62,6 +62,8 @@ const Expected kExpected[] = {
     {"color-material", "osmesa-softpipe", 25600, 253,
      "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
     {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+    {"normal-after-arrays", "osmesa-softpipe", 120, 193,
+     "the line: softpipe's lines cover other pixels than llvmpipe's and the reference's (see lines-points)"},
     {"material-order", "osmesa-softpipe", 16, 204,
      "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
