@@ -34,14 +34,6 @@ std::string executable_dir() {
     return slash == std::string::npos ? "" : exe.substr(0, slash);
 }
 
-std::string extension_of(const std::string &path) {
-    const size_t slash = path.rfind('/');
-    const size_t dot = path.rfind('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string ext = path.substr(dot + 1);
-    for (char &c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-    return ext;
-}
 
 // "(lightlab writes .png .avif .bmp ...)", for an error about an extension.
 std::string extensions_hint() {
@@ -161,7 +153,7 @@ std::vector<std::string> writable_extensions() {
 }
 
 void check_image_extension(const std::string &path, const std::string &option) {
-    const std::string ext = extension_of(path);
+    const std::string ext = image_extension(path);
     if (ext.empty())
         throw Error(kUsageError, option + " " + path + ": no image extension " + extensions_hint());
     if (ext == "png") return;

@@ -48,6 +48,9 @@ void check_image_extension(const std::string &path, const std::string &option);
 std::vector<std::string> writable_extensions();
 
 // ---- PNG through libpng (png.cpp) -------------------------------------------
+// The extension of the path's last component, lower case, without the dot
+// ("" when there is none).
+std::string image_extension(const std::string &path);
 // True when the path's extension is .png (any case).
 bool is_png_path(const std::string &path);
 

@@ -29,9 +29,7 @@ namespace ll {
 // (2x at 4K). A figure costs its pixels, not its compression.
 const PngSettings kPngSettings = {3, PNG_FILTER_UP, Z_DEFAULT_STRATEGY};
 
-namespace {
-
-std::string lower_extension(const std::string &path) {
+std::string image_extension(const std::string &path) {
     const size_t slash = path.rfind('/');
     const size_t dot = path.rfind('.');
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
@@ -39,6 +37,8 @@ std::string lower_extension(const std::string &path) {
     for (char &c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     return ext;
 }
+
+namespace {
 
 // libpng reports errors through a callback that must not return: it keeps
 // the message and jumps back to the setjmp in the caller.
@@ -84,7 +84,7 @@ void on_read(png_structp png, png_bytep data, png_size_t length) {
 
 }  // namespace
 
-bool is_png_path(const std::string &path) { return lower_extension(path) == "png"; }
+bool is_png_path(const std::string &path) { return image_extension(path) == "png"; }
 
 std::string write_all(int fd, const unsigned char *data, size_t size) {
     size_t done = 0;

@@ -27,14 +27,12 @@
 
 namespace lltest {
 
-namespace {
 std::string slurp(const std::string &path) {
     std::ifstream f(path, std::ios::binary);
     std::stringstream s;
     s << f.rdbuf();
     return s.str();
 }
-}  // namespace
 
 Result run(const std::vector<std::string> &argv, const std::string &cwd,
            const std::map<std::string, std::string> &env, int timeout_s) {

@@ -32,6 +32,9 @@ ll::Image load(const std::string &path);
 // The pixel at (x, y), top row 0.
 void pixel(const ll::Image &img, int x, int y, int rgb[3]);
 
+// A file's bytes ("" when it cannot be read).
+std::string slurp(const std::string &path);
+
 // Lines of text, without the newline.
 std::vector<std::string> lines(const std::string &text);
 

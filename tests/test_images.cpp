@@ -25,12 +25,7 @@ namespace {
 
 const std::string kDemo = "spotlight";
 
-std::string slurp(const std::string &path) {
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using lltest::slurp;
 
 // The libraries the loader opened for a run, from LD_DEBUG=files (which it
 // prints on stderr, one "file=<name> [0];  needed by ..." or "... dynamically

@@ -35,12 +35,7 @@
 
 namespace {
 
-std::string slurp(const std::string &path) {
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using lltest::slurp;
 
 void put(const std::string &path, const std::string &content) { std::ofstream(path, std::ios::binary) << content; }
 
