@@ -120,6 +120,14 @@ void pixel(const ll::Image &img, int x, int y, int rgb[3]) {
     for (int c = 0; c < 3; c++) rgb[c] = img.rgb[at + c];
 }
 
+void expect_one_line(const Result &r, const std::string &program, const std::string &message) {
+    EXPECT_EQ(r.signal, 0) << "crashed with signal " << r.signal;
+    auto l = lines(r.err);
+    ASSERT_EQ(l.size(), 1u) << "stderr must be one line, was:\n" << r.err;
+    EXPECT_EQ(l[0].rfind(program + ": ", 0), 0u) << l[0];
+    EXPECT_NE(l[0].find(message), std::string::npos) << "expected \"" << message << "\" in: " << l[0];
+}
+
 std::vector<std::string> lines(const std::string &text) {
     std::vector<std::string> v;
     std::stringstream s(text);

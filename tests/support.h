@@ -35,6 +35,10 @@ void pixel(const ll::Image &img, int x, int y, int rgb[3]);
 // A file's bytes ("" when it cannot be read).
 std::string slurp(const std::string &path);
 
+// The run did not crash and said one line on stderr, starting "<program>: "
+// and holding `message` (a failure of the current test otherwise).
+void expect_one_line(const Result &r, const std::string &program, const std::string &message);
+
 // Lines of text, without the newline.
 std::vector<std::string> lines(const std::string &text);
 

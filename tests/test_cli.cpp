@@ -24,13 +24,9 @@ void expect_one_clean_error(const Case &c, const std::string &dir) {
     argv.insert(argv.end(), c.args.begin(), c.args.end());
     auto r = lltest::run(argv, dir, c.env, 60);
     SCOPED_TRACE(c.name);
-    EXPECT_EQ(r.signal, 0) << "crashed with signal " << r.signal;
     EXPECT_FALSE(r.timed_out);
     EXPECT_EQ(r.exit_code, c.exit_code) << "stderr: " << r.err;
-    auto l = lltest::lines(r.err);
-    ASSERT_EQ(l.size(), 1u) << "stderr must be one line, was:\n" << r.err;
-    EXPECT_EQ(l[0].rfind(kDemo + ": ", 0), 0u) << l[0];
-    EXPECT_NE(l[0].find(c.message), std::string::npos) << "expected \"" << c.message << "\" in: " << l[0];
+    lltest::expect_one_line(r, kDemo, c.message);
     EXPECT_TRUE(lltest::list_dir(dir).empty()) << "a file was left in " << dir;
 }
 

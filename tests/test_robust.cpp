@@ -39,14 +39,7 @@ using lltest::slurp;
 
 void put(const std::string &path, const std::string &content) { std::ofstream(path, std::ios::binary) << content; }
 
-// One line on stderr, starting "<program>: " and holding `message`.
-void expect_one_line(const lltest::Result &r, const std::string &program, const std::string &message) {
-    EXPECT_EQ(r.signal, 0) << "died of signal " << r.signal;
-    auto l = lltest::lines(r.err);
-    ASSERT_EQ(l.size(), 1u) << "stderr must be one line, was:\n" << r.err;
-    EXPECT_EQ(l[0].rfind(program + ": ", 0), 0u) << l[0];
-    EXPECT_NE(l[0].find(message), std::string::npos) << "expected \"" << message << "\" in: " << l[0];
-}
+using lltest::expect_one_line;
 
 // bash, for what only a shell sets up: ulimit, an ignored signal, $$.
 lltest::Result sh(const std::string &script, const std::string &cwd) {
