@@ -36,11 +36,15 @@ std::string executable_dir() {
 
 
 // "(lightlab writes .png .avif .bmp ...)", for an error about an extension.
+std::string extensions_hint(const std::vector<std::string> &extensions) {
+    std::string list;
+    for (const std::string &e : extensions) list += (list.empty() ? "" : " ") + e;
+    return "(lightlab writes " + list + ")";
+}
+
 std::string extensions_hint() {
     try {
-        std::string list;
-        for (const std::string &e : writable_extensions()) list += (list.empty() ? "" : " ") + e;
-        return "(lightlab writes " + list + ")";
+        return extensions_hint(writable_extensions());
     } catch (const Error &e) {
         return "(lightlab writes .png; other formats need OpenImageIO's plugin, which did not load)";
     }
@@ -159,11 +163,11 @@ void check_image_extension(const std::string &path, const std::string &option) {
     if (ext == "png") return;
     const std::string what = option + " " + path;
     oiio(what);  // the plugin, or a sentence saying why not
-    bool known = false;
-    for (const std::string &e : writable_extensions()) known |= (e == "." + ext);
-    if (!known) {
+    const std::vector<std::string> extensions = writable_extensions();
+    if (std::find(extensions.begin(), extensions.end(), "." + ext) == extensions.end()) {
         const size_t dot = path.rfind('.');
-        throw Error(kUsageError, what + ": unknown image extension '" + path.substr(dot) + "' " + extensions_hint());
+        throw Error(kUsageError,
+                    what + ": unknown image extension '" + path.substr(dot) + "' " + extensions_hint(extensions));
     }
     file_datetime();  // a malformed SOURCE_DATE_EPOCH is refused before anything is rendered
 }
