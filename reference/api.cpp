@@ -33,14 +33,28 @@ std::string hex(GLenum e) {
     return buf;
 }
 
-// §2.6.3: most commands are errors between glBegin and glEnd.
-bool outside_begin_end(Context &c) {
+// §2.6.3: most commands are errors between glBegin and glEnd. Without
+// flushing: for the commands Mesa draws buffered vertices for only when
+// they change the state (they call flush_vertices then).
+bool outside_begin_end_unflushed(Context &c) {
     c.derived.valid = false;  // every command that checks this may change state
     if (c.in_begin_end) {
         set_error(c, GL_INVALID_OPERATION);
         return false;
     }
     return true;
+}
+// Most commands: Mesa draws its buffered vertices first (FLUSH_VERTICES).
+bool outside_begin_end(Context &c) {
+    if (!outside_begin_end_unflushed(c)) return false;
+    flush_vertices(c);
+    return true;
+}
+// A setting that flushes only when it changes.
+template <class T>
+void set_flushing(Context &c, T &setting, const T &value) {
+    if (setting != value) flush_vertices(c);
+    setting = value;
 }
 
 Light *light_for(Context &c, GLenum light) {
@@ -84,9 +98,9 @@ bool known_unimplemented(GLenum cap) {
 
 void set_capability(GLenum cap, bool on) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (bool *flag = capability(c, cap)) {
-        *flag = on;
+        set_flushing(c, *flag, on);
         if (cap == GL_COLOR_MATERIAL) track_color_material(c);
         return;
     }
@@ -150,7 +164,7 @@ Mat4 from_double(const GLdouble *m) {
 }
 void APIENTRY MatrixMode(GLenum mode) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;  // Mesa: no flush
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         set_error(c, GL_INVALID_ENUM);
         return;
@@ -173,7 +187,7 @@ void APIENTRY MultMatrixf(const GLfloat *m) { if (m) mult(from_float(m)); }
 void APIENTRY MultMatrixd(const GLdouble *m) { if (m) mult(from_double(m)); }
 void APIENTRY PushMatrix() {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;  // Mesa: no flush, the matrix is the same
     MatrixStack &s = current_stack(c);
     if (static_cast<int>(s.stack.size()) >= s.max_depth) {
         set_error(c, GL_STACK_OVERFLOW);
@@ -183,12 +197,13 @@ void APIENTRY PushMatrix() {
 }
 void APIENTRY PopMatrix() {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     MatrixStack &s = current_stack(c);
     if (s.stack.size() <= 1) {
         set_error(c, GL_STACK_UNDERFLOW);
         return;
     }
+    if (s.stack[s.stack.size() - 2] != s.stack.back()) flush_vertices(c);  // Mesa: only when the matrix changes
     s.stack.pop_back();
 }
 void APIENTRY Translatef(GLfloat x, GLfloat y, GLfloat z) {
@@ -406,6 +421,7 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
         pname != GL_AMBIENT_AND_DIFFUSE && pname != GL_SHININESS)
         return set_error(c, GL_INVALID_ENUM);
     const Vec4 v{p[0], p[1], p[2], p[3]};
+    if (!c.in_begin_end) flush_vertices(c);  // measured: it ends a GL_QUADS batch
     for (int f = 0; f < 2; f++) {
         if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
         for (GLenum prop : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS}) {
@@ -450,14 +466,15 @@ void APIENTRY ColorMaterial(GLenum face, GLenum mode) {
 }
 void APIENTRY ShadeModel(GLenum mode) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_FLAT && mode != GL_SMOOTH) return set_error(c, GL_INVALID_ENUM);
-    c.shade_model = mode;
+    set_flushing(c, c.shade_model, mode);
 }
 
 // ---------------------------------------------------------------- vertices
 void APIENTRY Normal3f(GLfloat x, GLfloat y, GLfloat z) {
     Context &c = current();
+    if (c.in_begin_end) attribute_in_begin_end(c, kFormatNormal);
     c.current_normal[0] = x;
     c.current_normal[1] = y;
     c.current_normal[2] = z;
@@ -467,7 +484,12 @@ void APIENTRY Normal3d(GLdouble x, GLdouble y, GLdouble z) {
     Normal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
 void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-    set_current_color(current(), {r, g, b, a});
+    Context &c = current();
+    if (c.in_begin_end) {
+        attribute_in_begin_end(c, kFormatColor);
+        c.color_in_vertex_format = true;
+    }
+    set_current_color(c, {r, g, b, a});
 }
 void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
 void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }
@@ -496,8 +518,12 @@ void APIENTRY Begin(GLenum mode) {
     if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
     if (newer_mode(mode)) unsupported("glBegin(" + hex(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
+    // A batch of GL_QUADS waiting for more (see End) is drawn first when
+    // this primitive cannot join it.
+    if (mode != GL_QUADS || c.quad_batch.size() % 4 != 0) draw_quad_batch(c);
     apply_pending_material(c);
     c.in_begin_end = true;
+    c.loop_first_kept = false;
     c.begin_mode = mode;
     c.begin_vertices.clear();
 }
@@ -505,8 +531,26 @@ void APIENTRY End() {
     Context &c = current();
     if (!c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
     c.in_begin_end = false;
+    const bool constant = unlit_constant_color(c, c.color_in_vertex_format);
+    if (c.begin_mode == GL_QUADS) {
+        // Mesa's vbo merges consecutive glBegin(GL_QUADS)/glEnd into one
+        // draw until something flushes it, and whether any of that draw's
+        // vertices needs clipping decides how each quad is split
+        // (primitive.cpp): so the reference waits for the whole draw.
+        if (!c.quad_batch.empty() && c.quad_batch_color_constant != constant) draw_quad_batch(c);
+        c.quad_batch.insert(c.quad_batch.end(), c.begin_vertices.begin(), c.begin_vertices.end());
+        c.quad_batch_color_constant = constant;
+        c.begin_vertices.clear();
+        return;
+    }
     std::vector<ProcessedVertex> v;
     v.swap(c.begin_vertices);
+    c.draw_color_constant = constant;
+    if (c.begin_mode == GL_LINE_LOOP && c.loop_first_kept) {
+        // The rest of a loop split by attribute_in_begin_end, then its closing segment.
+        v.push_back(c.loop_first);
+        return assemble(c, GL_LINE_STRIP, v);
+    }
     assemble(c, c.begin_mode, v);
 }
 
@@ -607,20 +651,20 @@ bool valid_blend_factor(GLenum f, bool src) {
 }
 void APIENTRY BlendFunc(GLenum s, GLenum d) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (!valid_blend_factor(s, true) || !valid_blend_factor(d, true)) return set_error(c, GL_INVALID_ENUM);
-    c.blend_src = s;
-    c.blend_dst = d;
+    set_flushing(c, c.blend_src, s);
+    set_flushing(c, c.blend_dst, d);
 }
 void APIENTRY DepthFunc(GLenum f) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (f < GL_NEVER || f > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
-    c.depth_func = f;
+    set_flushing(c, c.depth_func, f);
 }
 void APIENTRY DepthMask(GLboolean flag) {
     Context &c = current();
-    if (outside_begin_end(c)) c.depth_writemask = flag != GL_FALSE;
+    if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_writemask, flag != GL_FALSE);
 }
 void APIENTRY ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
     Context &c = current();
@@ -634,15 +678,15 @@ void APIENTRY ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
 // ---------------------------------------------------------------- polygons
 void APIENTRY CullFace(GLenum mode) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
-    c.cull_face_mode = mode;
+    set_flushing(c, c.cull_face_mode, mode);
 }
 void APIENTRY FrontFace(GLenum mode) {
     Context &c = current();
-    if (!outside_begin_end(c)) return;
+    if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_CW && mode != GL_CCW) return set_error(c, GL_INVALID_ENUM);
-    c.front_face = mode;
+    set_flushing(c, c.front_face, mode);
 }
 void APIENTRY PolygonMode(GLenum face, GLenum mode) {
     Context &c = current();

@@ -152,6 +152,23 @@ struct Context {
     GLenum shade_model = GL_SMOOTH;
 
     // ---- primitives and rasterization (§2.6, §3)
+    // Whether Mesa's vbo carries a colour with each glBegin/glEnd vertex: a
+    // glColor between glBegin and glEnd puts one in its vertex format, and
+    // the next flush (any command that is an error inside glBegin/glEnd)
+    // takes it out again (vbo_exec_api.c).
+    bool color_in_vertex_format = false;
+    unsigned vertex_format = 0;  // kFormatColor | kFormatNormal (vertex.h), the same way
+    // A GL_LINE_LOOP split by a vertex format change: its first vertex,
+    // for the closing segment at glEnd.
+    bool loop_first_kept = false;
+    ProcessedVertex loop_first{};
+    // Set for each draw: the fragment colour is the current colour itself,
+    // not interpolated (see unlit_constant_color in vertex.cpp).
+    bool draw_color_constant = false;
+    // Consecutive glBegin(GL_QUADS)/glEnd not yet drawn, as Mesa's vbo
+    // keeps them for one draw (flush_vertices draws them).
+    std::vector<ProcessedVertex> quad_batch;
+    bool quad_batch_color_constant = false;
     bool in_begin_end = false;
     GLenum begin_mode = GL_POINTS;
     std::vector<ProcessedVertex> begin_vertices;

@@ -4,12 +4,14 @@
 // Triangles are formed in the order Mesa's draw module forms them, keeping
 // the provoking vertex (the one whose colour GL_FLAT uses) last:
 //   strips: triangle i is (i, i+1, i+2), or (i+1, i, i+2) for odd i;
-//   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,c), (a,c,d) with d's flat colour
-//   (measured: the other diagonal changed 71% of alpha-blend's pixels);
+//   fans: (0, i+1, i+2); quads (a,b,c,d): (a,b,c), (a,c,d) with d's flat
+//   colour, or (a,b,d), (b,c,d) where llvmpipe clips (see GL_QUADS below);
+//   quad strips (a,b,d), (c,a,d) for the quad (a,b,d,c), in either order;
 //   polygons: like fans, but flat colour from vertex 0 (§2.14.7).
 #include "float_ops.h"
 #include "pipeline.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace ll::ref {
@@ -87,6 +89,19 @@ void draw_point(Context &ctx, const ProcessedVertex &p) {
     raster_point(ctx, to_window(ctx, p), 0);
 }
 
+// Mesa's draw module runs a draw in segments of at most this many
+// vertices, and decides for each whether it needs clipping (measured: a
+// GL_QUADS draw of 1025 quads, the last one clipped, splits the first 1024
+// as unclipped ones).
+constexpr int kDrawSegment = 4096;
+
+// Whether any of the vertices [first, end) is outside the view volume.
+bool segment_needs_clipping(const std::vector<ProcessedVertex> &v, int first, int end) {
+    for (int i = first; i < end; i++)
+        if (!point_inside(v[i])) return true;
+    return false;
+}
+
 }  // namespace
 
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) {
@@ -121,18 +136,44 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[0], v[i + 1], v[i + 2], v[i + 2]);
         break;
     case GL_QUADS:
-        for (int i = 0; i + 3 < n; i += 4) {
-            draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3]);
-            draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3]);
+        // How a quad becomes two triangles is the implementation's choice
+        // (§2.6.1). llvmpipe's is (a,b,c), (a,c,d) when its draw module
+        // hands the vertices straight to setup, and (a,b,d), (b,c,d) when
+        // they go through its clipping pipeline: under GL_FLAT (unless the
+        // colour is a constant: see unlit_constant_color), and for
+        // every quad of a segment (kDrawSegment vertices of one draw) in
+        // which any vertex is outside the view volume (measured with
+        // lightlab-fuzz; see tests/conformance/quad-split.c).
+        for (int first = 0; first + 3 < n; first += kDrawSegment) {
+            const int end = std::min(n - n % 4, first + kDrawSegment);
+            const bool flat = ctx.shade_model == GL_FLAT && !ctx.draw_color_constant;
+            const bool pipeline = flat || segment_needs_clipping(v, first, end);
+            for (int i = first; i + 3 < end; i += 4) {
+                if (pipeline) {
+                    draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
+                    draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], v[i + 3]);
+                } else {
+                    draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3]);
+                    draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3]);
+                }
+            }
         }
         break;
-    case GL_QUAD_STRIP:
-        // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is 2i+3's.
+    case GL_QUAD_STRIP: {
+        // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is
+        // 2i+3's. llvmpipe draws the triangles (2i, 2i+1, 2i+3) and
+        // (2i+2, 2i, 2i+3), in this order, or in the other one when any
+        // vertex of the strip is outside the view volume (measured: which
+        // comes first shows where a folded quad overlaps itself; another
+        // order of the vertices changes pixels by 1 LSB where setup rounds).
+        const bool pipeline = segment_needs_clipping(v, 0, n - n % 2);
         for (int i = 0; i + 3 < n; i += 2) {
-            draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
-            draw_triangle(ctx, v[i], v[i + 3], v[i + 2], v[i + 3]);
+            if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
+            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3]);
+            if (pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
         }
         break;
+    }
     case GL_POLYGON:
         for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[i + 1], v[i + 2], v[0], v[0]);
         break;

@@ -113,7 +113,7 @@ template <class PlaneOf>
 ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int face, const WindowVertex &provoking,
                          PlaneOf plane_of) {
     ColorPlanes cp;
-    cp.flat = flat;
+    cp.flat = flat || ctx.draw_color_constant;
     cp.perspective = perspective;
     cp.secondary = uses_secondary(ctx);
     cp.constant = provoking.color[face];
@@ -407,9 +407,11 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     if (X < 0 || Y1 < 1) return;
     const int px = X >> 8, py = (Y1 - 1) >> 8;
     if (px >= ctx.width || py >= ctx.height) return;
-    // The colour is the vertex's, through llvmpipe's perspective divide.
-    Vec4 col;
-    for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
+    // The colour is the vertex's, through llvmpipe's perspective divide
+    // (none for a constant colour: see unlit_constant_color).
+    Vec4 col = p.color[face];
+    if (!ctx.draw_color_constant)
+        for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
     if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face]);
     fragment(ctx, px, py, depth24(p.z), col);
 }

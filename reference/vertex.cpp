@@ -4,6 +4,7 @@
 #include "pipeline.h"
 #include "vertex.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 
@@ -119,7 +120,92 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
         verts.push_back(it->second);
     }
     ctx.begin_vertices.clear();
+    ctx.draw_color_constant = unlit_constant_color(ctx, ctx.color_array.enabled);
     assemble(ctx, mode, verts);
+}
+
+void attribute_in_begin_end(Context &ctx, unsigned attribute) {
+    if (ctx.vertex_format & attribute) return;
+    ctx.vertex_format |= attribute;
+    // Mesa's vbo_exec_wrap_upgrade_vertex: with vertices already buffered,
+    // a new attribute in the vertex format ends the draw there. The whole
+    // primitives so far are drawn (with the old format: a constant colour
+    // stays constant) and the vertices the rest still needs are copied
+    // into the new one, as vbo_copy_vertices copies them.
+    std::vector<ProcessedVertex> &v = ctx.begin_vertices;
+    const int k = static_cast<int>(v.size());
+    if (k == 0) return;
+    const bool was_constant = unlit_constant_color(ctx, ctx.color_in_vertex_format);
+    GLenum mode = ctx.begin_mode;
+    int drawn = k;             // vertices [0, drawn) drawn now
+    int keep_from = k, keep_count = 0;  // then v[keep_from...] kept
+    bool keep_first = false;   // and v[0] kept before them (fans, polygons)
+    switch (ctx.begin_mode) {
+    case GL_POINTS: break;
+    case GL_LINES: drawn = k - k % 2; keep_from = drawn; keep_count = k % 2; break;
+    case GL_TRIANGLES: drawn = k - k % 3; keep_from = drawn; keep_count = k % 3; break;
+    case GL_QUADS: drawn = k - k % 4; keep_from = drawn; keep_count = k % 4; break;
+    case GL_LINE_STRIP: keep_from = k - 1; keep_count = 1; break;
+    case GL_LINE_LOOP:
+        // Drawn as a strip; the closing segment waits for glEnd.
+        if (!ctx.loop_first_kept) ctx.loop_first = v[0];
+        ctx.loop_first_kept = true;
+        mode = GL_LINE_STRIP;
+        keep_from = k - 1;
+        keep_count = 1;
+        break;
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP:
+        // An even count drawn keeps the facing of the triangles that follow.
+        drawn = k - k % 2;
+        keep_from = std::max(0, drawn - 2);
+        keep_count = k - keep_from;
+        break;
+    case GL_TRIANGLE_FAN:
+    case GL_POLYGON:
+        keep_first = k > 1;
+        keep_from = k - 1;
+        keep_count = 1;
+        break;
+    default: return;
+    }
+    std::vector<ProcessedVertex> now(v.begin(), v.begin() + drawn), kept;
+    if (keep_first) kept.push_back(v[0]);
+    kept.insert(kept.end(), v.begin() + keep_from, v.begin() + keep_from + keep_count);
+    v.swap(kept);
+    if (ctx.begin_mode == GL_QUADS) {
+        ctx.quad_batch.insert(ctx.quad_batch.end(), now.begin(), now.end());
+        ctx.quad_batch_color_constant = was_constant;
+        draw_quad_batch(ctx);
+        return;
+    }
+    draw_quad_batch(ctx);
+    ctx.draw_color_constant = was_constant;
+    assemble(ctx, mode, now);
+}
+
+void flush_vertices(Context &ctx) {
+    ctx.color_in_vertex_format = false;
+    ctx.vertex_format = 0;
+    draw_quad_batch(ctx);
+}
+
+void draw_quad_batch(Context &ctx) {
+    if (ctx.quad_batch.empty()) return;
+    std::vector<ProcessedVertex> batch;
+    batch.swap(ctx.quad_batch);
+    ctx.draw_color_constant = ctx.quad_batch_color_constant;
+    assemble(ctx, GL_QUADS, batch);
+}
+
+bool unlit_constant_color(const Context &ctx, bool color_per_vertex) {
+    // Without lighting and without a colour per vertex, every vertex has the
+    // current colour, and GL's interpolation of a constant is that constant.
+    // Mesa computes it so: its fixed-function fragment shader then reads the
+    // current colour as a constant (ff_fragment_shader.cpp, get_gl_Color)
+    // instead of interpolating c·(1/w) and multiplying by w, which can give
+    // 0.49999997 for 0.5 and so 127 for 128 (lightlab-fuzz seeds 19, 72).
+    return !ctx.lighting && !color_per_vertex;
 }
 
 }  // namespace ll::ref

@@ -17,5 +17,17 @@ void submit_vertex(Context &ctx, const Vec4 &position);
 void array_element(Context &ctx, GLint index);
 // glDrawArrays / glDrawElements: these indices as one primitive batch.
 void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices);
+// Whether a draw's fragments take the current colour as it is, not
+// interpolated: lighting off and no colour given per vertex.
+bool unlit_constant_color(const Context &ctx, bool color_per_vertex);
+// Mesa's FLUSH_VERTICES: draws what glBegin/glEnd left waiting (a GL_QUADS
+// batch) and starts a new vertex format (no colour in it).
+void flush_vertices(Context &ctx);
+// A glColor (kFormatColor) or glNormal (kFormatNormal) between glBegin and
+// glEnd: the attribute joins Mesa's vertex format, which splits the draw.
+constexpr unsigned kFormatColor = 1, kFormatNormal = 2;
+void attribute_in_begin_end(Context &ctx, unsigned attribute);
+// Draws the waiting GL_QUADS batch, keeping the vertex format.
+void draw_quad_batch(Context &ctx);
 
 }  // namespace ll::ref

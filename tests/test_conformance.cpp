@@ -59,6 +59,14 @@ const Expected kExpected[] = {
      "softpipe splits each GL_QUADS quad along the other diagonal (draw's (v0,v1,v3), (v1,v2,v3); llvmpipe "
      "gets (v0,v1,v2), (v0,v2,v3)), so the interpolated colours inside differ, and it blends in float"},
     {"spot-cutoffs", "osmesa-softpipe", 13, 1, SOFTPIPE_EDGES},
+    {"quad-split", "osmesa-softpipe", 14500, 255,
+     "softpipe splits every quad as llvmpipe's clipping pipeline does, (v0,v1,v3), (v1,v2,v3), and draws a "
+     "quad strip's two triangles in that order too: the quads llvmpipe splits the other way differ inside, "
+     "and a dart's covered area differs (background against white: 255 LSB)"},
+    {"unlit-constant", "osmesa-softpipe", 1217, 255,
+     "the constant colours are identical; the two triangles with a colour per vertex differ by 1 LSB where "
+     "softpipe's per-quad interpolation of 0.5 rounds the other way, and its line covers other pixels "
+     "(see lines-points: 255 LSB against the background)"},
     {"color-material", "osmesa-softpipe", 25600, 253,
      "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
     {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
