@@ -13,6 +13,7 @@ add_library(lightlab_runtime STATIC
   backends/reference.cpp
   # The reference GL, one stage a file (reference/context.h lists them).
   ../reference/api.cpp
+  ../reference/quirks.cpp
   ../reference/matrix.cpp
   ../reference/vertex.cpp
   ../reference/transform.cpp

@@ -7,6 +7,7 @@
 #include "compare.h"
 #include "geometry.h"
 #include "runtime.h"
+#include "../reference/quirks.h"
 
 #include <algorithm>
 #include <chrono>
@@ -140,7 +141,8 @@ int run_compare() {
     int w = 0, h = 0;
     g.backend->size(&w, &h);
     std::vector<std::string> args = o.program_args;
-    for (const char *a : {"--backend", o.compare_backend.c_str(), "--output", other.c_str(), "--size"})
+    for (const char *a : {"--reference", o.reference.c_str(), "--backend", o.compare_backend.c_str(), "--output",
+                          other.c_str(), "--size"})
         args.push_back(a);
     args.push_back(std::to_string(w) + "x" + std::to_string(h));
     std::vector<char *> argv;
@@ -181,6 +183,7 @@ extern "C" {
 void glutInit(int *argcp, char **argv) {
     guarded([&] {
         g.options = parse_options(argcp, argv);
+        ref::set_follow_mesa(g.options.reference == "mesa");
         if (!g.options.output.empty()) check_output_path(g.options.output);
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
         if (!g.initialised) std::atexit(at_exit);

@@ -103,6 +103,9 @@ std::string usage_text() {
            "                  off by more than LSB (defaults 0 and 0: identical)\n"
            "  --frames N      offscreen: render N frames in this process and print the\n"
            "                  median time per frame (the first is a warm-up)\n"
+           "  --reference mesa|spec  the reference backend copies where Mesa departs from\n"
+           "                  GL 2.1 (mesa, the default: the quirk table in the README)\n"
+           "                  or follows the specification there (spec)\n"
            "  --help          print this and exit\n"
            "\n"
            "Mesa's driver: GALLIUM_DRIVER=llvmpipe (default) or GALLIUM_DRIVER=softpipe.\n"
@@ -198,6 +201,12 @@ Options parse_options(int *argcp, char **argv) {
         } else if (key == "--fail-percent") {
             take_value();
             o.fail_percent = parse_number(key, value, 0, 100);
+        } else if (key == "--reference") {
+            take_value();
+            if (value != "mesa" && value != "spec")
+                throw Error(kUsageError, "--reference " + value +
+                                             ": mesa (copy Mesa's departures from GL 2.1) or spec (follow GL 2.1)");
+            o.reference = value;
         } else if (key == "--frames") {
             take_value();
             const double f = parse_number(key, value, 1, 100000);

@@ -84,6 +84,7 @@ struct Options {
     int fail_lsb = 0;          // --fail LSB
     double fail_percent = 0;   // --fail-percent P
     int frames = 1;            // --frames N: render N frames, print their times
+    std::string reference = "mesa";  // --reference mesa|spec: the reference's quirks on or off
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 

@@ -6,6 +6,7 @@
 
 #include "matrix.h"
 #include "pipeline.h"
+#include "quirks.h"
 #include "vertex.h"
 
 #include "../common/runtime.h"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 
 namespace ll::ref {
@@ -332,9 +334,19 @@ bool light_scalar(GLenum pname) {
     return pname == GL_SPOT_EXPONENT || pname == GL_SPOT_CUTOFF || pname == GL_CONSTANT_ATTENUATION ||
            pname == GL_LINEAR_ATTENUATION || pname == GL_QUADRATIC_ATTENUATION;
 }
+// §2.14.1: the scalar calls take the scalar parameters only (quirk
+// scalar-call-vector-pname: Mesa takes a vector one as (v, 0, 0, 0)).
+bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars) {
+    if (quirk(QuirkId::ScalarCallVectorPname)) return false;
+    for (GLenum s : scalars)
+        if (pname == s) return false;
+    set_error(current(), GL_INVALID_ENUM);
+    return true;
+}
 void APIENTRY Lightf(GLenum light, GLenum pname, GLfloat v) {
-    // GL 2.1 makes a vector pname here GL_INVALID_ENUM; Mesa takes it as
-    // (v, 0, 0, 0), and the reference does what Mesa does.
+    if (scalar_pname_refused(pname, {GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
+                                     GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION}))
+        return;
     const GLfloat p[4] = {v, 0, 0, 0};
     Lightfv(light, pname, p);
 }
@@ -366,7 +378,9 @@ void APIENTRY LightModelfv(GLenum pname, const GLfloat *p) {
     }
 }
 void APIENTRY LightModelf(GLenum pname, GLfloat v) {
-    const GLfloat p[4] = {v, 0, 0, 0};  // as glLightf: Mesa accepts a vector pname
+    if (scalar_pname_refused(pname, {GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL}))
+        return;
+    const GLfloat p[4] = {v, 0, 0, 0};
     LightModelfv(pname, p);
 }
 void APIENTRY LightModeli(GLenum pname, GLint v) { LightModelf(pname, static_cast<GLfloat>(v)); }
@@ -432,17 +446,18 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
             // nothing (Mesa's material.c drops it the same way).
             if (!c.in_begin_end && tracked(c, f, prop)) continue;
             set_material(c.material[f], prop, v);
-            // Mesa departs from GL 2.1 here (§2.14.3 applies glMaterial at
+            // Quirk material-at-next-draw (§2.14.3 applies glMaterial at
             // once): Mesa 22.3's vbo keeps it as a current attribute and
             // applies it again at the next draw, so that it wins over a
             // glEnable(GL_COLOR_MATERIAL), glColorMaterial or glColor that
-            // came in between (measured; DESIGN.md lists it as a quirk).
-            if (!c.in_begin_end) c.pending_material.push_back({f, prop, v});
+            // came in between (measured).
+            if (!c.in_begin_end && quirk(QuirkId::MaterialAtNextDraw)) c.pending_material.push_back({f, prop, v});
         }
     }
 }
 void APIENTRY Materialf(GLenum face, GLenum pname, GLfloat v) {
-    const GLfloat p[4] = {v, 0, 0, 0};  // as glLightf: Mesa accepts a vector pname
+    if (scalar_pname_refused(pname, {GL_SHININESS})) return;
+    const GLfloat p[4] = {v, 0, 0, 0};
     Materialfv(face, pname, p);
 }
 void APIENTRY Materiali(GLenum face, GLenum pname, GLint v) { Materialf(face, pname, static_cast<GLfloat>(v)); }

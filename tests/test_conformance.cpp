@@ -10,9 +10,11 @@
 // every backend, and those lines are tests/conformance/gl-errors.expected.
 #include "../common/compare.h"
 #include "support.h"
+#include "../reference/quirks.h"
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -67,6 +69,9 @@ const Expected kExpected[] = {
      "the constant colours are identical; the two triangles with a colour per vertex differ by 1 LSB where "
      "softpipe's per-quad interpolation of 0.5 rounds the other way, and its line covers other pixels "
      "(see lines-points: 255 LSB against the background)"},
+    {"quirks", "osmesa-softpipe", 7437, 255,
+     "softpipe blends in float (the blended triangle: 1 LSB), its edge rule moves a few sphere rim pixels, "
+     "and its lines cover other pixels (the inner loop's vertical sides against the background: 255 LSB)"},
     {"color-material", "osmesa-softpipe", 25600, 253,
      "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
     {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
@@ -196,9 +201,42 @@ int main(int argc, char **argv) {
                     a.size(), passed, failed);
         return failed ? 1 : 0;
     }
+    if (argc == 3 && std::string(argv[1]) == "quirks-spec") {
+        // The quirks program (tests/conformance/quirks.c): with --reference
+        // spec the reference must differ from Mesa in each quirk's panel
+        // (the first two, in the table's order) and nowhere else.
+        const std::string backend = argv[2], dir = lltest::fresh_dir("conformance/quirks-spec." + backend);
+        const std::string mesa = dir + "/quirks." + backend + ".png", spec = dir + "/quirks.reference-spec.png";
+        auto a = lltest::run({lltest::bin("quirks"), "--backend", backend, "--output", mesa});
+        auto b = lltest::run({lltest::bin("quirks"), "--backend", "reference", "--reference", "spec", "--output", spec});
+        if (a.exit_code || a.signal || b.exit_code || b.signal) {
+            std::printf("FAIL: quirks exited %d on %s, %d on the reference: %s%s\n", a.exit_code, backend.c_str(),
+                        b.exit_code, a.err.c_str(), b.err.c_str());
+            return 1;
+        }
+        const ll::Image ia = lltest::load(mesa), ib = lltest::load(spec);
+        long long differing[4] = {0, 0, 0, 0};
+        for (int y = 0; y < ia.height; y++)
+            for (int x = 0; x < ia.width; x++) {
+                const size_t at = (static_cast<size_t>(y) * ia.width + x) * 3;
+                if (std::memcmp(&ia.rgb[at], &ib.rgb[at], 3) != 0) differing[(y >= ia.height / 2) * 2 + (x >= ia.width / 2)]++;
+            }
+        const auto &table = ll::ref::quirk_table();
+        int failures = 0;
+        for (int panel = 0; panel < 4; panel++) {
+            const bool quirk = panel < static_cast<int>(table.size());
+            const bool ok = quirk ? differing[panel] > 0 : differing[panel] == 0;
+            failures += !ok;
+            std::printf("%s: panel %d (%s): %lld pixels differ between %s and --reference spec (%s)\n",
+                        ok ? "ok" : "FAIL", panel + 1, quirk ? table[panel].name : "no quirk", differing[panel],
+                        backend.c_str(), quirk ? "Mesa departs from GL 2.1 here: some must" : "none may");
+        }
+        std::printf("%d passed, %d failed\n", 4 - failures, failures);
+        return failures ? 1 : 0;
+    }
     if (argc != 4) {
         std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors | "
-                             "same-output <program> <backend>\n");
+                             "same-output <program> <backend> | quirks-spec <backend>\n");
         return 2;
     }
     g_program = argv[1];

@@ -1,0 +1,33 @@
+// Where Mesa departs from GL 2.1, and the reference copies it so that it
+// stays bit-identical with Mesa: each departure is a named quirk in one
+// table (quirks.cpp). `--reference spec` turns them all off, so that a run
+// shows where Mesa is wrong. What the specification leaves to the
+// implementation (how a quad becomes triangles, say) is not a quirk: there
+// the reference follows llvmpipe, always.
+#pragma once
+
+#include <vector>
+
+namespace ll::ref {
+
+enum class QuirkId {
+    MaterialAtNextDraw,      // glMaterial applied again at the next draw
+    ScalarCallVectorPname,   // glLightf / glMaterialf / glLightModelf take a vector pname
+};
+
+struct Quirk {
+    QuirkId id;
+    const char *name;      // as the README, the report and --reference spec name it
+    const char *section;   // the GL 2.1 section Mesa departs from
+    const char *spec;      // what GL 2.1 says
+    const char *mesa;      // what Mesa does instead
+    const char *versions;  // the Mesa versions measured to do it
+};
+
+const std::vector<Quirk> &quirk_table();
+
+// Whether the reference copies this departure (true unless --reference spec).
+bool quirk(QuirkId id);
+void set_follow_mesa(bool follow);
+
+}  // namespace ll::ref

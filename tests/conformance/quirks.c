@@ -1,0 +1,110 @@
+/*
+ * quirks — conformance: where Mesa departs from GL 2.1, one panel each
+ * (left to right, top to bottom). The reference copies each departure as
+ * a named quirk (reference/quirks.cpp) so that it stays bit-identical with
+ * Mesa; with --reference spec it follows the specification instead, and
+ * differs from Mesa in these panels only.
+ *   1 material-at-next-draw: glColor, a glMaterial outside glBegin/glEnd,
+ *     then glColorMaterial and glEnable(GL_COLOR_MATERIAL): GL 2.1 §2.14.3
+ *     makes the diffuse the current colour (orange); Mesa applies the
+ *     glMaterial again at the draw (blue).
+ *   2 light-scalar-vector-pname: glLightf(GL_LIGHT0, GL_POSITION, 1):
+ *     §2.14.1 (Table 2.10: glLightf takes a scalar pname) makes it
+ *     GL_INVALID_ENUM, the light stays at (0, 0, 1, 0); Mesa takes it as
+ *     (1, 0, 0, 0): lit from the right.
+ * Panels 3 and 4 are where Mesa was said to depart and Mesa 22.3 does not
+ * (measured: all four modes agree there):
+ *   3 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
+ *   4 a glColor and a glMaterial new to the vertex format in the middle of
+ *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
+ *     the loop, and Mesa does.
+ */
+#include <lightlab/glut.h>
+
+static void panel(int i)
+{
+    glViewport((i % 2) * 200, (1 - i / 2) * 200, 200, 200);
+}
+
+void display(void)
+{
+    GLfloat blue[] = {0.1, 0.2, 1.0, 1.0}, grey[] = {0.6, 0.6, 0.6, 1.0}, front[] = {0.0, 0.0, 1.0, 0.0};
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1.2, 1.2, -1.2, 1.2, -2.0, 2.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+
+    panel(0);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glColor3f(1.0, 0.5, 0.0);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glutSolidSphere(1.0, 32, 32);
+    glDisable(GL_COLOR_MATERIAL);
+
+    panel(1);
+    glLightf(GL_LIGHT0, GL_POSITION, 1.0);
+    glutSolidSphere(1.0, 32, 32);
+    glDisable(GL_LIGHTING);
+
+    panel(2);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor3f(1.0, 1.0, 1.0);
+    glBegin(GL_QUADS);
+    glVertex2f(-1.0, -0.2);
+    glVertex2f(1.0, -0.2);
+    glVertex2f(1.0, 0.2);
+    glVertex2f(-1.0, 0.2);
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    glColor4f(1.0, 0.0, 0.0, 0.25);
+    glVertex2f(-1.0, -1.0);
+    glColor3f(0.0, 1.0, 0.0);
+    glVertex2f(1.0, -1.0);
+    glColor3f(0.0, 0.0, 1.0);
+    glVertex2f(0.0, 1.0);
+    glEnd();
+    glDisable(GL_BLEND);
+
+    panel(3);
+    glColor3f(1.0, 1.0, 0.0);
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(-1.0, -1.0);
+    glVertex2f(1.0, -1.0);
+    glColor3f(0.0, 1.0, 1.0);
+    glVertex2f(1.0, 1.0);
+    glVertex2f(-1.0, 1.0);
+    glEnd();
+    /* The same lighting on every mode, whatever panels 1 and 2 left. */
+    glLightfv(GL_LIGHT0, GL_POSITION, front);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, grey);
+    glEnable(GL_LIGHTING);
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(-0.6, -0.6);
+    glVertex2f(0.6, -0.6);
+    glMaterialfv(GL_FRONT, GL_EMISSION, blue);
+    glVertex2f(0.6, 0.6);
+    glVertex2f(-0.6, 0.6);
+    glEnd();
+    glutSwapBuffers();
+}
+
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
+    glutInitWindowSize(400, 400);
+    glutCreateWindow("quirks");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
