@@ -96,7 +96,7 @@ set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
 set(LIGHTLAB_CONFORMANCE_PROGRAMS
   perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
-  quad-split unlit-constant quirks)
+  quad-split unlit-constant quirks two-sided-color-material)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -204,3 +204,11 @@ foreach(t ${_tests})
 endforeach()
 add_test(NAME docs.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(docs.report PROPERTIES LABELS demo DEPENDS "${_conformance_tests}")
+
+# --- differential fuzzing in every test run: 300 seeds (about 35 s on one
+# core). ci/fuzz N runs more; the first 3000 give 5 known differing seeds,
+# all the gap tests/conformance/two-sided-color-material.c keeps (none of
+# them among these 300).
+add_test(NAME fuzz.seeds-1-300
+         COMMAND $<TARGET_FILE:lightlab-fuzz> --seeds 1-300 --out ${CMAKE_BINARY_DIR}/test-output/fuzz)
+set_tests_properties(fuzz.seeds-1-300 PROPERTIES LABELS fuzz COST 40)

@@ -94,6 +94,8 @@ INSTANTIATE_TEST_SUITE_P(
              "--backend egl: libm.so.6 has no eglGetProcAddress"},
         Case{"frames_hexadecimal", {"--backend", "reference", "--frames", "0x10"}, {}, 2,
              "--frames 0x10: not a number"},
+        Case{"reference_mode_unknown", {"--backend", "reference", "--reference", "gl3"}, {}, 2,
+             "--reference gl3: mesa (copy Mesa's departures from GL 2.1) or spec"},
         Case{"source_date_epoch_beyond_9999", {"--backend", "reference", "--output", "x.tif"},
              {{"SOURCE_DATE_EPOCH", "999999999999"}}, 2, "later than the year 9999"},
         Case{"output_name_too_long", {"--backend", "reference", "--output", std::string(252, 'n') + ".png"}, {}, 2,

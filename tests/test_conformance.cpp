@@ -36,7 +36,14 @@ struct Expected {
 // other triangle.
 #define SOFTPIPE_EDGES "softpipe: 1 LSB where 255·c is near a half-integer (per-quad stepping, float division by w)"
 const Expected kExpected[] = {
-    // ---- llvmpipe (osmesa and egl): every program bit-identical; no entries.
+    // ---- llvmpipe (osmesa and egl): every program bit-identical but one,
+    // a known gap lightlab-fuzz found and kept as a test (see the program).
+#define TWO_SIDED_GAP                                                                                        \
+    "known gap: two-sided lighting, GL_COLOR_MATERIAL on the back face and a glColor inside glBegin/glEnd: " \
+    "Mesa lights the back face otherwise than the reference (5 of lightlab-fuzz's first 3000 seeds)"
+    {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
+    {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
+    {"two-sided-color-material", "osmesa-softpipe", 478, 231, TWO_SIDED_GAP},
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
