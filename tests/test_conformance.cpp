@@ -43,7 +43,6 @@ const Expected kExpected[] = {
     "Mesa lights the back face otherwise than the reference (5 of lightlab-fuzz's first 3000 seeds)"
     {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
-    {"two-sided-color-material", "osmesa-softpipe", 478, 231, TWO_SIDED_GAP},
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
