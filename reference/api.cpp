@@ -500,10 +500,7 @@ void APIENTRY Normal3d(GLdouble x, GLdouble y, GLdouble z) {
 }
 void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
     Context &c = current();
-    if (c.in_begin_end) {
-        attribute_in_begin_end(c, kFormatColor);
-        c.color_in_vertex_format = true;
-    }
+    if (c.in_begin_end) attribute_in_begin_end(c, kFormatColor);
     set_current_color(c, {r, g, b, a});
 }
 void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
@@ -546,7 +543,7 @@ void APIENTRY End() {
     Context &c = current();
     if (!c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
     c.in_begin_end = false;
-    const bool constant = unlit_constant_color(c, c.color_in_vertex_format);
+    const bool constant = unlit_constant_color(c, c.vertex_format & kFormatColor);
     if (c.begin_mode == GL_QUADS) {
         // Mesa's vbo merges consecutive glBegin(GL_QUADS)/glEnd into one
         // draw until something flushes it, and whether any of that draw's

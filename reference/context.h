@@ -152,12 +152,11 @@ struct Context {
     GLenum shade_model = GL_SMOOTH;
 
     // ---- primitives and rasterization (§2.6, §3)
-    // Whether Mesa's vbo carries a colour with each glBegin/glEnd vertex: a
-    // glColor between glBegin and glEnd puts one in its vertex format, and
-    // the next flush (any command that is an error inside glBegin/glEnd)
-    // takes it out again (vbo_exec_api.c).
-    bool color_in_vertex_format = false;
-    unsigned vertex_format = 0;  // kFormatColor | kFormatNormal (vertex.h), the same way
+    // What Mesa's vbo carries with each glBegin/glEnd vertex besides its
+    // position (kFormatColor | kFormatNormal, vertex.h): a glColor or
+    // glNormal between glBegin and glEnd puts it in the vertex format, and
+    // the next flush (flush_vertices) takes it out again (vbo_exec_api.c).
+    unsigned vertex_format = 0;
     // A GL_LINE_LOOP split by a vertex format change: its first vertex,
     // for the closing segment at glEnd.
     bool loop_first_kept = false;

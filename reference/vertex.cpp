@@ -126,6 +126,7 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
 
 void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     if (ctx.vertex_format & attribute) return;
+    const bool was_constant = unlit_constant_color(ctx, ctx.vertex_format & kFormatColor);
     ctx.vertex_format |= attribute;
     // Mesa's vbo_exec_wrap_upgrade_vertex: with vertices already buffered,
     // a new attribute in the vertex format ends the draw there. The whole
@@ -135,7 +136,6 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     std::vector<ProcessedVertex> &v = ctx.begin_vertices;
     const int k = static_cast<int>(v.size());
     if (k == 0) return;
-    const bool was_constant = unlit_constant_color(ctx, ctx.color_in_vertex_format);
     GLenum mode = ctx.begin_mode;
     int drawn = k;             // vertices [0, drawn) drawn now
     int keep_from = k, keep_count = 0;  // then v[keep_from...] kept
@@ -185,7 +185,6 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
 }
 
 void flush_vertices(Context &ctx) {
-    ctx.color_in_vertex_format = false;
     ctx.vertex_format = 0;
     draw_quad_batch(ctx);
 }
