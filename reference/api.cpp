@@ -336,21 +336,40 @@ bool light_scalar(GLenum pname) {
 }
 // §2.14.1: the scalar calls take the scalar parameters only (quirk
 // scalar-call-vector-pname: Mesa takes a vector one as (v, 0, 0, 0)).
-bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars) {
-    if (quirk(QuirkId::ScalarCallVectorPname)) return false;
+// `vectors`: the vector parameters the v call takes, which Mesa accepts here.
+bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars, std::initializer_list<GLenum> vectors) {
     for (GLenum s : scalars)
         if (pname == s) return false;
+    if (quirk(QuirkId::ScalarCallVectorPname)) {
+        for (GLenum v : vectors)
+            if (pname == v && !current().in_begin_end) quirk_applied(QuirkId::ScalarCallVectorPname);
+        return false;  // the v call then takes it, or refuses what it does not know
+    }
     set_error(current(), GL_INVALID_ENUM);
     return true;
 }
 void APIENTRY Lightf(GLenum light, GLenum pname, GLfloat v) {
-    if (scalar_pname_refused(pname, {GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
-                                     GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION}))
+    if (scalar_pname_refused(pname,
+                             {GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
+                              GL_QUADRATIC_ATTENUATION},
+                             {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION}))
         return;
     const GLfloat p[4] = {v, 0, 0, 0};
     Lightfv(light, pname, p);
 }
-void APIENTRY Lighti(GLenum light, GLenum pname, GLint v) { Lightf(light, pname, static_cast<GLfloat>(v)); }
+void APIENTRY Lightiv(GLenum light, GLenum pname, const GLint *v);
+void APIENTRY LightModeliv(GLenum pname, const GLint *v);
+
+// Quirk scalar-call-vector-pname through the integer calls: Mesa passes
+// (v, 0, 0, 0) to the iv call, so a colour is converted as an integer
+// colour (measured: glLighti(GL_LIGHT1, GL_POSITION, 2) gives (2, 0, 0, 0),
+// glLightModeli(GL_LIGHT_MODEL_AMBIENT, 1) gives (3, 1, 1, 1) / (2^32 - 1)).
+void APIENTRY Lighti(GLenum light, GLenum pname, GLint v) {
+    if (light_scalar(pname)) return Lightf(light, pname, static_cast<GLfloat>(v));
+    if (scalar_pname_refused(pname, {}, {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION})) return;
+    const GLint p[4] = {v, 0, 0, 0};
+    Lightiv(light, pname, p);
+}
 void APIENTRY Lightiv(GLenum light, GLenum pname, const GLint *v) {
     if (!v) return;
     // §2.14.2: integer colours map [−2³¹, 2³¹−1] to [−1, 1]; other values convert directly.
@@ -378,12 +397,18 @@ void APIENTRY LightModelfv(GLenum pname, const GLfloat *p) {
     }
 }
 void APIENTRY LightModelf(GLenum pname, GLfloat v) {
-    if (scalar_pname_refused(pname, {GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL}))
+    if (scalar_pname_refused(pname, {GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL},
+                             {GL_LIGHT_MODEL_AMBIENT}))
         return;
     const GLfloat p[4] = {v, 0, 0, 0};
     LightModelfv(pname, p);
 }
-void APIENTRY LightModeli(GLenum pname, GLint v) { LightModelf(pname, static_cast<GLfloat>(v)); }
+void APIENTRY LightModeli(GLenum pname, GLint v) {
+    if (pname != GL_LIGHT_MODEL_AMBIENT) return LightModelf(pname, static_cast<GLfloat>(v));
+    if (scalar_pname_refused(pname, {}, {GL_LIGHT_MODEL_AMBIENT})) return;
+    const GLint p[4] = {v, 0, 0, 0};
+    LightModeliv(pname, p);
+}
 void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
     if (!v) return;
     GLfloat p[4];
@@ -413,14 +438,48 @@ void set_material(Material &m, GLenum prop, const Vec4 &v) {
 // A draw begins: the glMaterial values made since the last one are applied
 // again, after a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in
 // between (measured on Mesa 22.3: tests/conformance/material-order.c).
+bool same_material(const Material &a, const Material &b) {
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular && a.emission == b.emission &&
+           a.shininess == b.shininess;
+}
+
+// The material before the quirk's re-application is GL 2.1's (glMaterial,
+// glEnable(GL_COLOR_MATERIAL) and glColor all took effect at once): where the
+// re-application changes it, the quirk made a difference, and it is noted.
+void note_if_changed(const Context &c, const Material (&before)[2]) {
+    if (!same_material(c.material[0], before[0]) || !same_material(c.material[1], before[1]))
+        quirk_applied(QuirkId::MaterialAtNextDraw);
+}
+
 void apply_pending_material(Context &c) {
+    if (c.pending_material.empty() && !c.color_since_draw) return;
+    const Material before[2] = {c.material[0], c.material[1]};
     for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
-    if (!c.pending_material.empty()) c.derived.valid = false;
+    c.derived.valid = false;
     c.pending_material.clear();
     // Then a glColor made while GL_COLOR_MATERIAL was on, which Mesa keeps
     // as a current attribute too, and applies after the materials.
     if (c.color_since_draw) track_color_material(c);
     c.color_since_draw = false;
+    note_if_changed(c, before);
+}
+
+// Quirk material-at-next-draw, when a query reads current state (measured
+// on Mesa 22.3 with lightlab-fuzz --errors and tests/conformance/
+// material-query.c): Mesa's queries first move vbo's pending current
+// attributes into the context, and then nothing is left for the next draw.
+// glGet of GL_CURRENT_COLOR or GL_CURRENT_NORMAL applies a glColor made while
+// GL_COLOR_MATERIAL was on first and the pending glMaterial values over it;
+// glGetMaterialfv applies them as a draw does (apply_pending_material).
+void flush_current(Context &c) {
+    if (c.pending_material.empty() && !c.color_since_draw) return;
+    const Material before[2] = {c.material[0], c.material[1]};
+    if (c.color_since_draw) track_color_material(c);
+    for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
+    c.pending_material.clear();
+    c.color_since_draw = false;
+    c.derived.valid = false;
+    note_if_changed(c, before);
 }
 
 void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
@@ -456,7 +515,9 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     }
 }
 void APIENTRY Materialf(GLenum face, GLenum pname, GLfloat v) {
-    if (scalar_pname_refused(pname, {GL_SHININESS})) return;
+    if (scalar_pname_refused(pname, {GL_SHININESS},
+                             {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE}))
+        return;
     const GLfloat p[4] = {v, 0, 0, 0};
     Materialfv(face, pname, p);
 }
@@ -535,7 +596,7 @@ void APIENTRY Begin(GLenum mode) {
     if (mode != GL_QUADS || c.quad_batch.size() % 4 != 0) draw_quad_batch(c);
     apply_pending_material(c);
     c.in_begin_end = true;
-    c.loop_first_kept = false;
+    c.loop_section_begin = true;
     c.begin_mode = mode;
     c.begin_vertices.clear();
 }
@@ -558,9 +619,12 @@ void APIENTRY End() {
     std::vector<ProcessedVertex> v;
     v.swap(c.begin_vertices);
     c.draw_color_constant = constant;
-    if (c.begin_mode == GL_LINE_LOOP && c.loop_first_kept) {
-        // The rest of a loop split by attribute_in_begin_end, then its closing segment.
-        v.push_back(c.loop_first);
+    if (c.begin_mode == GL_LINE_LOOP && !c.loop_section_begin) {
+        // The rest of a loop split by attribute_in_begin_end (its first
+        // vertex in front, not drawn there), then its closing segment.
+        if (v.empty()) return;
+        v.push_back(v[0]);
+        v.erase(v.begin());
         return assemble(c, GL_LINE_STRIP, v);
     }
     assemble(c, c.begin_mode, v);
@@ -805,6 +869,7 @@ GLenum APIENTRY GetError() {
 
 // Every glGet answers through one function returning doubles.
 bool get(Context &c, GLenum pname, double *out, int *n) {
+    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL) flush_current(c);
     auto put = [&](std::initializer_list<double> v) {
         *n = 0;
         for (double d : v) out[(*n)++] = d;
@@ -935,6 +1000,7 @@ void APIENTRY GetMaterialfv(GLenum face, GLenum pname, GLfloat *p) {
     Context &c = current();
     if (!p || !outside_begin_end(c)) return;
     if (face != GL_FRONT && face != GL_BACK) return set_error(c, GL_INVALID_ENUM);
+    apply_pending_material(c);
     const Material &m = c.material[face == GL_BACK ? 1 : 0];
     auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
     switch (pname) {

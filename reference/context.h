@@ -157,10 +157,10 @@ struct Context {
     // glNormal between glBegin and glEnd puts it in the vertex format, and
     // the next flush (flush_vertices) takes it out again (vbo_exec_api.c).
     unsigned vertex_format = 0;
-    // A GL_LINE_LOOP split by a vertex format change: its first vertex,
-    // for the closing segment at glEnd.
-    bool loop_first_kept = false;
-    ProcessedVertex loop_first{};
+    // A GL_LINE_LOOP split by a vertex format change (vertex.cpp): whether
+    // the vertices buffered are still the loop's beginning; when not, the
+    // first of them is the loop's first vertex, kept for the closing segment.
+    bool loop_section_begin = true;
     // Set for each draw: the fragment colour is the current colour itself,
     // not interpolated (see unlit_constant_color in vertex.cpp).
     bool draw_color_constant = false;

@@ -1,13 +1,31 @@
 // The quirk table (quirks.h). Each entry has a test that shows it on Mesa:
 // tests/conformance/quirks.c, one panel a quirk, where --reference spec
-// differs from Mesa and the default reference does not.
+// differs from Mesa and the default reference does not; and, for what
+// queries read back, tests/conformance/state-queries.c, whose lines are
+// marked with the quirk's name.
 #include "quirks.h"
+
+#include "../common/runtime.h"
+
+#include <cstdio>
+#include <cstdlib>
 
 namespace ll::ref {
 
 namespace {
 bool g_follow_mesa = true;
+std::vector<bool> g_applied;  // by QuirkId
+
+void print_applied() {
+    const auto &table = quirk_table();
+    for (size_t i = 0; i < g_applied.size(); i++)
+        if (g_applied[i])
+            std::fprintf(stderr,
+                         "%s: note: Mesa departs from GL 2.1 §%s here, and the reference copied it (quirk %s); "
+                         "--reference spec follows GL 2.1\n",
+                         program_name().c_str(), table[i].section, table[i].name);
 }
+}  // namespace
 
 const std::vector<Quirk> &quirk_table() {
     static const std::vector<Quirk> table = {
@@ -15,19 +33,37 @@ const std::vector<Quirk> &quirk_table() {
          "glMaterial changes the material at once; glEnable(GL_COLOR_MATERIAL) and glColorMaterial then make "
          "the tracked properties the current colour",
          "a glMaterial outside glBegin/glEnd is kept as a current attribute and applied again at the next "
-         "draw, over a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in between",
+         "draw, over a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in between; glGetMaterialfv "
+         "and glGet(GL_CURRENT_COLOR) apply it first, and a glColor read back with GL_CURRENT_COLOR is then "
+         "lost to the material",
          "22.3 (Debian 12)"},
         {QuirkId::ScalarCallVectorPname, "scalar-call-vector-pname", "2.14.1, 2.14.2",
          "glLightf, glMaterialf and glLightModelf take only the scalar parameters (Table 2.10); a vector one, "
          "such as GL_POSITION, is GL_INVALID_ENUM and changes nothing",
          "takes the value v as the vector (v, 0, 0, 0): glLightf(GL_LIGHT0, GL_POSITION, 1) makes light 0 "
-         "directional from +x",
+         "directional from +x; glLighti and glLightModeli convert a colour as an integer colour; glMaterialf "
+         "and glMateriali read three floats past their argument (stack memory; the reference takes 0)",
+         "22.3 (Debian 12)"},
+        {QuirkId::LineLoopLosesVertex, "line-loop-loses-vertex", "2.6.1",
+         "a GL_LINE_LOOP joins each vertex to the next, and the last to the first",
+         "two attributes new to the vertex format one after the other inside a GL_LINE_LOOP (glNormal, then "
+         "glColor, after a vertex) lose that vertex: the next segment starts at the loop's first vertex, or, "
+         "at glEnd, the closing segment is not drawn",
          "22.3 (Debian 12)"},
     };
     return table;
 }
 
 bool quirk(QuirkId) { return g_follow_mesa; }
+
+void quirk_applied(QuirkId id) {
+    const size_t i = static_cast<size_t>(id);
+    if (g_applied.empty()) {
+        g_applied.resize(quirk_table().size());
+        std::atexit(print_applied);
+    }
+    g_applied[i] = true;
+}
 void set_follow_mesa(bool follow) { g_follow_mesa = follow; }
 
 }  // namespace ll::ref

@@ -13,6 +13,7 @@ namespace ll::ref {
 enum class QuirkId {
     MaterialAtNextDraw,      // glMaterial applied again at the next draw
     ScalarCallVectorPname,   // glLightf / glMaterialf / glLightModelf take a vector pname
+    LineLoopLosesVertex,     // a line loop split twice in a row loses its last vertex
 };
 
 struct Quirk {
@@ -29,5 +30,11 @@ const std::vector<Quirk> &quirk_table();
 // Whether the reference copies this departure (true unless --reference spec).
 bool quirk(QuirkId id);
 void set_follow_mesa(bool follow);
+
+// The reference calls this where copying the departure made a difference
+// (a value GL 2.1 would not have): at exit, the program then says so on
+// stderr, one line a quirk, "<program>: note: ... (quirk NAME) ...", which
+// --compare users read and the conformance report shows beside the run.
+void quirk_applied(QuirkId id);
 
 }  // namespace ll::ref

@@ -2,6 +2,7 @@
 // normal and colour with it into the vertex stage; glEnd and the draw
 // commands hand the processed vertices to primitive assembly.
 #include "pipeline.h"
+#include "quirks.h"
 #include "vertex.h"
 
 #include <algorithm>
@@ -146,14 +147,38 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     case GL_TRIANGLES: drawn = k - k % 3; keep_from = drawn; keep_count = k % 3; break;
     case GL_QUADS: drawn = k - k % 4; keep_from = drawn; keep_count = k % 4; break;
     case GL_LINE_STRIP: keep_from = k - 1; keep_count = 1; break;
-    case GL_LINE_LOOP:
-        // Drawn as a strip; the closing segment waits for glEnd.
-        if (!ctx.loop_first_kept) ctx.loop_first = v[0];
-        ctx.loop_first_kept = true;
+    case GL_LINE_LOOP: {
+        // GL 2.1 (--reference spec): a loop is the same whole or in parts;
+        // it is drawn at glEnd.
+        if (!quirk(QuirkId::LineLoopLosesVertex)) return;
+        // Mesa's vbo (vbo_exec_wrap_buffers, vbo_copy_vertices), measured
+        // on Mesa 22.3: the buffered section is drawn as a strip, and the
+        // loop's first vertex and one more are copied into the next section.
+        // A section that is still the loop's beginning (all of it copied:
+        // one or two vertices) stays the beginning, not drawn yet. A
+        // later one starts with the loop's first vertex, not drawn with it;
+        // the vertex copied after it is the section's last but one: quirk
+        // line-loop-loses-vertex (§2.6.1 joins each vertex to the next).
         mode = GL_LINE_STRIP;
-        keep_from = k - 1;
-        keep_count = 1;
-        break;
+        std::vector<ProcessedVertex> now, kept;
+        if (ctx.loop_section_begin) {
+            kept.push_back(v[0]);
+            if (k >= 2) kept.push_back(v[k - 1]);
+            ctx.loop_section_begin = static_cast<int>(kept.size()) == k;
+            if (!ctx.loop_section_begin) now = v;  // else drawn later, with the rest (measured: not twice)
+        } else {
+            now.assign(v.begin() + 1, v.end());
+            const int count = k - 1;
+            if (count >= 1) kept.push_back(v[0]);
+            if (count >= 2) kept.push_back(v[k - 2]);
+            if (count >= 1 && !(v[k - 1].clip == kept.back().clip)) quirk_applied(QuirkId::LineLoopLosesVertex);
+        }
+        v.swap(kept);
+        draw_quad_batch(ctx);
+        ctx.draw_color_constant = was_constant;
+        assemble(ctx, mode, now);
+        return;
+    }
     case GL_TRIANGLE_STRIP:
     case GL_QUAD_STRIP:
         // An even count drawn keeps the facing of the triangles that follow.

@@ -96,7 +96,7 @@ set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
 set(LIGHTLAB_CONFORMANCE_PROGRAMS
   perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
-  quad-split unlit-constant quirks two-sided-color-material)
+  quad-split unlit-constant quirks two-sided-color-material state-queries)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -129,6 +129,11 @@ endforeach()
 foreach(backend osmesa egl)
   add_test(NAME conformance.quirks-spec.${backend}-llvmpipe COMMAND $<TARGET_FILE:test_conformance> quirks-spec ${backend})
   set_tests_properties(conformance.quirks-spec.${backend}-llvmpipe PROPERTIES LABELS conformance)
+endforeach()
+foreach(backend osmesa egl)
+  add_test(NAME conformance.state-queries-output.${backend}-llvmpipe
+           COMMAND $<TARGET_FILE:test_conformance> quirk-output state-queries ${backend})
+  set_tests_properties(conformance.state-queries-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 add_test(NAME conformance.gl-errors COMMAND $<TARGET_FILE:test_conformance> gl-errors)
 set_tests_properties(conformance.gl-errors PROPERTIES LABELS conformance)
@@ -212,10 +217,22 @@ endforeach()
 add_test(NAME docs.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(docs.report PROPERTIES LABELS demo DEPENDS "${_conformance_tests}")
 
-# --- differential fuzzing in every test run: 300 seeds (about 35 s on one
-# core). ci/fuzz N runs more; the first 3000 give 5 known differing seeds,
-# all the gap tests/conformance/two-sided-color-material.c keeps (none of
-# them among these 300).
+# --- differential fuzzing in every test run: 300 seeds of pixels (about 17 s
+# on one core) and 300 with invalid calls, where the glGetError answers and
+# state dumps must be Mesa's too (about 15 s). ci/fuzz N runs more; the first
+# 10000 give 11 known differing seeds, all the Mesa bug that
+# tests/conformance/two-sided-color-material.c keeps (none among these 300).
 add_test(NAME fuzz.seeds-1-300
          COMMAND $<TARGET_FILE:lightlab-fuzz> --seeds 1-300 --out ${CMAKE_BINARY_DIR}/test-output/fuzz)
 set_tests_properties(fuzz.seeds-1-300 PROPERTIES LABELS fuzz COST 40)
+add_test(NAME fuzz.errors-1-300
+         COMMAND $<TARGET_FILE:lightlab-fuzz> --errors --seeds 1-300 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-errors)
+set_tests_properties(fuzz.errors-1-300 PROPERTIES LABELS fuzz COST 40)
+# The fuzzer can fail: against --reference spec (no Mesa quirks) seeds 1-20
+# must differ somewhere (measured: 2 of them, seeds 1 and 12, shrunk to 3 and
+# 2 calls: a glMaterial before glEnable(GL_COLOR_MATERIAL), a glLightf of a
+# vector parameter). A fuzzer that compared nothing would pass the tests above.
+add_test(NAME fuzz.errors-spec-differs
+         COMMAND $<TARGET_FILE:lightlab-fuzz> --errors --reference spec --seeds 1-20
+                 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-errors-spec)
+set_tests_properties(fuzz.errors-spec-differs PROPERTIES LABELS fuzz PASS_REGULAR_EXPRESSION "\n[1-9][0-9]* passed, [1-9][0-9]* failed")

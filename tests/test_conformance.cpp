@@ -86,6 +86,9 @@ const Expected kExpected[] = {
     {"material-order", "osmesa-softpipe", 16, 204,
      "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
+    {"state-queries", "osmesa-softpipe", 4, 237,
+     "4 pixels on the spheres' rims: softpipe's edge rule gives 2 of them to the background (up to 237 LSB), "
+     "the rest differ by 1 LSB as elsewhere"},
 };
 
 const Expected *expected_for(const std::string &program, const std::string &config) {
@@ -94,12 +97,40 @@ const Expected *expected_for(const std::string &program, const std::string &conf
     return nullptr;
 }
 
-std::string render(const std::string &dir, const std::string &backend, const std::string &driver) {
+// The quirks the reference noted it copied (reference/quirks.h: one stderr
+// line each, "... here, and the reference copied it (quirk NAME) ..."), as
+// "NAME §SECTION" for the report; empty when it copied none.
+std::string quirks_noted(const std::string &err) {
+    std::string out;
+    for (const std::string &line : lltest::lines(err)) {
+        const size_t at = line.find("(quirk ");
+        if (at == std::string::npos) continue;
+        const std::string name = line.substr(at + 7, line.find(')', at) - at - 7);
+        for (const auto &q : ll::ref::quirk_table())
+            if (name == q.name) out += (out.empty() ? "" : "; ") + name + " §" + q.section;
+    }
+    return out;
+}
+
+// One line of DIR/quirks.tsv for ci/report's "Where Mesa departs from GL 2.1":
+// backend, program, quirk name, GL 2.1 section, what GL says, what Mesa does,
+// Mesa versions, the evidence in words, Mesa's image and --reference spec's
+// ("-" when the evidence is printed lines).
+void write_quirk_evidence(FILE *f, const std::string &backend, const std::string &program, const ll::ref::Quirk &q,
+                          const std::string &evidence, const std::string &mesa_png, const std::string &spec_png) {
+    if (!f) return;
+    std::fprintf(f, "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", backend.c_str(), program.c_str(), q.name, q.section,
+                 q.spec, q.mesa, q.versions, evidence.c_str(), mesa_png.c_str(), spec_png.c_str());
+}
+
+std::string render(const std::string &dir, const std::string &backend, const std::string &driver,
+                   std::string *quirks = nullptr) {
     const std::string out = dir + "/" + g_program + "." + backend + (driver.empty() ? "" : "-" + driver) + ".png";
     std::map<std::string, std::string> env;
     if (!driver.empty()) env["GALLIUM_DRIVER"] = driver;
     auto r = lltest::run({lltest::bin(g_program), "--backend", backend, "--output", out}, ".", env);
     EXPECT_EQ(r.exit_code, 0) << g_program << " --backend " << backend << " failed:\n" << r.err;
+    if (quirks) *quirks = quirks_noted(r.err);
     return out;
 }
 
@@ -107,7 +138,8 @@ TEST(Conformance, MatchesTheReference) {
     const std::string config = g_backend + "-" + g_driver;
     const std::string dir = lltest::fresh_dir("conformance/" + g_program + "." + config);
     const std::string mesa = render(dir, g_backend, g_driver);
-    const std::string ref = render(dir, "reference", "");
+    std::string quirks;
+    const std::string ref = render(dir, "reference", "", &quirks);
     auto a = lltest::load(mesa), b = lltest::load(ref);
     ll::CompareReport r;
     try {
@@ -127,15 +159,17 @@ TEST(Conformance, MatchesTheReference) {
     // One line for ci/report (build/report/index.html), tab-separated:
     // program, config, status, pixels, identical, largest error, x, y,
     // allowed pixels, allowed LSB, reason, Mesa image, reference image,
-    // error image (empty when identical), the trace command for the worst pixel.
+    // error image ("-" when identical), the trace command for the worst
+    // pixel, the quirks the reference copied ("NAME §SECTION; ...", or "-").
     if (FILE *f = std::fopen((dir + "/result.tsv").c_str(), "w")) {
-        std::fprintf(f, "%s\t%s\t%s\t%lld\t%lld\t%d\t%d\t%d\t%lld\t%d\t%s\t%s\t%s\t%s\t%s\n", g_program.c_str(),
+        std::fprintf(f, "%s\t%s\t%s\t%lld\t%lld\t%d\t%d\t%d\t%lld\t%d\t%s\t%s\t%s\t%s\t%s\t%s\n", g_program.c_str(),
                      config.c_str(), pass ? "pass" : "FAIL", r.pixels, r.identical, r.max_error_lsb, r.max_x, r.max_y,
                      allowed, allowed_lsb, e ? e->reason : "bit-identical", mesa.c_str(), ref.c_str(),
-                     differing > 0 ? diff.c_str() : "",
+                     differing > 0 ? diff.c_str() : "-",
                      ("LIGHTLAB_TRACE_PIXEL=" + std::to_string(r.max_x) + "," + std::to_string(r.max_y) + " " +
                       lltest::bin(g_program) + " --backend reference")
-                         .c_str());
+                         .c_str(),
+                     quirks.empty() ? "-" : quirks.c_str());
         std::fclose(f);
     }
     if (!pass) {
@@ -207,6 +241,65 @@ int main(int argc, char **argv) {
                     a.size(), passed, failed);
         return failed ? 1 : 0;
     }
+    if (argc == 4 && std::string(argv[1]) == "quirk-output") {
+        // A program that prints state (tests/conformance/state-queries.c):
+        // the reference prints Mesa's lines, each one; with --reference spec
+        // it differs from Mesa exactly on the lines marked "[quirk NAME]",
+        // where Mesa departs from GL 2.1, and NAME is in the quirk table.
+        const std::string program = argv[2], backend = argv[3];
+        const std::string dir = lltest::fresh_dir("conformance/" + program + "-output." + backend);
+        auto mesa = lltest::run({lltest::bin(program), "--backend", backend, "--output", dir + "/mesa.png"});
+        auto ref = lltest::run({lltest::bin(program), "--backend", "reference", "--output", dir + "/reference.png"});
+        auto spec = lltest::run(
+            {lltest::bin(program), "--backend", "reference", "--reference", "spec", "--output", dir + "/spec.png"});
+        for (const auto *r : {&mesa, &ref, &spec})
+            if (r->exit_code || r->signal) {
+                std::printf("FAIL: %s exited %d (signal %d): %s\n0 passed, 1 failed\n", program.c_str(), r->exit_code,
+                            r->signal, r->err.c_str());
+                return 1;
+            }
+        const auto a = lltest::lines(mesa.out), b = lltest::lines(ref.out), c = lltest::lines(spec.out);
+        int passed = 0, failed = 0;
+        std::map<std::string, int> marked, differing;  // by quirk name
+        if (a.size() != b.size() || a.size() != c.size()) {
+            std::printf("FAIL: %zu lines on %s, %zu on the reference, %zu on --reference spec\n", a.size(),
+                        backend.c_str(), b.size(), c.size());
+            failed++;
+        }
+        for (size_t i = 0; i < std::min({a.size(), b.size(), c.size()}); i++) {
+            const size_t mark = a[i].find(" [quirk ");
+            std::string name;
+            if (mark != std::string::npos) name = a[i].substr(mark + 8, a[i].size() - mark - 9);
+            bool known = false;
+            for (const auto &q : ll::ref::quirk_table()) known = known || name == q.name;
+            const bool same_as_mesa = b[i] == a[i], spec_differs = c[i] != a[i];
+            if (!name.empty()) {
+                marked[name]++;
+                differing[name] += spec_differs;
+            }
+            const bool ok = same_as_mesa && (name.empty() ? !spec_differs : known && spec_differs);
+            (ok ? passed : failed)++;
+            if (!ok)
+                std::printf("FAIL: line %zu%s\n  %-16s %s\n  %-16s %s\n  %-16s %s\n", i + 1,
+                            name.empty() ? " (no quirk: all three must agree)"
+                            : known      ? " (a quirk: the reference as Mesa, --reference spec not)"
+                                         : " (marked with a quirk the table does not have)",
+                            backend.c_str(), a[i].c_str(), "reference", b[i].c_str(), "reference spec", c[i].c_str());
+        }
+        if (FILE *f = std::fopen((dir + "/quirks.tsv").c_str(), "w")) {
+            for (const auto &q : ll::ref::quirk_table())
+                if (marked.count(q.name))
+                    write_quirk_evidence(f, backend, program, q,
+                                         std::to_string(differing[q.name]) + " of the " + std::to_string(marked[q.name]) +
+                                             " lines marked with it differ between " + backend +
+                                             " and --reference spec (the reference prints " + backend + "'s)",
+                                         "-", "-");
+            std::fclose(f);
+        }
+        std::printf("%s on %s, the reference and --reference spec: %zu lines\n%d passed, %d failed\n",
+                    program.c_str(), backend.c_str(), a.size(), passed, failed);
+        return failed ? 1 : 0;
+    }
     if (argc == 3 && std::string(argv[1]) == "quirks-spec") {
         // The quirks program (tests/conformance/quirks.c): with --reference
         // spec the reference must differ from Mesa in each quirk's panel
@@ -221,28 +314,55 @@ int main(int argc, char **argv) {
             return 1;
         }
         const ll::Image ia = lltest::load(mesa), ib = lltest::load(spec);
-        long long differing[4] = {0, 0, 0, 0};
+        // Panels in a 3x2 grid, left to right, top to bottom (quirks.c).
+        constexpr int kColumns = 3, kRows = 2, kPanels = kColumns * kRows;
+        const int pw = ia.width / kColumns, ph = ia.height / kRows;
+        long long differing[kPanels] = {};
         for (int y = 0; y < ia.height; y++)
             for (int x = 0; x < ia.width; x++) {
                 const size_t at = (static_cast<size_t>(y) * ia.width + x) * 3;
-                if (std::memcmp(&ia.rgb[at], &ib.rgb[at], 3) != 0) differing[(y >= ia.height / 2) * 2 + (x >= ia.width / 2)]++;
+                if (std::memcmp(&ia.rgb[at], &ib.rgb[at], 3) != 0) differing[(y / ph) * kColumns + x / pw]++;
             }
         const auto &table = ll::ref::quirk_table();
         int failures = 0;
-        for (int panel = 0; panel < 4; panel++) {
+        FILE *evidence = std::fopen((dir + "/quirks.tsv").c_str(), "w");
+        for (int panel = 0; panel < kPanels; panel++) {
             const bool quirk = panel < static_cast<int>(table.size());
             const bool ok = quirk ? differing[panel] > 0 : differing[panel] == 0;
             failures += !ok;
+            if (quirk) {
+                // The panel alone, Mesa's and --reference spec's, for the report.
+                auto crop = [&](const ll::Image &from, const std::string &path) {
+                    ll::Image p;
+                    p.width = pw;
+                    p.height = ph;
+                    for (int y = 0; y < p.height; y++) {
+                        const size_t row = (static_cast<size_t>(y + (panel / kColumns) * ph) * from.width +
+                                            static_cast<size_t>((panel % kColumns) * pw)) * 3;
+                        p.rgb.insert(p.rgb.end(), from.rgb.begin() + static_cast<long>(row),
+                                     from.rgb.begin() + static_cast<long>(row + static_cast<size_t>(p.width) * 3));
+                    }
+                    ll::write_image(p, path);
+                    return path;
+                };
+                const std::string stem = dir + "/panel-" + std::to_string(panel + 1);
+                write_quirk_evidence(evidence, backend, "quirks", table[panel],
+                                     "panel " + std::to_string(panel + 1) + ": " + std::to_string(differing[panel]) +
+                                         " pixels differ between " + backend + " and --reference spec",
+                                     crop(ia, stem + "." + backend + ".png"), crop(ib, stem + ".spec.png"));
+            }
             std::printf("%s: panel %d (%s): %lld pixels differ between %s and --reference spec (%s)\n",
                         ok ? "ok" : "FAIL", panel + 1, quirk ? table[panel].name : "no quirk", differing[panel],
                         backend.c_str(), quirk ? "Mesa departs from GL 2.1 here: some must" : "none may");
         }
-        std::printf("%d passed, %d failed\n", 4 - failures, failures);
+        if (evidence) std::fclose(evidence);
+        std::printf("%d passed, %d failed\n", kPanels - failures, failures);
         return failures ? 1 : 0;
     }
     if (argc != 4) {
         std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors | "
-                             "same-output <program> <backend> | quirks-spec <backend>\n");
+                             "same-output <program> <backend> | quirk-output <program> <backend> | "
+                             "quirks-spec <backend>\n");
         return 2;
     }
     g_program = argv[1];

@@ -11,20 +11,27 @@
  *   2 light-scalar-vector-pname: glLightf(GL_LIGHT0, GL_POSITION, 1):
  *     §2.14.1 (Table 2.10: glLightf takes a scalar pname) makes it
  *     GL_INVALID_ENUM, the light stays at (0, 0, 1, 0); Mesa takes it as
- *     (1, 0, 0, 0): lit from the right.
- * Panels 3 and 4 are where Mesa was said to depart and Mesa 22.3 does not
+ *     (1, 0, 0, 0): a grey sphere lit from the right.
+ *   3 line-loop-loses-vertex: a square GL_LINE_LOOP with a glNormal and a
+ *     glColor, both new to the vertex format, before its last vertex:
+ *     §2.6.1 draws the four sides; Mesa loses the third vertex, so the
+ *     top side is missing (the segment to the last vertex starts at the
+ *     first one, along the left side).
+ * Panels 4 to 6 are where Mesa was said to depart and Mesa 22.3 does not
  * (measured: all four modes agree there):
- *   3 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *   4 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   4 a glColor and a glMaterial new to the vertex format in the middle of
+ *   5 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
- *     the loop, and Mesa does.
+ *     the loop, and Mesa does;
+ *   6 a glNormal and a glColor new to the vertex format after the second
+ *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
 
 static void panel(int i)
 {
-    glViewport((i % 2) * 200, (1 - i / 2) * 200, 200, 200);
+    glViewport((i % 3) * 200, (1 - i / 3) * 200, 200, 200);
 }
 
 void display(void)
@@ -49,11 +56,24 @@ void display(void)
     glDisable(GL_COLOR_MATERIAL);
 
     panel(1);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, grey);  /* the same material on every mode, whatever panel 1 left */
     glLightf(GL_LIGHT0, GL_POSITION, 1.0);
     glutSolidSphere(1.0, 32, 32);
     glDisable(GL_LIGHTING);
 
     panel(2);
+    glColor3f(1.0, 1.0, 0.0);
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush: the glNormal and glColor below are new to the vertex format */
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(-0.8, -0.8);
+    glVertex2f(0.8, -0.8);
+    glVertex2f(0.8, 0.8);
+    glNormal3f(0.0, 0.0, 1.0);
+    glColor3f(0.0, 1.0, 1.0);
+    glVertex2f(-0.8, 0.8);
+    glEnd();
+
+    panel(3);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -74,7 +94,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(3);
+    panel(4);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -95,6 +115,19 @@ void display(void)
     glVertex2f(0.6, 0.6);
     glVertex2f(-0.6, 0.6);
     glEnd();
+    glDisable(GL_LIGHTING);
+
+    panel(5);
+    glColor3f(1.0, 1.0, 0.0);
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 3 */
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(-0.8, -0.8);
+    glVertex2f(0.8, -0.8);
+    glNormal3f(0.0, 0.0, 1.0);
+    glColor3f(0.0, 1.0, 1.0);
+    glVertex2f(0.8, 0.8);
+    glVertex2f(-0.8, 0.8);
+    glEnd();
     glutSwapBuffers();
 }
 
@@ -102,7 +135,7 @@ int main(int argc, char **argv)
 {
     glutInit(&argc, argv);
     glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(400, 400);
+    glutInitWindowSize(600, 400);
     glutCreateWindow("quirks");
     glutDisplayFunc(display);
     glutMainLoop();

@@ -1,4 +1,5 @@
-// lightlab-fuzz [--seeds FIRST-LAST | N] [--out DIR] [--backend osmesa|egl]
+// lightlab-fuzz [--seeds FIRST-LAST | N] [--out DIR] [--backend osmesa|egl] [--errors]
+//               [--reference mesa|spec]
 //
 // Differential fuzzing: for each seed, a random GL program within lightlab's
 // GL (a scene of solids and glBegin/glEnd primitives under random lights,
@@ -8,6 +9,12 @@
 // differs is shrunk (calls are dropped, a glBegin/glEnd block at once or a
 // call inside one, while the images still differ) to a minimal program,
 // written as a C lightlab program next to the images in DIR/seed-N/.
+//
+// --errors: the same programs with invalid calls put in (invalid_calls), each
+// followed by glGetError, and the state read back (calls.h, "state"): the
+// glGetError answers and the state must also be the same as Mesa's, line for
+// line. A differing seed is shrunk to DIR/errors-seed-N/repro.c, which prints
+// the same lines.
 // Prints one line per differing seed, then "N passed, N failed".
 // Exit 0 when every seed agrees, 1 otherwise, 2 for usage errors.
 #include "calls.h"
@@ -18,7 +25,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -157,14 +166,115 @@ std::vector<Call> generate(unsigned seed) {
     return p;
 }
 
-// ---- running both sides ------------------------------------------------------
-std::string g_out, g_backend = "osmesa";
+// ---- invalid calls -------------------------------------------------------------
+// One erroneous call (a few lines for a stack overflow) of the kinds GL 2.1
+// §2.5 and the command descriptions name: an enum a command does not take, a
+// value out of its range, a stack pushed past its depth or popped empty,
+// glBegin/glEnd out of order. Some are valid calls: put inside glBegin/glEnd
+// by the caller, they are INVALID_OPERATION there (§2.6.3).
+std::vector<Call> invalid_calls(Gen &g) {
+    using S = std::vector<std::string>;
+    const std::string L = "GL_LIGHT" + g.integer(0, 2);
+    const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"});
+    const std::string four[] = {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"};
+    switch (g.pick(22)) {
+    case 0: return {{g.one_of<std::string>({"glEnable", "glDisable"}), {g.one_of<std::string>({"0x4008", "GL_FLAT", "0x7FFF", "GL_AMBIENT"})}}};
+    case 1: return {{"glShadeModel", {g.one_of<std::string>({"GL_LIGHTING", "0x1B01", "GL_FRONT"})}}};
+    case 2: return {{"glMatrixMode", {g.one_of<std::string>({"GL_LIGHTING", "GL_FLAT", "0x7FFF"})}}};
+    case 3: return {{"glLightf", {L, "GL_SPOT_CUTOFF", g.one_of<std::string>({"95", "-1", "90.015625", "180.5", "-180"})}}};
+    case 4: return {{"glLightf", {L, "GL_SPOT_EXPONENT", g.one_of<std::string>({"129", "-0.5", "128.015625"})}}};
+    case 5: return {{"glLightf", {L, g.one_of<std::string>({"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"}), "-0.25"}}};
+    case 6: return {{"glLightf", {g.one_of<std::string>({"0x4008", "0x3FFF", "GL_LIGHTING"}), "GL_SPOT_CUTOFF", "10"}}};
+    case 7: return {{"glLightfv", {L, g.one_of<std::string>({"GL_SHININESS", "GL_EMISSION", "0x7FFF"}), four[0], four[1], four[2], four[3]}}};
+    case 8: return {{"glLightfv", {L, g.one_of<std::string>({"GL_SPOT_CUTOFF", "GL_SPOT_EXPONENT", "GL_LINEAR_ATTENUATION"}), "-2", "0", "0", "0"}}};
+    case 9:
+        // A vector parameter through glLightf: quirk scalar-call-vector-pname.
+        // Not through glMaterialf: Mesa 22.3 then reads three floats past
+        // its one argument (found here: stack garbage in the state dump), so
+        // no implementation can agree with it.
+        if (g.chance(30))
+            return {{"glLightf", {L, g.one_of<std::string>({"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION"}), g.num(0, 1)}}};
+        return {{"glMaterialf", {face, "GL_SHININESS", g.one_of<std::string>({"200", "-1", "128.015625"})}}};
+    case 10:
+        if (g.chance(50)) return {{"glMaterialfv", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"}), "GL_DIFFUSE", four[0], four[1], four[2], four[3]}}};
+        return {{"glMaterialfv", {face, g.one_of<std::string>({"GL_SPOT_CUTOFF", "GL_POSITION", "0x7FFF"}), four[0], four[1], four[2], four[3]}}};
+    case 11:
+        if (g.chance(50)) return {{"glColorMaterial", {g.one_of<std::string>({"GL_LIGHTING", "0x7FFF"}), "GL_DIFFUSE"}}};
+        return {{"glColorMaterial", {face, g.one_of<std::string>({"GL_SHININESS", "GL_POSITION", "0x7FFF"})}}};
+    case 12:
+        if (g.chance(50)) return {{"glBlendFunc", {g.one_of<std::string>({"GL_LESS", "0x7FFF", "GL_FRONT"}), "GL_ONE"}}};
+        return {{"glBlendFunc", {"GL_ONE", g.one_of<std::string>({"GL_LESS", "0x7FFF", "GL_FRONT"})}}};
+    case 13: {
+        const unsigned which = g.pick(3);
+        if (which == 0) return {{"glCullFace", {g.one_of<std::string>({"GL_CW", "GL_LIGHTING"})}}};
+        if (which == 1) return {{"glFrontFace", {g.one_of<std::string>({"GL_FRONT", "GL_LESS"})}}};
+        return {{"glDepthFunc", {g.one_of<std::string>({"GL_ONE", "GL_FRONT", "0x7FFF"})}}};
+    }
+    // Not GL_POLYGON + 1..4: the adjacency modes of GL 3.2, which Mesa draws
+    // and the reference (GL 2.1) stops at, saying so.
+    case 14: return g.chance(50) ? std::vector<Call>{{"glBegin", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"})}}}
+                                 : std::vector<Call>{{"glEnd", {}}};
+    case 15: {
+        const unsigned which = g.pick(3);
+        if (which == 0) return {{"repeat", {g.integer(1, 3), "glPopMatrix"}}};
+        if (which == 1) return {{"repeat", {g.integer(32, 34), "glPushMatrix"}}};
+        return {{"glMatrixMode", {"GL_PROJECTION"}}, {"repeat", {g.integer(2, 3), g.one_of<std::string>({"glPushMatrix", "glPopMatrix"})}}, {"glMatrixMode", {"GL_MODELVIEW"}}};
+    }
+    case 16:
+        if (g.chance(50)) return {{"glLightModeli", {g.one_of<std::string>({"0x7FFF", "GL_AMBIENT"}), "1"}}};
+        return {{"glLightModelfv", {g.one_of<std::string>({"GL_AMBIENT", "GL_LIGHT0"}), four[0], four[1], four[2], four[3]}}};
+    case 17: {
+        const unsigned which = g.pick(4);
+        if (which == 0) return {{"glOrtho", {"1", "1", "-1", "1", "-1", "1"}}};
+        if (which == 1) return {{"glOrtho", {"-1", "1", "-1", "1", "2", "2"}}};
+        if (which == 2) return {{"glFrustum", {"-1", "1", "-1", "1", g.one_of<std::string>({"0", "-1"}), "10"}}};
+        return {{"glFrustum", {"-1", "1", "-1", "1", "5", "5"}}};
+    }
+    case 18: return {{"glViewport", {"0", "0", g.one_of<std::string>({"-1", "128"}), g.one_of<std::string>({"-1", "128"})}}};
+    case 19: return {{g.one_of<std::string>({"glLineWidth", "glPointSize"}), {g.one_of<std::string>({"0", "-1"})}}};
+    case 20: {  // valid here, an error inside glBegin/glEnd
+        const unsigned which = g.pick(4);
+        if (which == 0) return {{"glEnable", {"GL_LIGHTING"}}};
+        if (which == 1) return {{"glShadeModel", {"GL_SMOOTH"}}};
+        if (which == 2) return {{"glLightModeli", {"GL_LIGHT_MODEL_TWO_SIDE", "1"}}};
+        return {{"glPushMatrix", {}}};
+    }
+    default: return {{"glGetError", {}}};  // inside glBegin/glEnd, an error itself
+    }
+}
 
-int run(const std::vector<std::string> &argv) {
+// The program of seed, with invalid calls put in at random places (after the
+// first glClear), each followed by glGetError; the state read back once in
+// the middle and at the end. The random stream is the seed's own second one,
+// so the program around the errors is exactly generate(seed).
+std::vector<Call> generate_with_errors(unsigned seed) {
+    std::vector<Call> p = generate(seed);
+    Gen g(seed ^ 0x9E3779B9u);
+    const unsigned errors = 1 + g.pick(6);
+    for (unsigned k = 0; k < errors; k++) {
+        const size_t at = 2 + g.pick(static_cast<unsigned>(p.size() - 1));
+        std::vector<Call> put = invalid_calls(g);
+        put.push_back({"glGetError", {}});
+        p.insert(p.begin() + static_cast<long>(at), put.begin(), put.end());
+    }
+    p.insert(p.begin() + static_cast<long>(2 + g.pick(static_cast<unsigned>(p.size() - 1))), Call{"state", {}});
+    p.push_back({"glGetError", {}});
+    p.push_back({"state", {}});
+    return p;
+}
+
+// ---- running both sides ------------------------------------------------------
+std::string g_out, g_backend = "osmesa", g_reference = "mesa";  // --reference: the reference's mode
+bool g_errors = false;  // --errors
+std::map<std::string, long> g_answers;  // glGetError's answers on Mesa, counted: the fuzzing is not vacuous
+
+// Runs argv; its standard output goes to the file out (its errors nowhere).
+int run(const std::vector<std::string> &argv, const std::string &out) {
     const pid_t pid = fork();
     if (pid == 0) {
         const int null = open("/dev/null", O_WRONLY);
-        dup2(null, 1);
+        const int log = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        dup2(log >= 0 ? log : null, 1);
         dup2(null, 2);
         std::vector<char *> args;
         for (const auto &a : argv) args.push_back(const_cast<char *>(a.c_str()));
@@ -183,22 +293,68 @@ void write_calls(const std::vector<Call> &calls, const std::string &path) {
 }
 
 struct Outcome {
+    enum Kind { kSame, kExit, kLog, kPixels } kind = kSame;
     bool differs = false;
     long long pixels = 0;
     int max_lsb = 0, x = 0, y = 0;
-    std::string why;  // a side that failed to run
+    std::string why;  // a side that failed to run, or the first log line that differs
 };
+
+std::vector<std::string> read_lines(const std::string &path) {
+    std::ifstream f(path);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(f, l);) lines.push_back(l);
+    return lines;
+}
+
+// How many lines of the log a call prints (glGetError one, state one a query).
+size_t log_lines(const Call &c) {
+    if (c.name == "glGetError") return 1;
+    if (c.name == "state") return fuzz::state_queries().size();
+    if (c.name == "repeat" && c.args.size() >= 2)
+        return static_cast<size_t>(std::atoi(c.args[0].c_str())) * log_lines({c.args[1], {}});
+    return 0;
+}
+
+// "after glLightf GL_LIGHT0 GL_SPOT_CUTOFF 95 (call 12)": the call that
+// printed log line `line`, and the last call before it that is not a query.
+std::string where(const std::vector<Call> &calls, size_t line) {
+    size_t printed = 0;
+    for (size_t i = 0; i < calls.size(); i++) {
+        printed += log_lines(calls[i]);
+        if (printed > line) {
+            size_t j = i;
+            while (j > 0 && log_lines(calls[j]) > 0) j--;
+            return "after `" + fuzz::format_call(calls[j]) + "` (call " + std::to_string(j + 1) + ")";
+        }
+    }
+    return "at the end";
+}
 
 Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
     Outcome o;
     const std::string file = dir + "/calls.txt", mesa = dir + "/mesa.png", ref = dir + "/reference.png";
+    const std::string mesa_log = dir + "/mesa.log", ref_log = dir + "/reference.log";
     write_calls(calls, file);
     const std::string player = std::string(LIGHTLAB_BIN_DIR) + "/fuzz-player";
-    const int a = run({player, file, "--backend", g_backend, "--output", mesa});
-    const int b = run({player, file, "--backend", "reference", "--output", ref});
+    const int a = run({player, file, "--backend", g_backend, "--output", mesa}, mesa_log);
+    const int b = run({player, file, "--backend", "reference", "--reference", g_reference, "--output", ref}, ref_log);
     if (a != 0 || b != 0) {
         o.differs = a != b;
+        if (o.differs) o.kind = Outcome::kExit;
         o.why = "exit " + std::to_string(a) + " on " + g_backend + ", " + std::to_string(b) + " on the reference";
+        return o;
+    }
+    const std::vector<std::string> la = read_lines(mesa_log), lb = read_lines(ref_log);
+    for (const std::string &l : la)
+        if (l.compare(0, 13, "glGetError = ") == 0) g_answers[l.substr(13)]++;
+    for (size_t i = 0; i < std::max(la.size(), lb.size()); i++) {
+        const std::string sa = i < la.size() ? la[i] : "(nothing)", sb = i < lb.size() ? lb[i] : "(nothing)";
+        if (sa == sb) continue;
+        o.differs = true;
+        o.kind = Outcome::kLog;
+        o.why = "log line " + std::to_string(i + 1) + " " + where(calls, i) + ": `" + sa + "` on " + g_backend +
+                ", `" + sb + "` on the reference";
         return o;
     }
     ll::Image ia, ib;
@@ -220,12 +376,15 @@ Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
         }
     }
     o.differs = o.pixels > 0;
+    if (o.differs) o.kind = Outcome::kPixels;
     return o;
 }
 
 // The units dropped while shrinking: each line, with a glBegin..glEnd block
 // also dropped whole. Tried from the last, repeated while anything goes.
-std::vector<Call> shrink(std::vector<Call> calls, const std::string &dir) {
+// The shrunk program differs in the same way (exit status, log, pixels) as
+// the original, so that shrinking cannot wander off to another difference.
+std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std::string &dir) {
     for (bool changed = true; changed;) {
         changed = false;
         for (size_t i = calls.size(); i-- > 0;) {
@@ -235,7 +394,7 @@ std::vector<Call> shrink(std::vector<Call> calls, const std::string &dir) {
             if (calls[i].name == "glEnd") continue;  // goes with its glBegin
             std::vector<Call> fewer(calls.begin(), calls.begin() + static_cast<long>(i));
             fewer.insert(fewer.end(), calls.begin() + static_cast<long>(end), calls.end());
-            if (compare(fewer, dir).differs) {
+            if (compare(fewer, dir).kind == kind) {
                 calls = std::move(fewer);
                 changed = true;
             }
@@ -245,13 +404,25 @@ std::vector<Call> shrink(std::vector<Call> calls, const std::string &dir) {
 }
 
 void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o, const std::string &path) {
+    bool prints = false, dumps = false;
+    for (const Call &c : calls) {
+        prints = prints || log_lines(c) > 0;
+        dumps = dumps || c.name == "state" || (c.name == "repeat" && c.args.size() > 1 && c.args[1] == "state");
+    }
     std::ofstream f(path);
-    f << "/*\n * lightlab-fuzz seed " << seed << ", shrunk: the reference and " << g_backend
-      << " (llvmpipe) differ on " << o.pixels << " pixels,\n * by up to " << o.max_lsb << " LSB at (" << o.x << ","
-      << o.y << ") of 128x128 (image coordinates, top row 0).\n"
-      << " * Build it as a lightlab program; compare with\n"
-      << " *   PROGRAM --backend reference --compare " << g_backend << "\n */\n"
-      << "#include <lightlab/glut.h>\n\nvoid display(void)\n{\n";
+    f << "/*\n * lightlab-fuzz " << (g_errors ? "--errors " : "") << "seed " << seed << ", shrunk: the reference and "
+      << g_backend << " (llvmpipe) differ";
+    if (o.kind == Outcome::kPixels)
+        f << " on " << o.pixels << " pixels,\n * by up to " << o.max_lsb << " LSB at (" << o.x << "," << o.y
+          << ") of 128x128 (image coordinates, top row 0).\n";
+    else
+        f << ":\n *   " << o.why << "\n";
+    f << " * Build it as a lightlab program; compare with\n"
+      << " *   PROGRAM --backend reference --compare " << g_backend << "\n";
+    if (prints) f << " * and its output with that of PROGRAM --backend " << g_backend << "\n";
+    f << " */\n#include <lightlab/glut.h>\n" << (prints ? "#include <stdio.h>\n" : "") << "\n";
+    if (dumps) f << fuzz::state_c_function() << "\n";
+    f << "void display(void)\n{\n";
     for (const Call &c : calls) f << "    " << fuzz::c_statement(c) << "\n";
     f << "    glutSwapBuffers();\n}\n\nint main(int argc, char **argv)\n{\n"
       << "    glutInit(&argc, argv);\n    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);\n"
@@ -296,27 +467,44 @@ int main(int argc, char **argv) {
                 std::fprintf(stderr, "lightlab-fuzz: --backend %s: osmesa or egl\n", g_backend.c_str());
                 return 2;
             }
+        } else if (a == "--errors") {
+            g_errors = true;
+        } else if (a == "--reference") {
+            // spec: the reference without its Mesa quirks, which then must
+            // differ wherever a program meets one (the fuzzer's own test).
+            g_reference = value();
+            if (g_reference != "mesa" && g_reference != "spec") {
+                std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa or spec\n", g_reference.c_str());
+                return 2;
+            }
         } else {
-            std::fprintf(stderr, "usage: lightlab-fuzz [--seeds N|FIRST-LAST] [--out DIR] [--backend osmesa|egl]\n");
+            std::fprintf(stderr,
+                         "usage: lightlab-fuzz [--seeds N|FIRST-LAST] [--out DIR] [--backend osmesa|egl] [--errors] "
+                         "[--reference mesa|spec]\n");
             return a == "--help" ? 0 : 2;
         }
     }
     mkdir(g_out.c_str(), 0777);
     const std::string work = g_out + "/work";
     mkdir(work.c_str(), 0777);
-    int passed = 0, failed = 0;
+    int passed = 0, failed = 0, not_run = 0;
     for (unsigned seed = first; seed <= last; seed++) {
-        const std::vector<Call> calls = generate(seed);
+        const std::vector<Call> calls = g_errors ? generate_with_errors(seed) : generate(seed);
         const Outcome o = compare(calls, work);
+        const std::string dir = g_out + (g_errors ? "/errors-seed-" : "/seed-") + std::to_string(seed);
         if (!o.differs) {
-            passed++;
+            std::filesystem::remove_all(dir);  // a repro of an earlier run, which this one no longer has
+            if (o.why.empty()) passed++;
+            else {  // both sides failed alike: nothing was compared, and it is said
+                not_run++;
+                std::printf("seed %u: not compared: %s\n", seed, o.why.c_str());
+            }
             continue;
         }
         failed++;
-        const std::string dir = g_out + "/seed-" + std::to_string(seed);
         mkdir(dir.c_str(), 0777);
         write_calls(calls, dir + "/original.txt");
-        const std::vector<Call> small = shrink(calls, dir);
+        const std::vector<Call> small = shrink(calls, o.kind, dir);
         const Outcome s = compare(small, dir);  // leaves the shrunk program's images in dir
         write_repro(small, seed, s, dir + "/repro.c");
         std::printf("seed %u: %s; shrunk from %zu to %zu calls: %s/repro.c\n", seed,
@@ -327,7 +515,15 @@ int main(int argc, char **argv) {
                     calls.size(), small.size(), dir.c_str());
         std::fflush(stdout);
     }
-    std::printf("lightlab-fuzz: seeds %u-%u, reference against %s (llvmpipe)\n%d passed, %d failed\n", first, last,
+    std::printf("lightlab-fuzz: seeds %u-%u%s, reference%s against %s (llvmpipe)\n%d passed, %d failed", first, last,
+                g_errors ? " with invalid calls" : "", g_reference == "spec" ? " (--reference spec)" : "",
                 g_backend.c_str(), passed, failed);
-    return failed ? 1 : 0;
+    if (not_run) std::printf(", %d not compared (both sides failed to run)", not_run);
+    std::printf("\n");
+    if (g_errors) {
+        std::printf("glGetError answers compared (shrinking runs included):");
+        for (const auto &[answer, count] : g_answers) std::printf(" %s x%ld", answer.c_str(), count);
+        std::printf("\n");
+    }
+    return failed || not_run ? 1 : 0;
 }

@@ -35,6 +35,29 @@ void vec(const fuzz::Call &c, size_t from, GLfloat out[4]) {
     for (size_t k = 0; k < 4; k++) out[k] = from + k < c.args.size() ? F(c, from + k) : 0.0f;
 }
 
+// The table of calls.h, queried as the C repro's print_state() queries it.
+void print_state() {
+    for (const fuzz::StateQuery &q : fuzz::state_queries()) {
+        GLfloat f[16];
+        GLint n[16];
+        for (int i = 0; i < 16; i++) f[i] = -7, n[i] = -7;
+        GLenum a = 0, b = 0;
+        if (!fuzz::enum_value(q.a, &a) || (q.b && !fuzz::enum_value(q.b, &b))) {
+            std::fprintf(stderr, "fuzz-player: %s: an enum missing from calls.h\n", fuzz::state_label(q).c_str());
+            std::exit(2);
+        }
+        const std::string call = q.call;
+        if (call == "glIsEnabled") f[0] = static_cast<GLfloat>(glIsEnabled(a));
+        else if (call == "glGetIntegerv") {
+            glGetIntegerv(a, n);
+            for (int i = 0; i < q.n; i++) f[i] = static_cast<GLfloat>(n[i]);
+        } else if (call == "glGetFloatv") glGetFloatv(a, f);
+        else if (call == "glGetLightfv") glGetLightfv(a, b, f);
+        else glGetMaterialfv(a, b, f);
+        fuzz::print_state_line(fuzz::state_label(q).c_str(), f, q.n);
+    }
+}
+
 void play(const fuzz::Call &c) {
     const std::string &n = c.name;
     GLfloat v[4];
@@ -74,6 +97,17 @@ void play(const fuzz::Call &c) {
     else if (n == "glutSolidCube") glutSolidCube(F(c, 0));
     else if (n == "glutSolidCone") glutSolidCone(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
     else if (n == "glutSolidTorus") glutSolidTorus(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
+    else if (n == "glViewport") glViewport(I(c, 0), I(c, 1), I(c, 2), I(c, 3));
+    else if (n == "glLineWidth") glLineWidth(F(c, 0));
+    else if (n == "glPointSize") glPointSize(F(c, 0));
+    else if (n == "glGetError") std::printf("glGetError = 0x%04X\n", glGetError());
+    else if (n == "state") print_state();
+    else if (n == "repeat") {  // repeat N CALL ARGS...
+        const int times = I(c, 0);
+        if (c.args.size() < 2) bad(c, "repeat N CALL: missing the call");
+        const fuzz::Call inner{c.args[1], {c.args.begin() + 2, c.args.end()}};
+        for (int k = 0; k < times; k++) play(inner);
+    }
     else bad(c, "not a call this player knows");
 }
 
