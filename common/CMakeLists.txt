@@ -1,6 +1,27 @@
 # The runtime every lightlab program links: GLUT, GLU, the GL dispatch table,
 # options, images and the backends.
+
+# The one list of GL entry points (DESIGN.md: every entry point comes from one
+# generated list): GL 1.0 to 1.3 and GL 1.4's glWindowPos*, generated from the
+# Khronos registry at build time.
+find_file(LIGHTLAB_GL_XML gl.xml PATHS /usr/share/khronos-api /usr/local/share/khronos-api
+          DOC "the Khronos GL registry (Debian: khronos-api)")
+if(NOT LIGHTLAB_GL_XML)
+  message(FATAL_ERROR "lightlab: gl.xml, the Khronos GL registry, not found: install the package khronos-api "
+                      "(ci/setup does), or pass -DLIGHTLAB_GL_XML=/path/to/gl.xml")
+endif()
+add_executable(gen-gl-entry-points gen_gl_entry_points.cpp)
+set_target_properties(gen-gl-entry-points PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set(LIGHTLAB_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LIGHTLAB_GENERATED_DIR}
+  COMMAND gen-gl-entry-points ${LIGHTLAB_GL_XML} ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
+  DEPENDS gen-gl-entry-points ${LIGHTLAB_GL_XML}
+  COMMENT "Generating the GL entry points from ${LIGHTLAB_GL_XML}")
+
 add_library(lightlab_runtime STATIC
+  ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
   dispatch.cpp
   options.cpp
   glut.cpp
@@ -28,6 +49,8 @@ add_library(lightlab_runtime STATIC
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  # runtime.h's table comes from the generated list; tests include runtime.h.
+  PUBLIC $<BUILD_INTERFACE:${LIGHTLAB_GENERATED_DIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The rasterizer's fused build (used only on CPUs with FMA, checked at run time).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")

@@ -1,7 +1,8 @@
 // The GL commands of the reference: argument checks with GL's errors
 // (GL 2.1 §2.5), state changes, and the hand-off of drawing to the stages.
-// Each function has the signature of its entry in common/gl_entry_points.h;
-// fill_table() puts them into lightlab's dispatch table.
+// Each function has the signature of its entry in the generated list
+// gl_entry_points.h; implemented.h names them, and fill_table() puts them
+// into lightlab's dispatch table.
 #include "api.h"
 
 #include "matrix.h"
@@ -1035,10 +1036,22 @@ void set_error(Context &ctx, GLenum error) {
     if (ctx.error == GL_NO_ERROR) ctx.error = error;
 }
 
-void fill_table(GlTable &t) {
-#define LL_GL(ret, name, params, args) t.name = name;
-#include "../common/gl_entry_points.h"
+// Every entry the reference does not implement (implemented.h lists those
+// it does) refuses by name, with its entry's own signature.
+namespace refuse {
+#define LL_GL(ret, name, params, args) \
+    ret APIENTRY name params { unsupported("gl" #name); }
+#include "gl_entry_points.h"
 #undef LL_GL
+}  // namespace refuse
+
+void fill_table(GlTable &t) {
+#define LL_GL(ret, name, params, args) t.name = refuse::name;
+#include "gl_entry_points.h"
+#undef LL_GL
+#define LL_REF(name) t.name = name;
+#include "implemented.h"
+#undef LL_REF
 }
 
 }  // namespace ll::ref

@@ -135,6 +135,8 @@ foreach(backend osmesa egl)
            COMMAND $<TARGET_FILE:test_conformance> quirk-output state-queries ${backend})
   set_tests_properties(conformance.state-queries-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
+add_test(NAME docs.readme-quirks COMMAND $<TARGET_FILE:test_conformance> readme-quirks)
+set_tests_properties(docs.readme-quirks PROPERTIES LABELS unit)
 add_test(NAME conformance.gl-errors COMMAND $<TARGET_FILE:test_conformance> gl-errors)
 set_tests_properties(conformance.gl-errors PROPERTIES LABELS conformance)
 
@@ -145,12 +147,17 @@ add_test(NAME unit.reference COMMAND $<TARGET_FILE:test_reference>)
 set_tests_properties(unit.reference PROPERTIES LABELS unit)
 
 # --- a GL call lightlab lacks is a build error that names it -----------------
-add_executable(uses-glTexImage2D EXCLUDE_FROM_ALL missing/uses-glTexImage2D.c)
+# A GL 1.x call the reference lacks builds, runs on Mesa, refuses by name on
+# the reference (test_cli's CliReference).
+add_executable(uses-glTexImage2D missing/uses-glTexImage2D.c)
 target_link_libraries(uses-glTexImage2D PRIVATE lightlab::runtime)
+add_dependencies(test_cli uses-glTexImage2D)
+add_executable(uses-glGenBuffers EXCLUDE_FROM_ALL missing/uses-glGenBuffers.c)
+target_link_libraries(uses-glGenBuffers PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-gl-call
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses-glTexImage2D)
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses-glGenBuffers)
 set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "undefined reference to .glTexImage2D'")
+  PASS_REGULAR_EXPRESSION "undefined reference to .glGenBuffers'")
 
 # --- hostile programs: what a program may do to the runtime -------------------
 set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend)

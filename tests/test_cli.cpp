@@ -102,6 +102,20 @@ INSTANTIATE_TEST_SUITE_P(
              "the file name is 256 bytes long; the directory takes at most 255"}),
     [](const ::testing::TestParamInfo<Case> &i) { return std::string(i.param.name); });
 
+TEST(CliReference, RefusesAGlCallItLacksByName) {
+    // Every GL 1.0-1.3 entry links; one the reference does not implement
+    // runs on Mesa and stops the reference with one line naming it, no image.
+    const std::string dir = lltest::fresh_dir("cli/refuses-by-name");
+    auto mesa = lltest::run({lltest::bin("uses-glTexImage2D"), "--backend", "osmesa", "--output", dir + "/m.png"});
+    EXPECT_EQ(mesa.exit_code, 0) << mesa.err;
+    auto ref = lltest::run({lltest::bin("uses-glTexImage2D"), "--backend", "reference", "--output", dir + "/r.png"});
+    EXPECT_EQ(ref.exit_code, 1);
+    EXPECT_EQ(ref.err,
+              "uses-glTexImage2D: glTexImage2D: not implemented by the reference backend (use --backend osmesa or "
+              "egl)\n");
+    EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"m.png"});
+}
+
 TEST(CliHelp, PrintsUsageAndExitsZero) {
     auto r = lltest::run({lltest::bin(kDemo), "--help"});
     EXPECT_EQ(r.exit_code, 0);

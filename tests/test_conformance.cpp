@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -240,6 +241,28 @@ int main(int argc, char **argv) {
         std::printf("%s on %s vs the reference: %zu cases\n%d passed, %d failed\n", program.c_str(), backend.c_str(),
                     a.size(), passed, failed);
         return failed ? 1 : 0;
+    }
+    if (argc == 2 && std::string(argv[1]) == "readme-quirks") {
+        // The README's quirk table has one row per quirk of the table in
+        // reference/quirks.cpp, "| `NAME` | §SECTION |", and no other.
+        std::ifstream in(LIGHTLAB_SOURCE_DIR "/README.md");
+        std::vector<std::string> rows;
+        for (std::string line; std::getline(in, line);)
+            if (line.compare(0, 3, "| `") == 0 && line.find("` | §") != std::string::npos) rows.push_back(line);
+        int failures = 0;
+        for (const auto &q : ll::ref::quirk_table()) {
+            const std::string head = std::string("| `") + q.name + "` | §" + q.section + " |";
+            const bool found = std::any_of(rows.begin(), rows.end(),
+                                           [&](const std::string &r) { return r.compare(0, head.size(), head) == 0; });
+            std::printf("%s: %s\n", found ? "ok" : "FAIL", (head + (found ? "" : ": no such row in README.md")).c_str());
+            failures += !found;
+        }
+        if (rows.size() != ll::ref::quirk_table().size()) {
+            std::printf("FAIL: README.md has %zu quirk rows, the table %zu\n", rows.size(), ll::ref::quirk_table().size());
+            failures++;
+        }
+        std::printf("%d failed\n", failures);
+        return failures ? 1 : 0;
     }
     if (argc == 4 && std::string(argv[1]) == "quirk-output") {
         // A program that prints state (tests/conformance/state-queries.c):

@@ -1,13 +1,22 @@
 /*
- * two-sided-color-material — a known gap, kept as a test: lightlab-fuzz
+ * two-sided-color-material — a known Mesa bug, kept as a test: lightlab-fuzz
  * seed 1862, shrunk. Two-sided lighting with GL_COLOR_MATERIAL tracking
- * the back face's diffuse and a glColor between glBegin and glEnd: Mesa
- * 22.3 lights the back face otherwise than the reference (which follows
- * GL 2.1 §2.14.3 here), and which of the two is right is not yet known.
- * The five seeds of the first 3000 that still differ (1561, 1862, 2368,
- * 2498, 2562) all combine these three. tests/test_conformance.cpp holds
- * the bound this program differs by today: more fails, and a fix shows as
- * fewer pixels in the report (then the bound goes).
+ * the back face's diffuse and a glColor between glBegin and glEnd, in a
+ * primitive Mesa 22.3 draws through its clipping pipeline (here a fan;
+ * quads, quad strips, polygons, triangle strips too; not GL_TRIANGLES).
+ * Mesa lights the back face with the right red channel and green and blue
+ * saturated: at (60,60) Mesa writes (88, 255, 255), the reference (88, 255,
+ * 114), which is GL 2.1 §2.14.3's value (0.04 + d_cm * 1.31 per channel,
+ * the normal unnormalised by the projective modelview); in seed 4577 Mesa
+ * writes (33, 255, 255) for the reference's (33, 2, 11). No lighting of
+ * these inputs gives 255 there, and softpipe's image of this program
+ * changes between two builds of lightlab with the same Mesa library (478
+ * and 1502 differing pixels): Mesa reads vertex data GL never wrote. The
+ * reference keeps GL's value. Of seeds 1-10000, all but one of the
+ * differing seeds combine these three (see README: Differential fuzzing).
+ * tests/test_conformance.cpp holds the bound this program differs by
+ * today: more fails, and a Mesa that fixes it shows as fewer pixels in the
+ * report (then the bound goes).
  */
 #include <lightlab/glut.h>
 

@@ -1,0 +1,117 @@
+/*
+ * The GL entry points the reference backend implements, by name.
+ *
+ * Every entry of the dispatch table comes from one generated list
+ * (gl_entry_points.h, made at build time from the Khronos registry: GL 1.0
+ * to 1.3, common/gen_gl_entry_points.cpp). The reference implements the
+ * entries below, each in api.cpp with its entry's signature; fill_table()
+ * puts them into the table, and every other entry refuses by name: the
+ * program stops with "glFoo: not implemented by the reference backend (use
+ * --backend osmesa or egl)", never a silent no-op. The groups follow the
+ * sections of GL 2.1 the functions belong to.
+ *
+ * LL_REF(name without the gl prefix). No include guard: it is meant to be
+ * included where LL_REF is defined.
+ */
+
+/* Framebuffer clears (GL 2.1 §4.2.3) */
+LL_REF(ClearColor)
+LL_REF(Clear)
+LL_REF(ClearDepth)
+
+/* Capabilities (§2.14.1, §4.1) */
+LL_REF(Enable)
+LL_REF(Disable)
+LL_REF(IsEnabled)
+
+/* Matrices (§2.11.2) */
+LL_REF(MatrixMode)
+LL_REF(LoadIdentity)
+LL_REF(LoadMatrixf)
+LL_REF(LoadMatrixd)
+LL_REF(MultMatrixf)
+LL_REF(MultMatrixd)
+LL_REF(PushMatrix)
+LL_REF(PopMatrix)
+LL_REF(Translatef)
+LL_REF(Translated)
+LL_REF(Rotatef)
+LL_REF(Rotated)
+LL_REF(Scalef)
+LL_REF(Scaled)
+LL_REF(Ortho)
+LL_REF(Frustum)
+
+/* Viewport and depth range (§2.11.1) */
+LL_REF(Viewport)
+LL_REF(DepthRange)
+
+/* Lighting (§2.14) */
+LL_REF(Lightf)
+LL_REF(Lightfv)
+LL_REF(Lighti)
+LL_REF(Lightiv)
+LL_REF(LightModelf)
+LL_REF(LightModelfv)
+LL_REF(LightModeli)
+LL_REF(LightModeliv)
+LL_REF(Materialf)
+LL_REF(Materialfv)
+LL_REF(Materiali)
+LL_REF(Materialiv)
+LL_REF(ColorMaterial)
+LL_REF(ShadeModel)
+
+/* Current vertex attributes and immediate mode (§2.6, §2.7) */
+LL_REF(Normal3f)
+LL_REF(Normal3fv)
+LL_REF(Normal3d)
+LL_REF(Color3f)
+LL_REF(Color3fv)
+LL_REF(Color3ub)
+LL_REF(Color4f)
+LL_REF(Color4fv)
+LL_REF(Vertex2f)
+LL_REF(Vertex3f)
+LL_REF(Vertex3fv)
+LL_REF(Vertex3d)
+LL_REF(Begin)
+LL_REF(End)
+
+/* Vertex arrays (§2.8) */
+LL_REF(VertexPointer)
+LL_REF(NormalPointer)
+LL_REF(ColorPointer)
+LL_REF(EnableClientState)
+LL_REF(DisableClientState)
+LL_REF(DrawArrays)
+LL_REF(DrawElements)
+
+/* Per-fragment operations (§4.1) and framebuffer masks (§4.2.2) */
+LL_REF(BlendFunc)
+LL_REF(DepthFunc)
+LL_REF(DepthMask)
+LL_REF(ColorMask)
+
+/* Polygons, lines, points (§3.4-§3.5) */
+LL_REF(CullFace)
+LL_REF(FrontFace)
+LL_REF(PolygonMode)
+LL_REF(LineWidth)
+LL_REF(PointSize)
+
+/* Flush, read back, queries (§5.5, §4.3, §6) */
+LL_REF(Flush)
+LL_REF(Finish)
+LL_REF(ReadBuffer)
+LL_REF(ReadPixels)
+LL_REF(PixelStorei)
+LL_REF(GetError)
+LL_REF(GetFloatv)
+LL_REF(GetIntegerv)
+LL_REF(GetDoublev)
+LL_REF(GetBooleanv)
+LL_REF(GetString)
+LL_REF(GetLightfv)
+LL_REF(GetMaterialfv)
+LL_REF(Hint)
