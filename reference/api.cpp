@@ -556,32 +556,15 @@ void APIENTRY Normal3f(GLfloat x, GLfloat y, GLfloat z) {
     c.current_normal[1] = y;
     c.current_normal[2] = z;
 }
-void APIENTRY Normal3fv(const GLfloat *v) { if (v) Normal3f(v[0], v[1], v[2]); }
-void APIENTRY Normal3d(GLdouble x, GLdouble y, GLdouble z) {
-    Normal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-}
 void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
     Context &c = current();
     if (c.in_begin_end) attribute_in_begin_end(c, kFormatColor);
     set_current_color(c, {r, g, b, a});
 }
-void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
-void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }
-void APIENTRY Color3fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], 1.0f); }
-void APIENTRY Color3ub(GLubyte r, GLubyte g, GLubyte b) {
-    // Table 2.9: c/255.
-    Color4f(r / 255.0f, g / 255.0f, b / 255.0f, 1.0f);
-}
 void vertex(const Vec4 &p) {
     Context &c = current();
     if (!c.in_begin_end) return;  // §2.6.3: outside Begin/End a vertex is undefined; draw nothing
     submit_vertex(c, p);
-}
-void APIENTRY Vertex2f(GLfloat x, GLfloat y) { vertex({x, y, 0, 1}); }
-void APIENTRY Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex({x, y, z, 1}); }
-void APIENTRY Vertex3fv(const GLfloat *v) { if (v) vertex({v[0], v[1], v[2], 1}); }
-void APIENTRY Vertex3d(GLdouble x, GLdouble y, GLdouble z) {
-    vertex({static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1});
 }
 bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
 // GL 3.2's adjacency primitives and patches: valid enums Mesa accepts in a
@@ -630,6 +613,91 @@ void APIENTRY End() {
     }
     assemble(c, c.begin_mode, v);
 }
+
+// ---------------------------------------------------------------- the other forms
+// glVertex, glNormal and glColor take 2, 3 or 4 components of six types,
+// as arguments or as a vector (GL 2.1 §2.7): each form converts to float and
+// calls the float form above. A colour or normal of an integer type maps to
+// [0, 1] or [-1, 1] as Table 2.9 says; a vertex's integers convert as they
+// are. The arithmetic is Mesa's (macros.h: a multiply by the reciprocal, in
+// float), so the current values read back are Mesa's to the bit
+// (tests/conformance/vertex-forms.c).
+float norm(GLubyte c) { return static_cast<float>(c) / 255.0f; }                    // c / (2^8 - 1)
+float norm(GLbyte c) { return (2.0f * c + 1.0f) * (1.0f / 255.0f); }                 // (2c + 1) / (2^8 - 1)
+float norm(GLushort c) { return static_cast<float>(c) * (1.0f / 65535.0f); }         // c / (2^16 - 1)
+float norm(GLshort c) { return (2.0f * c + 1.0f) * (1.0f / 65535.0f); }              // (2c + 1) / (2^16 - 1)
+float norm(GLuint c) { return static_cast<float>(c * (1.0 / 4294967295.0)); }        // c / (2^32 - 1)
+float norm(GLint c) { return static_cast<float>((2.0 * c + 1.0) * (1.0 / 4294967295.0)); }  // (2c + 1) / (2^32 - 1)
+float norm(GLdouble c) { return static_cast<float>(c); }
+template <class T> float as_float(T c) { return static_cast<float>(c); }
+
+void vertex(const Vec4 &p);
+
+#define LL_VERTEX_FORMS(S, T)                                                                                  \
+    void APIENTRY Vertex2##S(T x, T y) { vertex({as_float(x), as_float(y), 0, 1}); }                          \
+    void APIENTRY Vertex3##S(T x, T y, T z) { vertex({as_float(x), as_float(y), as_float(z), 1}); }           \
+    void APIENTRY Vertex4##S(T x, T y, T z, T w) { vertex({as_float(x), as_float(y), as_float(z), as_float(w)}); } \
+    void APIENTRY Vertex2##S##v(const T *v) { if (v) Vertex2##S(v[0], v[1]); }                                \
+    void APIENTRY Vertex3##S##v(const T *v) { if (v) Vertex3##S(v[0], v[1], v[2]); }                          \
+    void APIENTRY Vertex4##S##v(const T *v) { if (v) Vertex4##S(v[0], v[1], v[2], v[3]); }
+LL_VERTEX_FORMS(s, GLshort)
+LL_VERTEX_FORMS(i, GLint)
+LL_VERTEX_FORMS(d, GLdouble)
+#undef LL_VERTEX_FORMS
+void APIENTRY Vertex2f(GLfloat x, GLfloat y) { vertex({x, y, 0, 1}); }
+void APIENTRY Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex({x, y, z, 1}); }
+void APIENTRY Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { vertex({x, y, z, w}); }
+void APIENTRY Vertex2fv(const GLfloat *v) { if (v) Vertex2f(v[0], v[1]); }
+void APIENTRY Vertex3fv(const GLfloat *v) { if (v) Vertex3f(v[0], v[1], v[2]); }
+void APIENTRY Vertex4fv(const GLfloat *v) { if (v) Vertex4f(v[0], v[1], v[2], v[3]); }
+
+#define LL_NORMAL_FORMS(S, T)                                                                                  \
+    void APIENTRY Normal3##S(T x, T y, T z) { Normal3f(norm(x), norm(y), norm(z)); }                          \
+    void APIENTRY Normal3##S##v(const T *v) { if (v) Normal3##S(v[0], v[1], v[2]); }
+LL_NORMAL_FORMS(b, GLbyte)
+LL_NORMAL_FORMS(s, GLshort)
+LL_NORMAL_FORMS(i, GLint)
+LL_NORMAL_FORMS(d, GLdouble)
+#undef LL_NORMAL_FORMS
+void APIENTRY Normal3fv(const GLfloat *v) { if (v) Normal3f(v[0], v[1], v[2]); }
+
+// A three-component colour has alpha 1 (§2.7).
+#define LL_COLOR_FORMS(S, T)                                                                                   \
+    void APIENTRY Color3##S(T r, T g, T b) { Color4f(norm(r), norm(g), norm(b), 1.0f); }                      \
+    void APIENTRY Color4##S(T r, T g, T b, T a) { Color4f(norm(r), norm(g), norm(b), norm(a)); }              \
+    void APIENTRY Color3##S##v(const T *v) { if (v) Color3##S(v[0], v[1], v[2]); }                            \
+    void APIENTRY Color4##S##v(const T *v) { if (v) Color4##S(v[0], v[1], v[2], v[3]); }
+LL_COLOR_FORMS(b, GLbyte)
+LL_COLOR_FORMS(ub, GLubyte)
+LL_COLOR_FORMS(s, GLshort)
+LL_COLOR_FORMS(us, GLushort)
+LL_COLOR_FORMS(i, GLint)
+LL_COLOR_FORMS(ui, GLuint)
+LL_COLOR_FORMS(d, GLdouble)
+#undef LL_COLOR_FORMS
+void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f); }
+void APIENTRY Color3fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], 1.0f); }
+void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
+
+// §2.10: glRect(x1, y1, x2, y2) is exactly glBegin(GL_POLYGON); glVertex2(x1,
+// y1); glVertex2(x2, y1); glVertex2(x2, y2); glVertex2(x1, y2); glEnd().
+#define LL_RECT_FORMS(S, T)                                                                                    \
+    void APIENTRY Rect##S(T x1, T y1, T x2, T y2) {                                                            \
+        Context &c = current();                                                                                \
+        if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);                                         \
+        Begin(GL_POLYGON);                                                                                     \
+        Vertex2f(as_float(x1), as_float(y1));                                                                  \
+        Vertex2f(as_float(x2), as_float(y1));                                                                  \
+        Vertex2f(as_float(x2), as_float(y2));                                                                  \
+        Vertex2f(as_float(x1), as_float(y2));                                                                  \
+        End();                                                                                                 \
+    }                                                                                                          \
+    void APIENTRY Rect##S##v(const T *a, const T *b) { if (a && b) Rect##S(a[0], a[1], b[0], b[1]); }
+LL_RECT_FORMS(s, GLshort)
+LL_RECT_FORMS(i, GLint)
+LL_RECT_FORMS(f, GLfloat)
+LL_RECT_FORMS(d, GLdouble)
+#undef LL_RECT_FORMS
 
 // ---------------------------------------------------------------- arrays
 bool valid_type(GLenum t, bool allow_ubyte) {

@@ -64,17 +64,22 @@ LL_REF(ShadeModel)
 
 /* Current vertex attributes and immediate mode (§2.6, §2.7) */
 LL_REF(Normal3f)
-LL_REF(Normal3fv)
-LL_REF(Normal3d)
-LL_REF(Color3f)
-LL_REF(Color3fv)
-LL_REF(Color3ub)
-LL_REF(Color4f)
-LL_REF(Color4fv)
-LL_REF(Vertex2f)
-LL_REF(Vertex3f)
-LL_REF(Vertex3fv)
-LL_REF(Vertex3d)
+
+/* The other forms of glVertex, glNormal, glColor (§2.7) and glRect (§2.10) */
+LL_REF(Vertex2s) LL_REF(Vertex2sv) LL_REF(Vertex2i) LL_REF(Vertex2iv) LL_REF(Vertex2f) LL_REF(Vertex2fv)
+LL_REF(Vertex2d) LL_REF(Vertex2dv) LL_REF(Vertex3s) LL_REF(Vertex3sv) LL_REF(Vertex3i) LL_REF(Vertex3iv)
+LL_REF(Vertex3f) LL_REF(Vertex3fv) LL_REF(Vertex3d) LL_REF(Vertex3dv) LL_REF(Vertex4s) LL_REF(Vertex4sv)
+LL_REF(Vertex4i) LL_REF(Vertex4iv) LL_REF(Vertex4f) LL_REF(Vertex4fv) LL_REF(Vertex4d) LL_REF(Vertex4dv)
+LL_REF(Normal3b) LL_REF(Normal3bv) LL_REF(Normal3s) LL_REF(Normal3sv) LL_REF(Normal3i) LL_REF(Normal3iv)
+LL_REF(Normal3fv) LL_REF(Normal3d) LL_REF(Normal3dv) LL_REF(Color3b) LL_REF(Color3bv)
+LL_REF(Color3ub) LL_REF(Color3ubv) LL_REF(Color3s) LL_REF(Color3sv) LL_REF(Color3us) LL_REF(Color3usv)
+LL_REF(Color3i) LL_REF(Color3iv) LL_REF(Color3ui) LL_REF(Color3uiv) LL_REF(Color3f) LL_REF(Color3fv)
+LL_REF(Color3d) LL_REF(Color3dv) LL_REF(Color4b) LL_REF(Color4bv) LL_REF(Color4ub) LL_REF(Color4ubv)
+LL_REF(Color4s) LL_REF(Color4sv) LL_REF(Color4us) LL_REF(Color4usv) LL_REF(Color4i) LL_REF(Color4iv)
+LL_REF(Color4ui) LL_REF(Color4uiv) LL_REF(Color4f) LL_REF(Color4fv) LL_REF(Color4d) LL_REF(Color4dv)
+LL_REF(Rects) LL_REF(Rectsv) LL_REF(Recti) LL_REF(Rectiv) LL_REF(Rectf) LL_REF(Rectfv)
+LL_REF(Rectd) LL_REF(Rectdv)
+
 LL_REF(Begin)
 LL_REF(End)
 

@@ -96,7 +96,7 @@ set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
 set(LIGHTLAB_CONFORMANCE_PROGRAMS
   perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
-  quad-split unlit-constant quirks two-sided-color-material state-queries)
+  quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -134,6 +134,13 @@ foreach(backend osmesa egl)
   add_test(NAME conformance.state-queries-output.${backend}-llvmpipe
            COMMAND $<TARGET_FILE:test_conformance> quirk-output state-queries ${backend})
   set_tests_properties(conformance.state-queries-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
+endforeach()
+# vertex-forms prints the current colour and normal after each form: Mesa's
+# lines, every bit.
+foreach(backend osmesa egl)
+  add_test(NAME conformance.vertex-forms-output.${backend}-llvmpipe
+           COMMAND $<TARGET_FILE:test_conformance> same-output vertex-forms ${backend})
+  set_tests_properties(conformance.vertex-forms-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 add_test(NAME docs.readme-quirks COMMAND $<TARGET_FILE:test_conformance> readme-quirks)
 set_tests_properties(docs.readme-quirks PROPERTIES LABELS unit)

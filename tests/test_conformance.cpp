@@ -87,6 +87,9 @@ const Expected kExpected[] = {
     {"material-order", "osmesa-softpipe", 16, 204,
      "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
+    {"vertex-forms", "osmesa-softpipe", 128, 255,
+     "softpipe's edge rule gives pixels on the 45-degree edges (the two right triangles' and the diamond's) to "
+     "the other side (background against colour, 255 LSB); everything else, the rectangles too, is identical"},
     {"state-queries", "osmesa-softpipe", 4, 237,
      "4 pixels on the spheres' rims: softpipe's edge rule gives 2 of them to the background (up to 237 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
