@@ -1,4 +1,4 @@
-// The three GLU helpers the lecture uses, with the arithmetic of SGI's libGLU
+// gluErrorString, and the three GLU helpers the lecture uses, with the arithmetic of SGI's libGLU
 // (Mesa's src/libutil/project.c), so that a lightlab program gets the same
 // matrices, to the bit, as the slide program linked with -lGLU: gluLookAt
 // builds its rotation in float and finishes with glTranslated; gluPerspective
@@ -65,6 +65,35 @@ void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFa
 
 void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top) {
     ll::gl.Ortho(left, right, bottom, top, -1, 1);
+}
+
+// libGLU's words for GL's errors and GLU's own (read off libGLU 9.0: tests/
+// glu/errors.c compares every code with it); NULL for any other code, as
+// libGLU answers. lightlab has no tessellator or NURBS, so their errors,
+// which no lightlab call can raise, are not here.
+const GLubyte *gluErrorString(GLenum errorCode) {
+    static const struct {
+        GLenum code;
+        const char *words;
+    } kErrors[] = {
+        {GL_NO_ERROR, "no error"},
+        {GL_INVALID_ENUM, "invalid enumerant"},
+        {GL_INVALID_VALUE, "invalid value"},
+        {GL_INVALID_OPERATION, "invalid operation"},
+        {GL_STACK_OVERFLOW, "stack overflow"},
+        {GL_STACK_UNDERFLOW, "stack underflow"},
+        {GL_OUT_OF_MEMORY, "out of memory"},
+        {0x0506, "invalid framebuffer operation"},  // GL_INVALID_FRAMEBUFFER_OPERATION (GL 3.0)
+        {0x8031, "table too large"},                // GL_TABLE_TOO_LARGE (ARB_imaging)
+        {GLU_INVALID_ENUM, "invalid enumerant"},
+        {GLU_INVALID_VALUE, "invalid value"},
+        {GLU_OUT_OF_MEMORY, "out of memory"},
+        {GLU_INCOMPATIBLE_GL_VERSION, "incompatible gl version"},
+        {GLU_INVALID_OPERATION, "invalid operation"},
+    };
+    for (const auto &e : kErrors)
+        if (e.code == errorCode) return reinterpret_cast<const GLubyte *>(e.words);
+    return nullptr;
 }
 
 }  // extern "C"

@@ -98,3 +98,14 @@ TEST_F(Geometry, LectureSphereHasFreeglutsShape) {
 }
 
 }  // namespace
+
+TEST(Glu, ErrorStringsAreLibGlus) {
+    // Every GL error, GLU's own and the codes around them: libGLU's words,
+    // or NULL where libGLU has none.
+    auto glu = lltest::run({lltest::bin("glu-errors-libglu")});
+    auto ll = lltest::run({lltest::bin("glu-errors")});
+    ASSERT_EQ(glu.exit_code, 0) << glu.err;
+    ASSERT_EQ(ll.exit_code, 0) << ll.err;
+    EXPECT_EQ(lltest::lines(ll.out).size(), 29u);  // 9 + 3 + 16 + 1 codes
+    EXPECT_EQ(ll.out, glu.out);
+}

@@ -123,6 +123,14 @@ void gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ,
                GLdouble upX, GLdouble upY, GLdouble upZ);
 void gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear, GLdouble zFar);
 void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top);
+/* GLU's error codes (glu.h's values) and gluErrorString: the same strings as
+ * libGLU for every GL error and GLU's own. */
+#define GLU_INVALID_ENUM 100900
+#define GLU_INVALID_VALUE 100901
+#define GLU_OUT_OF_MEMORY 100902
+#define GLU_INCOMPATIBLE_GL_VERSION 100903
+#define GLU_INVALID_OPERATION 100904
+const GLubyte *gluErrorString(GLenum errorCode);
 
 #ifdef __cplusplus
 }
