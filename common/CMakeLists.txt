@@ -26,6 +26,7 @@ add_library(lightlab_runtime STATIC
   options.cpp
   glut.cpp
   glu.cpp
+  glu_quadric.cpp
   geometry.cpp
   image.cpp
   png.cpp

@@ -90,6 +90,10 @@ const Expected kExpected[] = {
     {"vertex-forms", "osmesa-softpipe", 128, 255,
      "softpipe's edge rule gives pixels on the 45-degree edges (the two right triangles' and the diamond's) to "
      "the other side (background against colour, 255 LSB); everything else, the rectangles too, is identical"},
+    {"quadrics", "osmesa-softpipe", 917, 208,
+     "the wire sphere: softpipe's lines cover other pixels than llvmpipe's and the reference's (see "
+     "lines-points: line against background, up to 208 LSB), and 2 rim pixels of the cylinder by its edge rule; "
+     "the filled quadrics are identical"},
     {"state-queries", "osmesa-softpipe", 4, 237,
      "4 pixels on the spheres' rims: softpipe's edge rule gives 2 of them to the background (up to 237 LSB), "
      "the rest differ by 1 LSB as elsewhere"},

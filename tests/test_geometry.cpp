@@ -109,3 +109,65 @@ TEST(Glu, ErrorStringsAreLibGlus) {
     EXPECT_EQ(lltest::lines(ll.out).size(), 29u);  // 9 + 3 + 16 + 1 codes
     EXPECT_EQ(ll.out, glu.out);
 }
+
+// The quadrics' GL calls, case by case ("case ..." to "end").
+std::map<std::string, std::vector<std::string>> quadric_cases(const std::string &out, std::vector<std::string> *order) {
+    std::map<std::string, std::vector<std::string>> cases;
+    std::string current;
+    for (const std::string &line : lltest::lines(out)) {
+        if (line.compare(0, 5, "case ") == 0) {
+            current = line;
+            cases[current];
+            if (order) order->push_back(current);
+        } else if (line == "end") {
+            current.clear();
+        } else if (!current.empty()) {
+            cases[current].push_back(line);
+        }
+    }
+    return cases;
+}
+
+TEST(Glu, QuadricsSendLibGlusCalls) {
+    // Every shape of tests/glu/quadric_cases.h under every setting: the same
+    // calls, in the same order, with the same floats (hex), as libGLU 9.0.
+    // One exception, libGLU's own: with GLU_FLAT under GLU_SILHOUETTE or
+    // GLU_POINT it sends normals from tables it never wrote (stack memory;
+    // they change with what ran before), so there only the normals' values
+    // are not compared (their number and place are).
+    auto glu = lltest::run({lltest::bin("glu-trace")});
+    auto ll = lltest::run({lltest::bin("lightlab-glu-trace"), "--backend", "osmesa", "--output",
+                           std::string(LIGHTLAB_TEST_OUTPUT) + "/lightlab-glu-trace.png"});
+    ASSERT_EQ(glu.exit_code, 0) << glu.err;
+    ASSERT_EQ(ll.exit_code, 0) << ll.err;
+    std::vector<std::string> order;
+    auto a = quadric_cases(glu.out, &order), b = quadric_cases(ll.out, nullptr);
+    EXPECT_EQ(order.size(), 15u * 24u);  // shapes x settings
+    int masked = 0, rejected = 0;
+    for (const std::string &name : order) {
+        SCOPED_TRACE(name);
+        const bool unwritten = name.find("normals 100001") != std::string::npos &&
+                               (name.find("style 100013") != std::string::npos ||
+                                name.find("style 100010") != std::string::npos);
+        masked += unwritten;
+        auto mask = [&](std::vector<std::string> v) {
+            if (unwritten)
+                for (auto &l : v)
+                    if (l.compare(0, 9, "Normal3f ") == 0) l = "Normal3f (libGLU: unwritten memory)";
+            return v;
+        };
+        const auto x = mask(a[name]), y = mask(b[name]);
+        rejected += x.empty();
+        size_t first = std::min(x.size(), y.size());
+        for (size_t i = 0; i < std::min(x.size(), y.size()); i++)
+            if (x[i] != y[i]) {
+                first = i;
+                break;
+            }
+        if (first < std::min(x.size(), y.size()))
+            ADD_FAILURE() << "line " << first + 1 << " differs\n  libGLU:   " << x[first] << "\n  lightlab: " << y[first];
+        EXPECT_EQ(x.size(), y.size()) << "libGLU sent " << x.size() << " calls, lightlab " << y.size();
+    }
+    EXPECT_EQ(masked, 15 * 2);  // GLU_FLAT under GLU_SILHOUETTE and under GLU_POINT: one setting each
+    EXPECT_EQ(rejected, 24);    // only gluSphere(1.0, 1, 4) (one slice) draws nothing, under every setting
+}

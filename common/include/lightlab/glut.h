@@ -132,6 +132,38 @@ void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top);
 #define GLU_INVALID_OPERATION 100904
 const GLubyte *gluErrorString(GLenum errorCode);
 
+/* GLU's quadrics (glu.h's names and values): the same GL calls as libGLU. */
+#define GLU_SMOOTH 100000
+#define GLU_FLAT 100001
+#define GLU_NONE 100002
+#define GLU_POINT 100010
+#define GLU_LINE 100011
+#define GLU_FILL 100012
+#define GLU_SILHOUETTE 100013
+#define GLU_OUTSIDE 100020
+#define GLU_INSIDE 100021
+#define GLU_ERROR 100103
+#ifndef __glu_h__
+#ifdef __cplusplus
+class GLUquadric;
+#else
+typedef struct GLUquadric GLUquadric;
+#endif
+typedef GLUquadric GLUquadricObj;
+#endif
+GLUquadric *gluNewQuadric(void);
+void gluDeleteQuadric(GLUquadric *quad);
+void gluQuadricCallback(GLUquadric *quad, GLenum which, void (*callback)(void));
+void gluQuadricDrawStyle(GLUquadric *quad, GLenum draw);
+void gluQuadricNormals(GLUquadric *quad, GLenum normal);
+void gluQuadricOrientation(GLUquadric *quad, GLenum orientation);
+void gluQuadricTexture(GLUquadric *quad, GLboolean texture);
+void gluSphere(GLUquadric *quad, GLdouble radius, GLint slices, GLint stacks);
+void gluCylinder(GLUquadric *quad, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks);
+void gluDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops);
+void gluPartialDisk(GLUquadric *quad, GLdouble inner, GLdouble outer, GLint slices, GLint loops,
+                    GLdouble start, GLdouble sweep);
+
 #ifdef __cplusplus
 }
 #endif
