@@ -40,8 +40,9 @@ const Expected kExpected[] = {
     // ---- llvmpipe (osmesa and egl): every program bit-identical but one,
     // a known gap lightlab-fuzz found and kept as a test (see the program).
 #define TWO_SIDED_GAP                                                                                        \
-    "known gap: two-sided lighting, GL_COLOR_MATERIAL on the back face and a glColor inside glBegin/glEnd: " \
-    "Mesa lights the back face otherwise than the reference (5 of lightlab-fuzz's first 3000 seeds)"
+    "known Mesa bug: two-sided lighting, GL_COLOR_MATERIAL on the back face and a glColor inside "         \
+    "glBegin/glEnd: Mesa writes saturated green and blue on the back face (14 of lightlab-fuzz's first "  \
+    "10000 seeds; see the program's header)"
     {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
     // ---- softpipe
