@@ -679,6 +679,27 @@ void APIENTRY Color3f(GLfloat r, GLfloat g, GLfloat b) { Color4f(r, g, b, 1.0f);
 void APIENTRY Color3fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], 1.0f); }
 void APIENTRY Color4fv(const GLfloat *v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
 
+// Texture coordinates: s, t, r, q, with the missing ones 0, 0, 1 (§2.7).
+void texcoord(float s, float t, float r, float q) {
+    Context &c = current();
+    if (c.in_begin_end) attribute_in_begin_end(c, kFormatTexCoord);
+    c.current_texcoord = {s, t, r, q};
+}
+#define LL_TEXCOORD_FORMS(S, T)                                                                                \
+    void APIENTRY TexCoord1##S(T s) { texcoord(as_float(s), 0, 0, 1); }                                       \
+    void APIENTRY TexCoord2##S(T s, T t) { texcoord(as_float(s), as_float(t), 0, 1); }                        \
+    void APIENTRY TexCoord3##S(T s, T t, T r) { texcoord(as_float(s), as_float(t), as_float(r), 1); }         \
+    void APIENTRY TexCoord4##S(T s, T t, T r, T q) { texcoord(as_float(s), as_float(t), as_float(r), as_float(q)); } \
+    void APIENTRY TexCoord1##S##v(const T *v) { if (v) TexCoord1##S(v[0]); }                                  \
+    void APIENTRY TexCoord2##S##v(const T *v) { if (v) TexCoord2##S(v[0], v[1]); }                            \
+    void APIENTRY TexCoord3##S##v(const T *v) { if (v) TexCoord3##S(v[0], v[1], v[2]); }                      \
+    void APIENTRY TexCoord4##S##v(const T *v) { if (v) TexCoord4##S(v[0], v[1], v[2], v[3]); }
+LL_TEXCOORD_FORMS(s, GLshort)
+LL_TEXCOORD_FORMS(i, GLint)
+LL_TEXCOORD_FORMS(f, GLfloat)
+LL_TEXCOORD_FORMS(d, GLdouble)
+#undef LL_TEXCOORD_FORMS
+
 // §2.10: glRect(x1, y1, x2, y2) is exactly glBegin(GL_POLYGON); glVertex2(x1,
 // y1); glVertex2(x2, y1); glVertex2(x2, y2); glVertex2(x1, y2); glEnd().
 #define LL_RECT_FORMS(S, T)                                                                                    \
@@ -938,7 +959,7 @@ GLenum APIENTRY GetError() {
 
 // Every glGet answers through one function returning doubles.
 bool get(Context &c, GLenum pname, double *out, int *n) {
-    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL) flush_current(c);
+    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL || pname == GL_CURRENT_TEXTURE_COORDS) flush_current(c);
     auto put = [&](std::initializer_list<double> v) {
         *n = 0;
         for (double d : v) out[(*n)++] = d;
@@ -966,6 +987,7 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_DEPTH_RANGE: return put({c.depth_range[0], c.depth_range[1]});
     case GL_CURRENT_COLOR: return put4(c.current_color);
     case GL_CURRENT_NORMAL: return put({c.current_normal[0], c.current_normal[1], c.current_normal[2]});
+    case GL_CURRENT_TEXTURE_COORDS: return put4(c.current_texcoord);
     case GL_SHADE_MODEL: return put({static_cast<double>(c.shade_model)});
     case GL_MAX_LIGHTS: return put({kMaxLights});
     case GL_LIGHT_MODEL_AMBIENT: return put4(c.light_model_ambient);

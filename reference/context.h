@@ -125,6 +125,10 @@ struct Context {
     // ---- current values (§2.7)
     Vec4 current_color{1, 1, 1, 1};
     float current_normal[3] = {0, 0, 1};
+    // The current texture coordinates (§2.7): kept and read back; the
+    // reference does not texture (glEnable(GL_TEXTURE_2D) stops it), so they
+    // change no pixel.
+    Vec4 current_texcoord{0, 0, 0, 1};
 
     // ---- lighting (§2.14)
     bool lighting = false;

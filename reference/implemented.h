@@ -80,6 +80,11 @@ LL_REF(Color4ui) LL_REF(Color4uiv) LL_REF(Color4f) LL_REF(Color4fv) LL_REF(Color
 LL_REF(Rects) LL_REF(Rectsv) LL_REF(Recti) LL_REF(Rectiv) LL_REF(Rectf) LL_REF(Rectfv)
 LL_REF(Rectd) LL_REF(Rectdv)
 
+/* Texture coordinates (§2.7): kept, read back; no texturing */
+LL_REF(TexCoord1s) LL_REF(TexCoord1sv) LL_REF(TexCoord1i) LL_REF(TexCoord1iv) LL_REF(TexCoord1f) LL_REF(TexCoord1fv) LL_REF(TexCoord1d) LL_REF(TexCoord1dv)
+LL_REF(TexCoord2s) LL_REF(TexCoord2sv) LL_REF(TexCoord2i) LL_REF(TexCoord2iv) LL_REF(TexCoord2f) LL_REF(TexCoord2fv) LL_REF(TexCoord2d) LL_REF(TexCoord2dv)
+LL_REF(TexCoord3s) LL_REF(TexCoord3sv) LL_REF(TexCoord3i) LL_REF(TexCoord3iv) LL_REF(TexCoord3f) LL_REF(TexCoord3fv) LL_REF(TexCoord3d) LL_REF(TexCoord3dv)
+LL_REF(TexCoord4s) LL_REF(TexCoord4sv) LL_REF(TexCoord4i) LL_REF(TexCoord4iv) LL_REF(TexCoord4f) LL_REF(TexCoord4fv) LL_REF(TexCoord4d) LL_REF(TexCoord4dv)
 LL_REF(Begin)
 LL_REF(End)
 

@@ -25,7 +25,7 @@ bool unlit_constant_color(const Context &ctx, bool color_per_vertex);
 void flush_vertices(Context &ctx);
 // A glColor (kFormatColor) or glNormal (kFormatNormal) between glBegin and
 // glEnd: the attribute joins Mesa's vertex format, which splits the draw.
-constexpr unsigned kFormatColor = 1, kFormatNormal = 2;
+constexpr unsigned kFormatColor = 1, kFormatNormal = 2, kFormatTexCoord = 4;
 void attribute_in_begin_end(Context &ctx, unsigned attribute);
 // Draws the waiting GL_QUADS batch, keeping the vertex format.
 void draw_quad_batch(Context &ctx);

@@ -1,6 +1,6 @@
 /*
  * quadrics — conformance: GLU's quadrics, lit, as a course program draws
- * them (a 3x2 grid): a smooth sphere, a flat-shaded cone (gluCylinder with
+ * them (a 3x2 grid): a smooth sphere with texture coordinates, a flat-shaded cone (gluCylinder with
  * a zero top), an inside-out cylinder seen through its open end, a disk
  * with a hole, a partial disk, and a wire sphere (GLU_LINE). Their GL calls
  * are libGLU's (tests/test_geometry.cpp, Glu.QuadricsSendLibGlusCalls);
@@ -30,7 +30,8 @@ void display(void)
     glLightfv(GL_LIGHT0, GL_POSITION, position);
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
 
-    cell(0); gluSphere(q, 1.0, 24, 16);
+    /* with texture coordinates, as a program would send them (texturing stays off) */
+    cell(0); gluQuadricTexture(q, GL_TRUE); gluSphere(q, 1.0, 24, 16); gluQuadricTexture(q, GL_FALSE);
     cell(1); gluQuadricNormals(q, GLU_FLAT); gluCylinder(q, 1.0, 0.0, 1.5, 12, 3);
     cell(2); gluQuadricNormals(q, GLU_SMOOTH); gluQuadricOrientation(q, GLU_INSIDE);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); gluCylinder(q, 0.8, 0.8, 1.2, 16, 2);

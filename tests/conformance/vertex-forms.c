@@ -4,7 +4,8 @@
  * current colour or normal after each colour and normal form, with the
  * extreme and middle values of each integer type (Table 2.9 maps them to
  * [0, 1] or [-1, 1]), and draws a grid of shapes, one vertex form each.
- * The test compares the printed lines with Mesa's (every bit) and the
+ * The texture coordinate forms too (kept and read back; nothing here
+ * textures). The test compares the printed lines with Mesa's (every bit) and the
  * pixels, as for any conformance program.
  */
 #include <lightlab/glut.h>
@@ -42,6 +43,16 @@ static void colors(void)
     glColor3d(0.1, 0.2, 0.3);         show("glColor3d(0.1, 0.2, 0.3)", GL_CURRENT_COLOR);
     glColor4dv(d);                    show("glColor4dv(0.1, 0.2, 0.3, 0.4)", GL_CURRENT_COLOR);
     glColor4d(2.0, -1.0, 0.5, 1.5);   show("glColor4d(2, -1, 0.5, 1.5) (unclamped)", GL_CURRENT_COLOR);
+}
+
+static void texcoords(void)
+{
+    static const GLshort s2[2] = {-3, 7};
+    static const GLdouble d4[4] = {0.1, 0.2, 0.3, 0.4};
+    glTexCoord1f(0.5f);               show("glTexCoord1f(0.5)", GL_CURRENT_TEXTURE_COORDS);
+    glTexCoord2sv(s2);                show("glTexCoord2sv(-3, 7)", GL_CURRENT_TEXTURE_COORDS);
+    glTexCoord3i(1, 2, 3);            show("glTexCoord3i(1, 2, 3)", GL_CURRENT_TEXTURE_COORDS);
+    glTexCoord4dv(d4);                show("glTexCoord4dv(0.1, 0.2, 0.3, 0.4)", GL_CURRENT_TEXTURE_COORDS);
 }
 
 static void normals(void)
@@ -88,7 +99,9 @@ static void shapes(void)
     cell(2); glColor3ub(0, 0, 255);
     glBegin(GL_TRIANGLES); glVertex4f(-1, -1, 0, 1); glVertex4fv(f4); glVertex2fv(f2); glEnd();
     cell(3); glColor3us(65535, 65535, 0);
-    glBegin(GL_QUADS); glVertex2d(-1.5, -1.0); glVertex2d(1.5, -1.0); glVertex3d(1.5, 1.0, 0.0); glVertex2dv(d2); glEnd();
+    /* a texture coordinate new to the vertex format in the middle (Mesa splits its draw there) */
+    glBegin(GL_QUADS); glVertex2d(-1.5, -1.0); glVertex2d(1.5, -1.0); glTexCoord2f(0.5f, 0.5f);
+    glVertex3d(1.5, 1.0, 0.0); glVertex2dv(d2); glEnd();
     cell(4); glColor3b(127, 0, 127);
     glBegin(GL_TRIANGLE_FAN); glVertex4d(0, 0, 0, 1); glVertex4s(2, 0, 0, 2); glVertex4i(0, 1, 0, 1);
     glVertex4sv(s4); glVertex4iv(i4); glVertex4dv(d4); glEnd();
@@ -118,6 +131,7 @@ void display(void)
     glMatrixMode(GL_MODELVIEW);
     colors();
     normals();
+    texcoords();
     shapes();
     glutSwapBuffers();
 }
