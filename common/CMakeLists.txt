@@ -49,7 +49,7 @@ add_library(lightlab_runtime STATIC
   ../reference/float_ops.cpp)
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   # runtime.h's table comes from the generated list; tests include runtime.h.
   PUBLIC $<BUILD_INTERFACE:${LIGHTLAB_GENERATED_DIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -102,8 +102,10 @@ else()
 endif()
 target_link_libraries(lightlab-oiio PRIVATE PkgConfig::OIIO)
 target_compile_options(lightlab-oiio PRIVATE -Wall)
+include(GNUInstallDirs)
+set(LIGHTLAB_INSTALLED_PLUGIN "${CMAKE_INSTALL_FULL_LIBDIR}/lightlab/liblightlab-oiio.so")
 set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
-  "LIGHTLAB_OIIO_PLUGIN_PATH=\"$<TARGET_FILE:lightlab-oiio>\"")
+  "LIGHTLAB_OIIO_PLUGIN_PATH=\"$<TARGET_FILE:lightlab-oiio>\";LIGHTLAB_OIIO_INSTALLED_PATH=\"${LIGHTLAB_INSTALLED_PLUGIN}\"")
 # Every program of this build can find the plugin once it is built.
 add_dependencies(lightlab_runtime lightlab-oiio)
 
@@ -111,3 +113,30 @@ add_dependencies(lightlab_runtime lightlab-oiio)
 add_executable(lightlab-diff diff.cpp)
 target_link_libraries(lightlab-diff PRIVATE lightlab_runtime)
 target_include_directories(lightlab-diff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# --- the prebuilt runtime: `cmake --install build --prefix P` puts lightlab
+# where a program can link it without building lightlab again:
+#   gcc hw.c $(pkg-config --cflags --libs lightlab) -o hw
+#   find_package(lightlab) + lightlab_add_demo(hw hw.c) in a CMake project
+set_target_properties(lightlab_runtime PROPERTIES OUTPUT_NAME lightlab EXPORT_NAME runtime)
+target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS lightlab_runtime EXPORT lightlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS lightlab-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
+install(TARGETS lightlab-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/lightlab/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab)
+install(EXPORT lightlabTargets NAMESPACE lightlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)
+set(LIGHTLAB_PC_LIBS "-llightlab")
+if(glfw IN_LIST LIGHTLAB_BACKENDS)
+  string(APPEND LIGHTLAB_PC_LIBS " -lglfw")
+endif()
+string(APPEND LIGHTLAB_PC_LIBS " -lpng -lm -ldl -lstdc++")
+file(RELATIVE_PATH LIGHTLAB_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+configure_file(lightlab.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lightlab.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lightlab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+if(glfw IN_LIST LIGHTLAB_BACKENDS)
+  set(LIGHTLAB_HAS_GLFW_BACKEND TRUE)
+else()
+  set(LIGHTLAB_HAS_GLFW_BACKEND FALSE)
+endif()
+configure_file(lightlabConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/lightlabConfig.cmake @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lightlabConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)

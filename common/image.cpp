@@ -98,6 +98,9 @@ const LightlabOiioApi &oiio(const std::string &what) {
 #ifdef LIGHTLAB_OIIO_PLUGIN_PATH
         candidates.push_back(LIGHTLAB_OIIO_PLUGIN_PATH);
 #endif
+#ifdef LIGHTLAB_OIIO_INSTALLED_PATH
+        candidates.push_back(LIGHTLAB_OIIO_INSTALLED_PATH);  // cmake --install's lib/lightlab/
+#endif
     }
     std::string tried, why;
     for (const std::string &path : candidates) {

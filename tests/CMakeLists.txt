@@ -96,6 +96,15 @@ add_test(NAME student.add_subdirectory
                  -DWORK=${CMAKE_BINARY_DIR}/test-output/student -DOIIOTOOL=${OIIOTOOL}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/student/run.cmake)
 set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli COST 30)
+# --- the same program against an installed lightlab (cmake --install): gcc
+# with pkg-config, and find_package(lightlab) -----------------------------------
+add_executable(red-cone-intree student/red-cone.c)
+target_link_libraries(red-cone-intree PRIVATE lightlab::runtime m)
+add_test(NAME student.installed
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_BINARY_DIR}/test-output/installed -DCC=${CMAKE_C_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+set_tests_properties(student.installed PROPERTIES LABELS cli COST 20)
 
 # --- the figures: the same bytes from two runs into two folders, and the
 # README's picture is what the programs render today ------------------------

@@ -1,0 +1,68 @@
+# ctest student.installed: lightlab installed (cmake --install) and used as a
+# prebuilt library, the two ways a student builds without lightlab's source:
+# gcc with pkg-config, and a CMake project with find_package(lightlab). Both
+# build the README's red-cone example, which must draw what the in-tree
+# build of it draws (the same pixels: tests/student's program, osmesa).
+#   cmake -DBUILD=<lightlab build> -DSRC=<lightlab source> -DWORK=<dir> -DCC=<cc> -P run.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${WORK}/prefix"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "cmake --install failed:\n${out}\n${err}")
+endif()
+foreach(f include/lightlab/glut.h lib/liblightlab.a lib/lightlab/liblightlab-oiio.so lib/pkgconfig/lightlab.pc
+          lib/cmake/lightlab/lightlabConfig.cmake bin/lightlab-diff)
+  if(NOT EXISTS "${WORK}/prefix/${f}")
+    message(FATAL_ERROR "cmake --install did not install ${f}")
+  endif()
+endforeach()
+
+# 1: gcc red-cone.c $(pkg-config --cflags --libs lightlab)
+set(ENV{PKG_CONFIG_PATH} "${WORK}/prefix/lib/pkgconfig")
+execute_process(COMMAND pkg-config --cflags --libs lightlab RESULT_VARIABLE rc OUTPUT_VARIABLE flags
+                ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(rc)
+  message(FATAL_ERROR "pkg-config --cflags --libs lightlab failed: ${err}")
+endif()
+separate_arguments(flags UNIX_COMMAND "${flags}")
+execute_process(COMMAND ${CC} "${SRC}/tests/student/red-cone.c" ${flags} -o "${WORK}/red-cone-gcc"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "cc red-cone.c $(pkg-config --cflags --libs lightlab) failed:\n${out}\n${err}")
+endif()
+
+# 2: find_package(lightlab) + lightlab_add_demo
+file(WRITE "${WORK}/project/CMakeLists.txt"
+"cmake_minimum_required(VERSION 3.16)\nproject(my_lighting C)\nfind_package(lightlab REQUIRED)\n"
+"lightlab_add_demo(red-cone \"${SRC}/tests/student/red-cone.c\")\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK}/project" -B "${WORK}/project/build"
+                        -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "configuring a find_package(lightlab) project failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/project/build"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "building the find_package(lightlab) project failed:\n${out}\n${err}")
+endif()
+
+# Both draw the in-tree program's pixels; the installed lightlab-diff says so.
+execute_process(COMMAND "${BUILD}/bin/red-cone-intree" --backend osmesa --output "${WORK}/intree.png"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "the in-tree red-cone failed: ${err}")
+endif()
+foreach(p "${WORK}/red-cone-gcc" "${WORK}/project/build/bin/red-cone")
+  execute_process(COMMAND "${p}" --backend osmesa --output "${WORK}/out.png" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "${p} failed (${rc}): ${err}")
+  endif()
+  execute_process(COMMAND "${WORK}/prefix/bin/lightlab-diff" "${WORK}/intree.png" "${WORK}/out.png"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "${p}'s image is not the in-tree program's:\n${out}\n${err}")
+  endif()
+endforeach()
+message(STATUS "installed lightlab: gcc + pkg-config and find_package(lightlab) both build red-cone, same pixels")
