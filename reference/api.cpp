@@ -702,11 +702,18 @@ LL_TEXCOORD_FORMS(d, GLdouble)
 
 // §2.10: glRect(x1, y1, x2, y2) is exactly glBegin(GL_POLYGON); glVertex2(x1,
 // y1); glVertex2(x2, y1); glVertex2(x2, y2); glVertex2(x1, y2); glEnd().
+// Quirk rect-as-quads: Mesa 22.3 begins GL_QUADS instead (measured by
+// lightlab-fuzz: a flat-shaded rect takes its last corner's colour).
+GLenum rect_mode() {
+    if (!quirk(QuirkId::RectAsQuads)) return GL_POLYGON;
+    if (current().shade_model == GL_FLAT && current().lighting) quirk_applied(QuirkId::RectAsQuads);
+    return GL_QUADS;
+}
 #define LL_RECT_FORMS(S, T)                                                                                    \
     void APIENTRY Rect##S(T x1, T y1, T x2, T y2) {                                                            \
         Context &c = current();                                                                                \
         if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);                                         \
-        Begin(GL_POLYGON);                                                                                     \
+        Begin(rect_mode());                                                                                    \
         Vertex2f(as_float(x1), as_float(y1));                                                                  \
         Vertex2f(as_float(x2), as_float(y1));                                                                  \
         Vertex2f(as_float(x2), as_float(y2));                                                                  \

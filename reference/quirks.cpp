@@ -50,6 +50,12 @@ const std::vector<Quirk> &quirk_table() {
          "glColor, after a vertex) lose that vertex: the next segment starts at the loop's first vertex, or, "
          "at glEnd, the closing segment is not drawn",
          "22.3 (Debian 12)"},
+        {QuirkId::RectAsQuads, "rect-as-quads", "2.10",
+         "glRect(x1, y1, x2, y2) is glBegin(GL_POLYGON) with the four corners: under GL_FLAT its colour is "
+         "the first corner's, (x1, y1)",
+         "draws it as glBegin(GL_QUADS): under GL_FLAT its colour is the last corner's, (x1, y2), and it "
+         "joins a GL_QUADS draw before or after it",
+         "22.3 (Debian 12)"},
     };
     return table;
 }

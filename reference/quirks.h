@@ -14,6 +14,7 @@ enum class QuirkId {
     MaterialAtNextDraw,      // glMaterial applied again at the next draw
     ScalarCallVectorPname,   // glLightf / glMaterialf / glLightModelf take a vector pname
     LineLoopLosesVertex,     // a line loop split twice in a row loses its last vertex
+    RectAsQuads,             // glRect draws GL_QUADS, not GL_POLYGON
 };
 
 struct Quirk {

@@ -345,8 +345,8 @@ int main(int argc, char **argv) {
             return 1;
         }
         const ll::Image ia = lltest::load(mesa), ib = lltest::load(spec);
-        // Panels in a 3x2 grid, left to right, top to bottom (quirks.c).
-        constexpr int kColumns = 3, kRows = 2, kPanels = kColumns * kRows;
+        // Panels in a 4x2 grid, left to right, top to bottom (quirks.c).
+        constexpr int kColumns = 4, kRows = 2, kPanels = kColumns * kRows;
         const int pw = ia.width / kColumns, ph = ia.height / kRows;
         long long differing[kPanels] = {};
         for (int y = 0; y < ia.height; y++)

@@ -17,21 +17,24 @@
  *     §2.6.1 draws the four sides; Mesa loses the third vertex, so the
  *     top side is missing (the segment to the last vertex starts at the
  *     first one, along the left side).
- * Panels 4 to 6 are where Mesa was said to depart and Mesa 22.3 does not
- * (measured: all four modes agree there):
- *   4 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *   4 rect-as-quads: a lit glRectf under GL_FLAT: §2.10 makes it a
+ *     GL_POLYGON, coloured by its first corner's lighting (bottom left); Mesa
+ *     draws GL_QUADS, coloured by the last corner's (top left).
+ * Panels 5 to 7 are where Mesa was said to depart and Mesa 22.3 does not
+ * (measured: all four modes agree there); panel 8 is empty:
+ *   5 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   5 a glColor and a glMaterial new to the vertex format in the middle of
+ *   6 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
  *     the loop, and Mesa does;
- *   6 a glNormal and a glColor new to the vertex format after the second
+ *   7 a glNormal and a glColor new to the vertex format after the second
  *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
 
 static void panel(int i)
 {
-    glViewport((i % 3) * 200, (1 - i / 3) * 200, 200, 200);
+    glViewport((i % 4) * 200, (1 - i / 4) * 200, 200, 200);
 }
 
 void display(void)
@@ -74,6 +77,28 @@ void display(void)
     glEnd();
 
     panel(3);
+    {
+        /* A light at the bottom left corner's side: the corners' lighting differs. */
+        GLfloat near_corner[] = {-1.0, -1.0, 0.5, 1.0}, white[] = {1.0, 1.0, 1.0, 1.0};
+        glPushMatrix();
+        glLoadIdentity();
+        glLightfv(GL_LIGHT1, GL_POSITION, near_corner);
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, white);
+        glPopMatrix();
+        glDisable(GL_LIGHT0);
+        glEnable(GL_LIGHT1);
+        glEnable(GL_LIGHTING);
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, white);
+        glNormal3f(0.0, 0.0, 1.0);
+        glShadeModel(GL_FLAT);
+        glRectf(-0.9, -0.9, 0.9, 0.9);
+        glShadeModel(GL_SMOOTH);
+        glDisable(GL_LIGHT1);
+        glEnable(GL_LIGHT0);
+        glDisable(GL_LIGHTING);
+    }
+
+    panel(4);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -94,7 +119,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(4);
+    panel(5);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -117,7 +142,7 @@ void display(void)
     glEnd();
     glDisable(GL_LIGHTING);
 
-    panel(5);
+    panel(6);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 3 */
     glBegin(GL_LINE_LOOP);
@@ -135,7 +160,7 @@ int main(int argc, char **argv)
 {
     glutInit(&argc, argv);
     glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(600, 400);
+    glutInitWindowSize(800, 400);
     glutCreateWindow("quirks");
     glutDisplayFunc(display);
     glutMainLoop();

@@ -35,6 +35,9 @@ inline const std::vector<EnumName> &enums() {
         E(GL_ONE), E(GL_ZERO), E(GL_CW), E(GL_CCW), E(GL_LESS), E(GL_LEQUAL), E(GL_TRIANGLES),
         E(GL_TRIANGLE_STRIP), E(GL_TRIANGLE_FAN), E(GL_QUADS), E(GL_QUAD_STRIP), E(GL_POLYGON), E(GL_LINES),
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
+        // GLU's quadric settings
+        E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
+        E(GLU_OUTSIDE), E(GLU_INSIDE),
         // queried by the state dump
         E(GL_SHADE_MODEL), E(GL_MATRIX_MODE), E(GL_MODELVIEW_STACK_DEPTH), E(GL_PROJECTION_STACK_DEPTH),
         E(GL_BLEND_SRC), E(GL_BLEND_DST), E(GL_CULL_FACE_MODE), E(GL_FRONT_FACE), E(GL_DEPTH_FUNC),
@@ -172,6 +175,13 @@ inline std::string state_c_function() {
     return s + "}\n";
 }
 
+// Whether a call takes the program's quadric (fuzz-player and the repro make one).
+inline bool uses_quadric(const Call &c) {
+    return c.name == "gluQuadricDrawStyle" || c.name == "gluQuadricNormals" || c.name == "gluQuadricOrientation" ||
+           c.name == "gluQuadricTexture" || c.name == "gluSphere" || c.name == "gluCylinder" || c.name == "gluDisk" ||
+           c.name == "gluPartialDisk";
+}
+
 // The call as one C statement.
 inline std::string c_statement(const Call &c) {
     auto list = [&](size_t from) {
@@ -182,6 +192,10 @@ inline std::string c_statement(const Call &c) {
     if (c.name == "glClear") return "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);";
     if (c.name == "glGetError") return "printf(\"glGetError = 0x%04X\\n\", glGetError());";
     if (c.name == "state") return "print_state();";
+    // GLU's quadric calls take the program's one quadric, q, first.
+    if (c.name.compare(0, 3, "glu") == 0 && (c.name.find("Quadric") != std::string::npos || c.name == "gluSphere" ||
+                                             c.name == "gluCylinder" || c.name.find("Disk") != std::string::npos))
+        return c.name + "(q" + (c.args.empty() ? std::string() : ", " + list(0)) + ");";
     if (c.name == "repeat") {  // "repeat N glPushMatrix": one call N times
         Call inner{c.args.size() > 1 ? c.args[1] : "", {c.args.begin() + std::min<size_t>(2, c.args.size()), c.args.end()}};
         return "{ int i; for (i = 0; i < " + (c.args.empty() ? std::string("0") : c.args[0]) + "; i++) " +

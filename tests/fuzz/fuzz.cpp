@@ -64,8 +64,37 @@ private:
     std::mt19937 rng_;
 };
 
+// Besides the solids and primitives: GLU's quadrics under random settings
+// and glRect, from a stream of their own, so that the rest of each seed's
+// program is what it was before they came (the seeds stay comparable).
+void extra_object(Gen &g, std::vector<Call> &p) {
+    if (!g.chance(25)) return;
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    add("glPushMatrix");
+    add("glTranslatef", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
+    if (g.chance(60)) add("glRotatef", {g.num(-180, 180), g.num(-1, 1), g.num(-1, 1), g.num(0.25, 1)});
+    if (g.pick(5) == 0) {
+        add("glRectf", {g.num(-1, 0), g.num(-1, 0), g.num(0, 1), g.num(0, 1)});
+    } else {
+        if (g.chance(50))
+            add("gluQuadricDrawStyle", {g.one_of<std::string>({"GLU_FILL", "GLU_FILL", "GLU_LINE", "GLU_SILHOUETTE", "GLU_POINT"})});
+        if (g.chance(40)) add("gluQuadricNormals", {g.one_of<std::string>({"GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"})});
+        if (g.chance(25)) add("gluQuadricOrientation", {g.one_of<std::string>({"GLU_OUTSIDE", "GLU_INSIDE"})});
+        if (g.chance(25)) add("gluQuadricTexture", {g.integer(0, 1)});
+        switch (g.pick(4)) {
+        case 0: add("gluSphere", {g.num(0.25, 1), g.integer(3, 24), g.integer(2, 16)}); break;
+        case 1: add("gluCylinder", {g.num(0, 1), g.num(0, 1), g.num(0.25, 1.5), g.integer(3, 24), g.integer(1, 6)}); break;
+        case 2: add("gluDisk", {g.num(0, 0.5), g.num(0.5, 1.25), g.integer(3, 24), g.integer(1, 4)}); break;
+        default:
+            add("gluPartialDisk", {g.num(0, 0.5), g.num(0.5, 1.25), g.integer(3, 24), g.integer(1, 4), g.num(-180, 180),
+                                   g.num(-400, 400)});
+        }
+    }
+    add("glPopMatrix");
+}
+
 std::vector<Call> generate(unsigned seed) {
-    Gen g(seed);
+    Gen g(seed), extra(seed * 2654435761u + 12345u);
     std::vector<Call> p;
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const std::string grey = g.num(0, 1);
@@ -162,6 +191,7 @@ std::vector<Call> generate(unsigned seed) {
         }
         add("glPopMatrix");
         if (lighting && g.chance(30)) add("glDisable", {"GL_COLOR_MATERIAL"});
+        extra_object(extra, p);
     }
     return p;
 }
@@ -404,8 +434,9 @@ std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std:
 }
 
 void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o, const std::string &path) {
-    bool prints = false, dumps = false;
+    bool prints = false, dumps = false, quadric = false;
     for (const Call &c : calls) {
+        quadric = quadric || fuzz::uses_quadric(c);
         prints = prints || log_lines(c) > 0;
         dumps = dumps || c.name == "state" || (c.name == "repeat" && c.args.size() > 1 && c.args[1] == "state");
     }
@@ -423,7 +454,9 @@ void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o
     f << " */\n#include <lightlab/glut.h>\n" << (prints ? "#include <stdio.h>\n" : "") << "\n";
     if (dumps) f << fuzz::state_c_function() << "\n";
     f << "void display(void)\n{\n";
+    if (quadric) f << "    GLUquadric *q = gluNewQuadric();\n";
     for (const Call &c : calls) f << "    " << fuzz::c_statement(c) << "\n";
+    if (quadric) f << "    gluDeleteQuadric(q);\n";
     f << "    glutSwapBuffers();\n}\n\nint main(int argc, char **argv)\n{\n"
       << "    glutInit(&argc, argv);\n    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);\n"
       << "    glutInitWindowSize(128, 128);\n    glutCreateWindow(\"fuzz " << seed << "\");\n"

@@ -9,6 +9,7 @@
 namespace {
 
 std::vector<fuzz::Call> g_calls;
+GLUquadric *g_quadric = nullptr;  // the program's one quadric, made at each display
 
 [[noreturn]] void bad(const fuzz::Call &c, const char *why) {
     std::fprintf(stderr, "fuzz-player: %s: %s\n", fuzz::format_call(c).c_str(), why);
@@ -98,6 +99,15 @@ void play(const fuzz::Call &c) {
     else if (n == "glutSolidCone") glutSolidCone(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
     else if (n == "glutSolidTorus") glutSolidTorus(F(c, 0), F(c, 1), I(c, 2), I(c, 3));
     else if (n == "glViewport") glViewport(I(c, 0), I(c, 1), I(c, 2), I(c, 3));
+    else if (n == "glRectf") glRectf(F(c, 0), F(c, 1), F(c, 2), F(c, 3));
+    else if (n == "gluQuadricDrawStyle") gluQuadricDrawStyle(g_quadric, E(c, 0));
+    else if (n == "gluQuadricNormals") gluQuadricNormals(g_quadric, E(c, 0));
+    else if (n == "gluQuadricOrientation") gluQuadricOrientation(g_quadric, E(c, 0));
+    else if (n == "gluQuadricTexture") gluQuadricTexture(g_quadric, static_cast<GLboolean>(I(c, 0)));
+    else if (n == "gluSphere") gluSphere(g_quadric, F(c, 0), I(c, 1), I(c, 2));
+    else if (n == "gluCylinder") gluCylinder(g_quadric, F(c, 0), F(c, 1), F(c, 2), I(c, 3), I(c, 4));
+    else if (n == "gluDisk") gluDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3));
+    else if (n == "gluPartialDisk") gluPartialDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3), F(c, 4), F(c, 5));
     else if (n == "glLineWidth") glLineWidth(F(c, 0));
     else if (n == "glPointSize") glPointSize(F(c, 0));
     else if (n == "glGetError") std::printf("glGetError = 0x%04X\n", glGetError());
@@ -112,6 +122,8 @@ void play(const fuzz::Call &c) {
 }
 
 void display(void) {
+    if (g_quadric) gluDeleteQuadric(g_quadric);
+    g_quadric = gluNewQuadric();
     for (const fuzz::Call &c : g_calls) play(c);
     glutSwapBuffers();
 }
