@@ -50,6 +50,8 @@ add_library(lightlab_runtime STATIC
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  # <GL/glut.h>, <GL/freeglut.h>, <GL/glu.h>: lightlab's, for unchanged programs
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/lightlab/compat>
   # runtime.h's table comes from the generated list; tests include runtime.h.
   PUBLIC $<BUILD_INTERFACE:${LIGHTLAB_GENERATED_DIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -119,11 +121,13 @@ target_include_directories(lightlab-diff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 #   gcc hw.c $(pkg-config --cflags --libs lightlab) -o hw
 #   find_package(lightlab) + lightlab_add_demo(hw hw.c) in a CMake project
 set_target_properties(lightlab_runtime PROPERTIES OUTPUT_NAME lightlab EXPORT_NAME runtime)
-target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat>)
 install(TARGETS lightlab_runtime EXPORT lightlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS lightlab-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
 install(TARGETS lightlab-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/lightlab/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab)
+install(DIRECTORY include/lightlab/compat/GL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat)
 install(EXPORT lightlabTargets NAMESPACE lightlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)
 set(LIGHTLAB_PC_LIBS "-llightlab")
 if(glfw IN_LIST LIGHTLAB_BACKENDS)

@@ -100,6 +100,8 @@ set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli COST 30)
 # with pkg-config, and find_package(lightlab) -----------------------------------
 add_executable(red-cone-intree student/red-cone.c)
 target_link_libraries(red-cone-intree PRIVATE lightlab::runtime m)
+add_executable(unchanged-intree install/unchanged.c)
+target_link_libraries(unchanged-intree PRIVATE lightlab::runtime m)
 add_test(NAME student.installed
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_BINARY_DIR}/test-output/installed -DCC=${CMAKE_C_COMPILER}

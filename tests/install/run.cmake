@@ -1,8 +1,10 @@
 # ctest student.installed: lightlab installed (cmake --install) and used as a
 # prebuilt library, the two ways a student builds without lightlab's source:
 # gcc with pkg-config, and a CMake project with find_package(lightlab). Both
-# build the README's red-cone example, which must draw what the in-tree
-# build of it draws (the same pixels: tests/student's program, osmesa).
+# build the README's red-cone example and unchanged.c (a freeglut program
+# that includes <GL/glut.h> and <GL/glu.h>, unedited), which must draw what
+# the in-tree builds of them draw (the same pixels, osmesa); and the
+# <GL/glut.h> the compiler takes must be the installed lightlab's.
 #   cmake -DBUILD=<lightlab build> -DSRC=<lightlab source> -DWORK=<dir> -DCC=<cc> -P run.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -26,16 +28,32 @@ if(rc)
   message(FATAL_ERROR "pkg-config --cflags --libs lightlab failed: ${err}")
 endif()
 separate_arguments(flags UNIX_COMMAND "${flags}")
-execute_process(COMMAND ${CC} "${SRC}/tests/student/red-cone.c" ${flags} -o "${WORK}/red-cone-gcc"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "cc red-cone.c $(pkg-config --cflags --libs lightlab) failed:\n${out}\n${err}")
-endif()
+foreach(prog red-cone:student/red-cone.c unchanged:install/unchanged.c)
+  string(REPLACE ":" ";" prog "${prog}")
+  list(GET prog 0 name)
+  list(GET prog 1 source)
+  execute_process(COMMAND ${CC} "${SRC}/tests/${source}" ${flags} -o "${WORK}/${name}-gcc"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "cc ${source} $(pkg-config --cflags --libs lightlab) failed:\n${out}\n${err}")
+  endif()
+endforeach()
+# The headers an unchanged program gets are the installed lightlab's, not
+# freeglut's or libGLU's (which may be on this machine too).
+execute_process(COMMAND ${CC} -E -H "${SRC}/tests/install/unchanged.c" ${flags}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE headers)
+foreach(h GL/glut.h GL/glu.h)
+  string(REGEX MATCH "\\. [^\n]*/${h}" first "${headers}")
+  if(NOT first MATCHES "${WORK}/prefix/[^ ]*include/lightlab/compat/${h}")
+    message(FATAL_ERROR "unchanged.c's <${h}> is not the installed lightlab's: ${first}")
+  endif()
+endforeach()
 
 # 2: find_package(lightlab) + lightlab_add_demo
 file(WRITE "${WORK}/project/CMakeLists.txt"
 "cmake_minimum_required(VERSION 3.16)\nproject(my_lighting C)\nfind_package(lightlab REQUIRED)\n"
-"lightlab_add_demo(red-cone \"${SRC}/tests/student/red-cone.c\")\n")
+"lightlab_add_demo(red-cone \"${SRC}/tests/student/red-cone.c\")\n"
+"lightlab_add_demo(unchanged \"${SRC}/tests/install/unchanged.c\")\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK}/project" -B "${WORK}/project/build"
                         -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -48,21 +66,24 @@ if(rc)
   message(FATAL_ERROR "building the find_package(lightlab) project failed:\n${out}\n${err}")
 endif()
 
-# Both draw the in-tree program's pixels; the installed lightlab-diff says so.
-execute_process(COMMAND "${BUILD}/bin/red-cone-intree" --backend osmesa --output "${WORK}/intree.png"
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "the in-tree red-cone failed: ${err}")
-endif()
-foreach(p "${WORK}/red-cone-gcc" "${WORK}/project/build/bin/red-cone")
-  execute_process(COMMAND "${p}" --backend osmesa --output "${WORK}/out.png" RESULT_VARIABLE rc ERROR_VARIABLE err)
+# Each draws the in-tree program's pixels; the installed lightlab-diff says so.
+foreach(name red-cone unchanged)
+  execute_process(COMMAND "${BUILD}/bin/${name}-intree" --backend osmesa --output "${WORK}/intree.png"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(rc)
-    message(FATAL_ERROR "${p} failed (${rc}): ${err}")
+    message(FATAL_ERROR "the in-tree ${name} failed: ${err}")
   endif()
-  execute_process(COMMAND "${WORK}/prefix/bin/lightlab-diff" "${WORK}/intree.png" "${WORK}/out.png"
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc)
-    message(FATAL_ERROR "${p}'s image is not the in-tree program's:\n${out}\n${err}")
-  endif()
+  foreach(p "${WORK}/${name}-gcc" "${WORK}/project/build/bin/${name}")
+    execute_process(COMMAND "${p}" --backend osmesa --output "${WORK}/out.png" RESULT_VARIABLE rc ERROR_VARIABLE err)
+    if(rc)
+      message(FATAL_ERROR "${p} failed (${rc}): ${err}")
+    endif()
+    execute_process(COMMAND "${WORK}/prefix/bin/lightlab-diff" "${WORK}/intree.png" "${WORK}/out.png"
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(rc)
+      message(FATAL_ERROR "${p}'s image is not the in-tree program's:\n${out}\n${err}")
+    endif()
+  endforeach()
 endforeach()
-message(STATUS "installed lightlab: gcc + pkg-config and find_package(lightlab) both build red-cone, same pixels")
+message(STATUS "installed lightlab: gcc + pkg-config and find_package(lightlab) build red-cone and the "
+               "unchanged freeglut program, with the in-tree pixels")
