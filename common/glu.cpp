@@ -67,6 +67,105 @@ void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top) {
     ll::gl.Ortho(left, right, bottom, top, -1, 1);
 }
 
+// gluPickMatrix: libGLU's, which sends float glTranslatef and glScalef.
+void gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY, GLint *viewport) {
+    if (delX <= 0 || delY <= 0) return;
+    ll::gl.Translatef(static_cast<GLfloat>((viewport[2] - 2 * (x - viewport[0])) / delX),
+                      static_cast<GLfloat>((viewport[3] - 2 * (y - viewport[1])) / delY), 0);
+    ll::gl.Scalef(static_cast<GLfloat>(viewport[2] / delX), static_cast<GLfloat>(viewport[3] / delY), 1.0f);
+}
+
+// gluProject and gluUnProject in double, in libGLU's order of operations
+// (tests/glu/math.c compares the results with libGLU's, bit for bit).
+static void transform_point(const GLdouble m[16], const double in[4], double out[4]) {
+    for (int i = 0; i < 4; i++) out[i] = in[0] * m[0 * 4 + i] + in[1] * m[1 * 4 + i] + in[2] * m[2 * 4 + i] + in[3] * m[3 * 4 + i];
+}
+
+GLint gluProject(GLdouble objX, GLdouble objY, GLdouble objZ, const GLdouble *model, const GLdouble *proj,
+                 const GLint *view, GLdouble *winX, GLdouble *winY, GLdouble *winZ) {
+    double in[4] = {objX, objY, objZ, 1.0}, out[4];
+    transform_point(model, in, out);  // eye coordinates
+    transform_point(proj, out, in);   // clip coordinates
+    if (in[3] == 0.0) return GL_FALSE;
+    for (int i = 0; i < 3; i++) in[i] = (in[i] / in[3]) * 0.5 + 0.5;  // normalized device, then [0, 1]
+    *winX = in[0] * view[2] + view[0];
+    *winY = in[1] * view[3] + view[1];
+    *winZ = in[2];
+    return GL_TRUE;
+}
+
+// The inverse by cofactors (the adjugate over the determinant), each
+// cofactor summed in the order libGLU sums it.
+static bool invert(const double m[16], double out[16]) {
+    double inv[16];
+    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] +
+             m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
+    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] -
+             m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
+    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] +
+             m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
+    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] -
+              m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
+    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] -
+             m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
+    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] +
+             m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
+    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] -
+             m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
+    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] +
+              m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
+    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] +
+             m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
+    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] -
+             m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
+    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] +
+              m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
+    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] -
+              m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
+    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] -
+             m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
+    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] +
+             m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
+    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] -
+              m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] +
+              m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
+    double det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
+    if (det == 0) return false;
+    det = 1.0 / det;
+    for (int i = 0; i < 16; i++) out[i] = inv[i] * det;
+    return true;
+}
+
+GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble *model, const GLdouble *proj,
+                   const GLint *view, GLdouble *objX, GLdouble *objY, GLdouble *objZ) {
+    // final = model x proj (libGLU's product order), then its inverse.
+    double final[16];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            final[i * 4 + j] = model[i * 4 + 0] * proj[0 * 4 + j] + model[i * 4 + 1] * proj[1 * 4 + j] +
+                               model[i * 4 + 2] * proj[2 * 4 + j] + model[i * 4 + 3] * proj[3 * 4 + j];
+    if (!invert(final, final)) return GL_FALSE;
+    double in[4] = {winX, winY, winZ, 1.0}, out[4];
+    in[0] = (in[0] - view[0]) / view[2];
+    in[1] = (in[1] - view[1]) / view[3];
+    for (int i = 0; i < 3; i++) in[i] = in[i] * 2 - 1;
+    transform_point(final, in, out);
+    if (out[3] == 0.0) return GL_FALSE;
+    *objX = out[0] / out[3];
+    *objY = out[1] / out[3];
+    *objZ = out[2] / out[3];
+    return GL_TRUE;
+}
+
+// GLU 1.3, as libGLU says; lightlab has no GLU extension (no NURBS or
+// tessellator).
+const GLubyte *gluGetString(GLenum name) {
+    if (name == GLU_VERSION) return reinterpret_cast<const GLubyte *>("1.3");
+    if (name == GLU_EXTENSIONS) return reinterpret_cast<const GLubyte *>("");
+    return nullptr;
+}
+
 // libGLU's words for GL's errors and GLU's own (read off libGLU 9.0: tests/
 // glu/errors.c compares every code with it); NULL for any other code, as
 // libGLU answers. lightlab has no tessellator or NURBS, so their errors,

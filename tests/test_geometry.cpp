@@ -110,6 +110,17 @@ TEST(Glu, ErrorStringsAreLibGlus) {
     EXPECT_EQ(ll.out, glu.out);
 }
 
+TEST(Glu, ProjectAndUnProjectAreLibGlus) {
+    // Six perspective and modelview pairs, five points each, there and back,
+    // and a singular matrix: libGLU's doubles, bit for bit.
+    auto glu = lltest::run({lltest::bin("glu-math-libglu")});
+    auto ll = lltest::run({lltest::bin("glu-math")});
+    ASSERT_EQ(glu.exit_code, 0) << glu.err;
+    ASSERT_EQ(ll.exit_code, 0) << ll.err;
+    EXPECT_EQ(lltest::lines(ll.out).size(), 32u);  // version, 6 x 5 points, singular
+    EXPECT_EQ(ll.out, glu.out);
+}
+
 // The quadrics' GL calls, case by case ("case ..." to "end").
 std::map<std::string, std::vector<std::string>> quadric_cases(const std::string &out, std::vector<std::string> *order) {
     std::map<std::string, std::vector<std::string>> cases;
@@ -130,7 +141,8 @@ std::map<std::string, std::vector<std::string>> quadric_cases(const std::string 
 
 TEST(Glu, QuadricsSendLibGlusCalls) {
     // Every shape of tests/glu/quadric_cases.h under every setting: the same
-    // calls, in the same order, with the same floats (hex), as libGLU 9.0.
+    // calls, in the same order, with the same floats (hex), as libGLU 9.0;
+    // and gluPickMatrix's glTranslatef and glScalef.
     // One exception, libGLU's own: with GLU_FLAT under GLU_SILHOUETTE or
     // GLU_POINT it sends normals from tables it never wrote (stack memory;
     // they change with what ran before), so there only the normals' values
@@ -142,7 +154,7 @@ TEST(Glu, QuadricsSendLibGlusCalls) {
     ASSERT_EQ(ll.exit_code, 0) << ll.err;
     std::vector<std::string> order;
     auto a = quadric_cases(glu.out, &order), b = quadric_cases(ll.out, nullptr);
-    EXPECT_EQ(order.size(), 15u * 24u);  // shapes x settings
+    EXPECT_EQ(order.size(), 15u * 24u + 3u);  // shapes x settings, and gluPickMatrix's 3
     int masked = 0, rejected = 0;
     for (const std::string &name : order) {
         SCOPED_TRACE(name);
@@ -169,5 +181,7 @@ TEST(Glu, QuadricsSendLibGlusCalls) {
         EXPECT_EQ(x.size(), y.size()) << "libGLU sent " << x.size() << " calls, lightlab " << y.size();
     }
     EXPECT_EQ(masked, 15 * 2);  // GLU_FLAT under GLU_SILHOUETTE and under GLU_POINT: one setting each
-    EXPECT_EQ(rejected, 24);    // only gluSphere(1.0, 1, 4) (one slice) draws nothing, under every setting
+    // Nothing is sent by gluSphere(1.0, 1, 4) (one slice) under every setting
+    // and by gluPickMatrix with a zero width.
+    EXPECT_EQ(rejected, 24 + 1);
 }

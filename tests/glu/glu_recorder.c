@@ -29,3 +29,11 @@ void APIENTRY grec_Normal3f(GLfloat x, GLfloat y, GLfloat z)
     if (g_recording) printf("Normal3f %a %a %a\n", x, y, z);
 }
 void APIENTRY grec_TexCoord2f(GLfloat s, GLfloat t) { if (g_recording) printf("TexCoord2f %a %a\n", s, t); }
+void APIENTRY grec_Translatef(GLfloat x, GLfloat y, GLfloat z)
+{
+    if (g_recording) printf("Translatef %a %a %a\n", x, y, z);
+}
+void APIENTRY grec_Scalef(GLfloat x, GLfloat y, GLfloat z)
+{
+    if (g_recording) printf("Scalef %a %a %a\n", x, y, z);
+}

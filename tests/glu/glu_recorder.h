@@ -19,6 +19,8 @@ void APIENTRY grec_Vertex2f(GLfloat x, GLfloat y);
 void APIENTRY grec_Vertex3f(GLfloat x, GLfloat y, GLfloat z);
 void APIENTRY grec_Normal3f(GLfloat x, GLfloat y, GLfloat z);
 void APIENTRY grec_TexCoord2f(GLfloat s, GLfloat t);
+void APIENTRY grec_Translatef(GLfloat x, GLfloat y, GLfloat z);
+void APIENTRY grec_Scalef(GLfloat x, GLfloat y, GLfloat z);
 /* Prints the quadric settings, then the shape's calls, between "case" and "end". */
 void grec_case(const char *shape, GLenum style, GLenum normals, GLenum orientation, GLboolean texture);
 void grec_end(void);
@@ -26,6 +28,12 @@ void grec_end(void);
 #ifdef __cplusplus
 }
 #endif
+
+/* gluPickMatrix's cases: X(name, call), viewport v. */
+#define LL_PICK_CASES(X)                                           \
+    X("gluPickMatrix(320, 240, 5, 5)", gluPickMatrix(320, 240, 5, 5, v))           \
+    X("gluPickMatrix(17.5, 403.25, 3, 7.5)", gluPickMatrix(17.5, 403.25, 3, 7.5, v)) \
+    X("gluPickMatrix(0, 0, 0, 5)", gluPickMatrix(0, 0, 0, 5, v))
 
 /* Every setting a quadric can have, X(style, normals, orientation, texture). */
 #define LL_QUADRIC_SETTINGS(X)                              \

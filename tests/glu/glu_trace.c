@@ -1,5 +1,5 @@
 /*
- * glu-trace: what libGLU's quadrics send to GL, as glu_recorder.c prints
+ * glu-trace: what libGLU's quadrics (and gluPickMatrix) send to GL, as glu_recorder.c prints
  * it, for every case of quadric_cases.h under every setting. It defines the
  * GL functions the quadrics call, so libGLU's calls bind to these; no GL
  * context is made. The same cases run in lightlab-glu-trace.
@@ -15,6 +15,8 @@ void APIENTRY glVertex2f(GLfloat x, GLfloat y) { grec_Vertex2f(x, y); }
 void APIENTRY glVertex3f(GLfloat x, GLfloat y, GLfloat z) { grec_Vertex3f(x, y, z); }
 void APIENTRY glNormal3f(GLfloat x, GLfloat y, GLfloat z) { grec_Normal3f(x, y, z); }
 void APIENTRY glTexCoord2f(GLfloat s, GLfloat t) { grec_TexCoord2f(s, t); }
+void APIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) { grec_Translatef(x, y, z); }
+void APIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { grec_Scalef(x, y, z); }
 
 int main(void)
 {
@@ -32,5 +34,10 @@ int main(void)
     }
     LL_QUADRIC_SETTINGS(SETTING)
     gluDeleteQuadric(q);
+    {
+        GLint v[4] = {0, 0, 640, 480};
+#define PICK(name, call) grec_case(name, 0, 0, 0, 0); call; grec_end();
+        LL_PICK_CASES(PICK)
+    }
     return 0;
 }

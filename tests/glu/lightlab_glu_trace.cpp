@@ -19,6 +19,8 @@ int main(int argc, char **argv) {
     t.Vertex3f = grec_Vertex3f;
     t.Normal3f = grec_Normal3f;
     t.TexCoord2f = grec_TexCoord2f;
+    t.Translatef = grec_Translatef;
+    t.Scalef = grec_Scalef;
     ll::set_gl_table(t);
     GLUquadric *q = gluNewQuadric();
 #define SHAPE(name, call) grec_case(name, style, normals, orientation, texture); call; grec_end();
@@ -34,5 +36,8 @@ int main(int argc, char **argv) {
     }
     LL_QUADRIC_SETTINGS(SETTING)
     gluDeleteQuadric(q);
+    GLint v[4] = {0, 0, 640, 480};
+#define PICK(name, call) grec_case(name, 0, 0, 0, 0); call; grec_end();
+    LL_PICK_CASES(PICK)
     return 0;
 }

@@ -131,6 +131,14 @@ void gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top);
 #define GLU_INCOMPATIBLE_GL_VERSION 100903
 #define GLU_INVALID_OPERATION 100904
 const GLubyte *gluErrorString(GLenum errorCode);
+#define GLU_VERSION 100800
+#define GLU_EXTENSIONS 100801
+const GLubyte *gluGetString(GLenum name);
+void gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY, GLint *viewport);
+GLint gluProject(GLdouble objX, GLdouble objY, GLdouble objZ, const GLdouble *model, const GLdouble *proj,
+                 const GLint *view, GLdouble *winX, GLdouble *winY, GLdouble *winZ);
+GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble *model, const GLdouble *proj,
+                   const GLint *view, GLdouble *objX, GLdouble *objY, GLdouble *objZ);
 
 /* GLU's quadrics (glu.h's names and values): the same GL calls as libGLU. */
 #define GLU_SMOOTH 100000
