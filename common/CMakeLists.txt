@@ -111,6 +111,19 @@ set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
 # Every program of this build can find the plugin once it is built.
 add_dependencies(lightlab_runtime lightlab-oiio)
 
+# A link error names what lightlab covers: GNU ld (binutils 2.36+) runs
+# lightlab-link-hint for each undefined symbol, before its own message.
+include(CheckCSourceCompiles)
+set(LIGHTLAB_LINK_HINT ${CMAKE_CURRENT_SOURCE_DIR}/lightlab-link-hint)
+set(CMAKE_REQUIRED_LINK_OPTIONS "-Wl,--error-handling-script=${LIGHTLAB_LINK_HINT}")
+check_c_source_compiles("int main(void) { return 0; }" LIGHTLAB_LD_HAS_ERROR_SCRIPT)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(LIGHTLAB_LD_HAS_ERROR_SCRIPT)
+  target_link_options(lightlab_runtime INTERFACE
+    $<BUILD_INTERFACE:-Wl,--error-handling-script=${LIGHTLAB_LINK_HINT}>
+    $<INSTALL_INTERFACE:-Wl,--error-handling-script=${CMAKE_INSTALL_FULL_LIBDIR}/lightlab/lightlab-link-hint>)
+endif()
+
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
 add_executable(lightlab-diff diff.cpp)
 target_link_libraries(lightlab-diff PRIVATE lightlab_runtime)
@@ -125,6 +138,7 @@ target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_I
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat>)
 install(TARGETS lightlab_runtime EXPORT lightlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS lightlab-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
+install(PROGRAMS lightlab-link-hint DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
 install(TARGETS lightlab-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/lightlab/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab)
 install(DIRECTORY include/lightlab/compat/GL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat)
@@ -134,6 +148,9 @@ if(glfw IN_LIST LIGHTLAB_BACKENDS)
   string(APPEND LIGHTLAB_PC_LIBS " -lglfw")
 endif()
 string(APPEND LIGHTLAB_PC_LIBS " -lpng -lm -ldl -lstdc++")
+if(LIGHTLAB_LD_HAS_ERROR_SCRIPT)
+  string(APPEND LIGHTLAB_PC_LIBS " -Wl,--error-handling-script=\${libdir}/lightlab/lightlab-link-hint")
+endif()
 file(RELATIVE_PATH LIGHTLAB_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(lightlab.pc.in ${CMAKE_CURRENT_BINARY_DIR}/lightlab.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lightlab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -190,9 +190,9 @@ add_dependencies(test_cli uses-glTexImage2D)
 add_executable(uses-glGenBuffers EXCLUDE_FROM_ALL missing/uses-glGenBuffers.c)
 target_link_libraries(uses-glGenBuffers PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-gl-call
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target uses-glGenBuffers)
-set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "undefined reference to .glGenBuffers'")
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DTARGET=uses-glGenBuffers -DSYMBOL=glGenBuffers
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/missing/check.cmake)
+set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli)
 
 # --- hostile programs: what a program may do to the runtime -------------------
 set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend)

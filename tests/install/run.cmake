@@ -38,6 +38,12 @@ foreach(prog red-cone:student/red-cone.c unchanged:install/unchanged.c)
     message(FATAL_ERROR "cc ${source} $(pkg-config --cflags --libs lightlab) failed:\n${out}\n${err}")
   endif()
 endforeach()
+# A call lightlab lacks: the link fails with the installed lightlab's sentence.
+execute_process(COMMAND ${CC} "${SRC}/tests/missing/uses-glGenBuffers.c" ${flags} -o "${WORK}/missing"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "lightlab: glGenBuffers: not in lightlab's GL")
+  message(FATAL_ERROR "linking a glGenBuffers program against the installed lightlab (${rc}):\n${out}\n${err}")
+endif()
 # The headers an unchanged program gets are the installed lightlab's, not
 # freeglut's or libGLU's (which may be on this machine too).
 execute_process(COMMAND ${CC} -E -H "${SRC}/tests/install/unchanged.c" ${flags}
