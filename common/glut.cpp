@@ -342,6 +342,10 @@ int glutGet(GLenum what) {
     case GLUT_INIT_WINDOW_HEIGHT: return g.request.height;
     case GLUT_INIT_DISPLAY_MODE: return static_cast<int>(g.request.mode);
     case GLUT_ELAPSED_TIME:
+        // Offscreen the clock is virtual and stands at 0: a frame that
+        // depends on the time is the same image on every run (a window has
+        // the real milliseconds since glutInit).
+        if (g.backend && g.backend->offscreen()) return 0;
         return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(
                                     std::chrono::steady_clock::now() - g.start)
                                     .count());

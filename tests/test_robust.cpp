@@ -83,6 +83,25 @@ TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
     }
 }
 
+TEST(Robust, OffscreenTimeIsVirtual) {
+    // clock-colour waits 50 ms, then clears to a grey of GLUT_ELAPSED_TIME:
+    // offscreen that is 0 on every backend and every run, so the image is
+    // black, byte for byte the same each time.
+    const std::string dir = lltest::fresh_dir("robust/virtual-time");
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        for (int run = 0; run < 2; run++) {
+            const std::string out = dir + "/" + backend + std::to_string(run) + ".png";
+            auto r = lltest::run({lltest::bin("clock-colour"), "--backend", backend, "--output", out});
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+            const ll::Image img = lltest::load(out);
+            long long lit = 0;
+            for (unsigned char v : img.rgb) lit += v != 0;
+            EXPECT_EQ(lit, 0) << out << ": the clock was not at 0";
+        }
+    }
+}
+
 TEST(Robust, OutOfMemoryIsASentence) {
     const std::string dir = lltest::fresh_dir("robust/memory");
     // 16384x16384 needs 1 GiB for the colour buffer alone; 1.5 GiB of address
