@@ -46,6 +46,8 @@ struct Glut {
     bool written = false;
     bool in_main_loop = false;
     Image frame;
+    int close_action = GLUT_ACTION_EXIT;  // glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE)
+    int cursor = GLUT_CURSOR_INHERIT;
 };
 
 // Never destroyed: a program may end with exit() anywhere (in a callback,
@@ -249,6 +251,74 @@ void glutMouseFunc(void (*func)(int, int, int, int)) { g.callbacks.mouse = func;
 void glutMotionFunc(void (*func)(int, int)) { g.callbacks.motion = func; }
 void glutIdleFunc(void (*func)(void)) { g.callbacks.idle = func; }
 
+void glutKeyboardUpFunc(void (*func)(unsigned char, int, int)) { g.callbacks.keyboard_up = func; }
+void glutSpecialUpFunc(void (*func)(int, int, int)) { g.callbacks.special_up = func; }
+void glutPassiveMotionFunc(void (*func)(int, int)) { g.callbacks.passive_motion = func; }
+void glutEntryFunc(void (*func)(int)) { g.callbacks.entry = func; }
+void glutVisibilityFunc(void (*func)(int)) { g.callbacks.visibility = func; }
+void glutCloseFunc(void (*func)(void)) { g.callbacks.close = func; }
+void glutWMCloseFunc(void (*func)(void)) { g.callbacks.close = func; }
+void glutMouseWheelFunc(void (*func)(int, int, int, int)) { g.callbacks.mouse_wheel = func; }
+void glutIgnoreKeyRepeat(int ignore) { g.callbacks.ignore_key_repeat = ignore != 0; }
+void glutSetKeyRepeat(int) {}  // freeglut: the X server's global setting; lightlab leaves it alone
+
+// The window calls: a windowed backend carries them out at once; offscreen
+// they change nothing (the image keeps its size).
+static void change_window(const std::function<void(WindowChange &)> &set) {
+    guarded([&] {
+        require_window("a glut window call");
+        WindowChange change;
+        set(change);
+        g.backend->change_window(change);
+    });
+}
+void glutSetWindowTitle(const char *title) {
+    change_window([&](WindowChange &c) { c.title = title ? title : "", c.set_title = true; });
+}
+void glutSetIconTitle(const char *) {}  // GLFW has no icon title; the window title stands
+void glutReshapeWindow(int width, int height) {
+    if (width <= 0 || height <= 0) return;  // freeglut ignores it too
+    change_window([&](WindowChange &c) { c.width = width, c.height = height; });
+}
+void glutPositionWindow(int x, int y) {
+    change_window([&](WindowChange &c) { c.move = true, c.x = x, c.y = y; });
+}
+void glutFullScreen(void) { change_window([](WindowChange &c) { c.fullscreen = 1; }); }
+void glutLeaveFullScreen(void) { change_window([](WindowChange &c) { c.fullscreen = 0; }); }
+void glutFullScreenToggle(void) {
+    change_window([](WindowChange &c) { c.fullscreen = g.backend->fullscreen() ? 0 : 1; });
+}
+void glutShowWindow(void) { change_window([](WindowChange &c) { c.show = 0; }); }
+void glutHideWindow(void) { change_window([](WindowChange &c) { c.show = 1; }); }
+void glutIconifyWindow(void) { change_window([](WindowChange &c) { c.show = 2; }); }
+void glutSetCursor(int cursor) {
+    g.cursor = cursor;
+    change_window([&](WindowChange &c) { c.cursor = cursor; });
+}
+void glutWarpPointer(int x, int y) {
+    change_window([&](WindowChange &c) { c.warp = true, c.warp_x = x, c.warp_y = y; });
+}
+// One window: its number is 1.
+int glutGetWindow(void) { return g.backend ? 1 : 0; }
+void glutSetWindow(int) {}
+void glutPostWindowRedisplay(int) { g.redisplay = true; }
+void glutDestroyWindow(int) {
+    // The one window goes: its close callback runs, then freeglut's close
+    // action: the program ends (GLUT_ACTION_EXIT, and always offscreen), or
+    // glutMainLoop returns to the program.
+    guarded([] {
+        require_window("glutDestroyWindow");
+        if (g.callbacks.close) g.callbacks.close();
+        if (g.close_action == GLUT_ACTION_EXIT || g.backend->offscreen() || !g.in_main_loop) leave(0);
+        g.leave = true;
+    });
+}
+void glutSetOption(GLenum what, int value) {
+    if (what == GLUT_ACTION_ON_WINDOW_CLOSE) g.close_action = value;
+    // Other freeglut options (GLUT_RENDERING_CONTEXT, multisampling, ...)
+    // have no effect on lightlab's one context.
+}
+
 void glutTimerFunc(unsigned int millis, void (*func)(int), int value) {
     if (!func) return;
     g.timers.push_back({std::chrono::steady_clock::now() + std::chrono::milliseconds(millis), func, value});
@@ -265,6 +335,20 @@ void glutSwapBuffers(void) {
 }
 
 void glutLeaveMainLoop(void) { g.leave = true; }
+
+void glutMainLoopEvent(void) {
+    // Offscreen: what glutMainLoop does (the first frame, saved, the end).
+    // In a window: one pass of the loop.
+    guarded([] {
+        require_window("glutMainLoopEvent");
+        if (g.backend->offscreen()) return glutMainLoop();
+        Callbacks cb = g.callbacks;
+        if (!g.backend->run_once(cb, g.redisplay, g.leave)) {
+            if (g.callbacks.close) g.callbacks.close();
+            if (g.close_action == GLUT_ACTION_EXIT) leave(0);
+        }
+    });
+}
 
 void glutMainLoop(void) {
     guarded([] {
@@ -321,7 +405,9 @@ void glutMainLoop(void) {
             g.captured = false;
             return false;
         });
-        leave(0);
+        // The window closed, or glutLeaveMainLoop: freeglut's close action.
+        g.in_main_loop = false;
+        if (g.close_action == GLUT_ACTION_EXIT) leave(0);
     });
 }
 
@@ -341,6 +427,11 @@ int glutGet(GLenum what) {
     case GLUT_INIT_WINDOW_WIDTH: return g.request.width;
     case GLUT_INIT_WINDOW_HEIGHT: return g.request.height;
     case GLUT_INIT_DISPLAY_MODE: return static_cast<int>(g.request.mode);
+    case GLUT_ACTION_ON_WINDOW_CLOSE: return g.close_action;
+    case GLUT_VERSION: return 30400;  // freeglut 3.4's behaviour
+    case GLUT_FULL_SCREEN: return g.backend && g.backend->fullscreen() ? 1 : 0;
+    case GLUT_INIT_STATE: return g.initialised ? 1 : 0;
+    case GLUT_WINDOW_CURSOR: return g.cursor;
     case GLUT_ELAPSED_TIME:
         // Offscreen the clock is virtual and stands at 0: a frame that
         // depends on the time is the same image on every run (a window has

@@ -119,6 +119,29 @@ struct Callbacks {
     void (*mouse)(int, int, int, int) = nullptr;
     void (*motion)(int, int) = nullptr;
     void (*idle)(void) = nullptr;
+    void (*keyboard_up)(unsigned char, int, int) = nullptr;
+    void (*special_up)(int, int, int) = nullptr;
+    void (*passive_motion)(int, int) = nullptr;
+    void (*entry)(int) = nullptr;
+    void (*visibility)(int) = nullptr;
+    void (*close)(void) = nullptr;
+    void (*mouse_wheel)(int, int, int, int) = nullptr;
+    bool ignore_key_repeat = false;  // glutIgnoreKeyRepeat
+};
+
+// What the program asked of its window (freeglut's window calls); a
+// windowed backend carries it out at the next pass of its loop.
+struct WindowChange {
+    std::string title;
+    bool set_title = false;
+    int width = 0, height = 0;  // > 0: glutReshapeWindow
+    bool move = false;
+    int x = 0, y = 0;           // glutPositionWindow
+    int fullscreen = -1;        // 1 enter, 0 leave, -1 no change
+    int show = -1;              // 0 show, 1 hide, 2 iconify
+    int cursor = -1;            // GLUT_CURSOR_*
+    bool warp = false;
+    int warp_x = 0, warp_y = 0;
 };
 
 class Backend {
@@ -144,6 +167,13 @@ public:
     }
     // Keyboard modifiers during the current callback (GLUT_ACTIVE_*).
     virtual int modifiers() const { return 0; }
+    // Windowed backends: carry out the program's window calls (title,
+    // size, position, full screen, show/hide, cursor), and say whether the
+    // window is full screen now.
+    virtual void change_window(WindowChange &change) { change = WindowChange(); }
+    virtual bool fullscreen() const { return false; }
+    // One pass of run_loop (glutMainLoopEvent); false once the window closed.
+    virtual bool run_once(Callbacks &, bool &redisplay, bool &leave) { (void)redisplay; (void)leave; return true; }
 };
 
 // Each returns nullptr when this build has no such backend.

@@ -10,6 +10,7 @@
  * The keyboard function is lightlab's addition; the rest is the slide.
  */
 #include <lightlab/glut.h>
+#include <stdlib.h> /* exit, for Esc (lightlab's addition) */
 
 void init(void)
 {
@@ -51,10 +52,11 @@ void lighting(void)
     glShadeModel(GL_FLAT);
 }
 
-//troca entre GL_FLAT e GL_SMOOTH com a tecla s (lightlab's addition)
+//troca entre GL_FLAT e GL_SMOOTH com a tecla s; Esc termina (lightlab's addition)
 void keyboard(unsigned char key, int x, int y)
 {
     GLint model;
+    if (key == 27) exit(0);
     if (key != 's' && key != 'S') return;
     glGetIntegerv(GL_SHADE_MODEL, &model);
     glShadeModel(model == GL_FLAT ? GL_SMOOTH : GL_FLAT);

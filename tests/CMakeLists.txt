@@ -195,11 +195,23 @@ add_test(NAME cli.missing-gl-call
 set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli)
 
 # --- hostile programs: what a program may do to the runtime -------------------
-set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour)
+set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events)
 foreach(p ${LIGHTLAB_HOSTILE_PROGRAMS})
   add_executable(${p} hostile/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
 endforeach()
+# freeglut's callbacks and window calls in a real window, driven by xdotool.
+if("glfw" IN_LIST LIGHTLAB_BACKENDS)
+  find_program(XDOTOOL xdotool)
+  if(NOT XDOTOOL)
+    message(FATAL_ERROR "lightlab's tests drive a window with xdotool: install xdotool (ci/setup does)")
+  endif()
+  lightlab_xvfb(XVFB_WINDOW)
+  add_test(NAME window.freeglut-events
+           COMMAND ${XVFB_WINDOW} ${CMAKE_CURRENT_SOURCE_DIR}/window-events.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_BINARY_DIR}/test-output/window-events)
+  set_tests_properties(window.freeglut-events PROPERTIES LABELS demo)
+endif()
 add_executable(test_robust test_robust.cpp)
 target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_main)
 add_dependencies(test_robust ${LIGHTLAB_HOSTILE_PROGRAMS} spotlight lightlab-diff)

@@ -83,6 +83,26 @@ TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
     }
 }
 
+TEST(Robust, FreeglutCallsOffscreen) {
+    // freeglut's other callbacks and window calls are accepted offscreen:
+    // nothing fires, the frame is written, and the program ends (its own
+    // glutMainLoopEvent loop too, which runs what glutMainLoop runs).
+    const std::string dir = lltest::fresh_dir("robust/freeglut-calls");
+    for (const std::string mode : {"main-loop", "event-loop"}) {
+        SCOPED_TRACE(mode);
+        const std::string out = dir + "/" + mode + ".png";
+        auto r = lltest::run({lltest::bin("freeglut-events"), mode, "--backend", "osmesa", "--output", out});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(r.out, "window 1, close action 1\n");  // no event line: offscreen has no events
+        EXPECT_TRUE(r.err.empty()) << r.err;
+        const ll::Image img = lltest::load(out);
+        ASSERT_EQ(img.width, 64);
+        EXPECT_EQ(img.rgb[0], 0);
+        EXPECT_EQ(img.rgb[1], 128);
+        EXPECT_EQ(img.rgb[2], 255);
+    }
+}
+
 TEST(Robust, OffscreenTimeIsVirtual) {
     // clock-colour waits 50 ms, then clears to a grey of GLUT_ELAPSED_TIME:
     // offscreen that is 0 on every backend and every run, so the image is

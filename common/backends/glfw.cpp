@@ -3,7 +3,9 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <map>
 
 namespace ll {
 namespace {
@@ -73,42 +75,110 @@ public:
         glfwSetCharCallback(window_, on_char);
         glfwSetMouseButtonCallback(window_, on_mouse_button);
         glfwSetCursorPosCallback(window_, on_cursor);
+        glfwSetScrollCallback(window_, on_scroll);
+        glfwSetCursorEnterCallback(window_, on_enter);
+        glfwSetWindowIconifyCallback(window_, on_iconify);
     }
 
     void run_loop(Callbacks &cb, bool &redisplay, bool &leave,
                   const std::function<bool(bool)> &tick) override {
-        cb_ = &cb;
-        redisplay_ = &redisplay;
-        resized_ = true;
-        while (!glfwWindowShouldClose(window_) && !leave) {
+        while (!leave) {
             bool displayed = false;
-            if (resized_) {
-                resized_ = false;
-                int w = 0, h = 0;
-                size(&w, &h);
-                if (cb.reshape)
-                    cb.reshape(w, h);
-                else
-                    gl.Viewport(0, 0, w, h);
-                redisplay = true;
-            }
-            if (redisplay) {
-                redisplay = false;
-                cb.display();
-                displayed = true;
-            }
+            if (!step(cb, redisplay, &displayed)) break;
             if (tick(displayed)) return;
-            if (cb.idle) {
-                glfwPollEvents();
-                cb.idle();
-            } else {
-                // Wake at least every 10 ms so that glutTimerFunc timers fire.
-                glfwWaitEventsTimeout(0.01);
-            }
+            wait(cb);
         }
     }
 
+    bool run_once(Callbacks &cb, bool &redisplay, bool &leave) override {
+        (void)leave;
+        bool displayed = false;
+        glfwPollEvents();
+        return step(cb, redisplay, &displayed);
+    }
+
+    bool fullscreen() const override { return glfwGetWindowMonitor(window_) != nullptr; }
+
+    void change_window(WindowChange &c) override {
+        if (c.set_title) glfwSetWindowTitle(window_, c.title.c_str());
+        if (c.width > 0 && c.height > 0) glfwSetWindowSize(window_, c.width, c.height);
+        if (c.move) glfwSetWindowPos(window_, c.x, c.y);
+        if (c.fullscreen == 1 && !fullscreen()) {
+            glfwGetWindowPos(window_, &saved_x_, &saved_y_);
+            glfwGetWindowSize(window_, &saved_w_, &saved_h_);
+            if (GLFWmonitor *m = glfwGetPrimaryMonitor()) {
+                const GLFWvidmode *mode = glfwGetVideoMode(m);
+                glfwSetWindowMonitor(window_, m, 0, 0, mode->width, mode->height, mode->refreshRate);
+            }
+        } else if (c.fullscreen == 0 && fullscreen()) {
+            glfwSetWindowMonitor(window_, nullptr, saved_x_, saved_y_, saved_w_, saved_h_, GLFW_DONT_CARE);
+        }
+        if (c.show == 0) glfwShowWindow(window_);
+        if (c.show == 1) glfwHideWindow(window_);
+        if (c.show == 2) glfwIconifyWindow(window_);
+        if (c.cursor >= 0) {
+            // GLUT's cursors as the nearest of GLFW's standard ones.
+            if (cursor_) glfwDestroyCursor(cursor_);
+            cursor_ = nullptr;
+            int shape = 0;
+            switch (c.cursor) {
+            case GLUT_CURSOR_TEXT: shape = GLFW_IBEAM_CURSOR; break;
+            case GLUT_CURSOR_CROSSHAIR: case GLUT_CURSOR_FULL_CROSSHAIR: shape = GLFW_CROSSHAIR_CURSOR; break;
+            case GLUT_CURSOR_UP_DOWN: shape = GLFW_VRESIZE_CURSOR; break;
+            case GLUT_CURSOR_LEFT_RIGHT: shape = GLFW_HRESIZE_CURSOR; break;
+            case GLUT_CURSOR_INFO: shape = GLFW_HAND_CURSOR; break;
+            default: break;
+            }
+            if (shape) cursor_ = glfwCreateStandardCursor(shape);
+            glfwSetCursor(window_, cursor_);
+            glfwSetInputMode(window_, GLFW_CURSOR, c.cursor == GLUT_CURSOR_NONE ? GLFW_CURSOR_HIDDEN : GLFW_CURSOR_NORMAL);
+        }
+        if (c.warp) glfwSetCursorPos(window_, c.warp_x, c.warp_y);
+        c = WindowChange();
+    }
+
 private:
+    // One pass: the reshape and display the window needs. False once the
+    // window was closed (its close callback has then run).
+    bool step(Callbacks &cb, bool &redisplay, bool *displayed) {
+        cb_ = &cb;
+        redisplay_ = &redisplay;
+        if (!shown_) {
+            shown_ = true;
+            resized_ = true;
+            if (cb.visibility) cb.visibility(GLUT_VISIBLE);
+        }
+        if (glfwWindowShouldClose(window_)) {
+            if (!closed_ && cb.close) cb.close();
+            closed_ = true;
+            return false;
+        }
+        if (resized_) {
+            resized_ = false;
+            int w = 0, h = 0;
+            size(&w, &h);
+            if (cb.reshape)
+                cb.reshape(w, h);
+            else
+                gl.Viewport(0, 0, w, h);
+            redisplay = true;
+        }
+        if (redisplay) {
+            redisplay = false;
+            cb.display();
+            *displayed = true;
+        }
+        return true;
+    }
+    void wait(Callbacks &cb) {
+        if (cb.idle) {
+            glfwPollEvents();
+            cb.idle();
+        } else {
+            // Wake at least every 10 ms so that glutTimerFunc timers fire.
+            glfwWaitEventsTimeout(0.01);
+        }
+    }
     static GlfwBackend *self(GLFWwindow *w) {
         return static_cast<GlfwBackend *>(glfwGetWindowUserPointer(w));
     }
@@ -131,40 +201,94 @@ private:
 
     // Keys that produce no character reach GLUT as glutSpecialFunc keys, or
     // as their ASCII control code (Esc 27, Enter 13, Tab 9, Backspace 8, Delete 127).
-    static void on_key(GLFWwindow *w, int key, int, int action, int mods) {
-        GlfwBackend *b = self(w);
-        if (action == GLFW_RELEASE || !b->cb_) return;
-        b->set_modifiers(mods);
-        int special = -1;
+    // GLUT's special key for a GLFW key, or -1.
+    static int special_key(int key) {
         switch (key) {
-        case GLFW_KEY_ESCAPE:
-            b->keyboard(27);
-            glfwSetWindowShouldClose(w, GLFW_TRUE);  // Esc ends every lightlab program
-            return;
-        case GLFW_KEY_ENTER: b->keyboard(13); return;
-        case GLFW_KEY_TAB: b->keyboard(9); return;
-        case GLFW_KEY_BACKSPACE: b->keyboard(8); return;
-        case GLFW_KEY_DELETE: b->keyboard(127); return;
-        case GLFW_KEY_LEFT: special = GLUT_KEY_LEFT; break;
-        case GLFW_KEY_RIGHT: special = GLUT_KEY_RIGHT; break;
-        case GLFW_KEY_UP: special = GLUT_KEY_UP; break;
-        case GLFW_KEY_DOWN: special = GLUT_KEY_DOWN; break;
-        case GLFW_KEY_PAGE_UP: special = GLUT_KEY_PAGE_UP; break;
-        case GLFW_KEY_PAGE_DOWN: special = GLUT_KEY_PAGE_DOWN; break;
-        case GLFW_KEY_HOME: special = GLUT_KEY_HOME; break;
-        case GLFW_KEY_END: special = GLUT_KEY_END; break;
-        case GLFW_KEY_INSERT: special = GLUT_KEY_INSERT; break;
-        default:
-            if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) special = GLUT_KEY_F1 + (key - GLFW_KEY_F1);
-        }
-        if (special >= 0 && b->cb_->special) {
-            int x, y;
-            b->cursor(&x, &y);
-            b->cb_->special(special, x, y);
+        case GLFW_KEY_LEFT: return GLUT_KEY_LEFT;
+        case GLFW_KEY_RIGHT: return GLUT_KEY_RIGHT;
+        case GLFW_KEY_UP: return GLUT_KEY_UP;
+        case GLFW_KEY_DOWN: return GLUT_KEY_DOWN;
+        case GLFW_KEY_PAGE_UP: return GLUT_KEY_PAGE_UP;
+        case GLFW_KEY_PAGE_DOWN: return GLUT_KEY_PAGE_DOWN;
+        case GLFW_KEY_HOME: return GLUT_KEY_HOME;
+        case GLFW_KEY_END: return GLUT_KEY_END;
+        case GLFW_KEY_INSERT: return GLUT_KEY_INSERT;
+        default: return key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12 ? GLUT_KEY_F1 + (key - GLFW_KEY_F1) : -1;
         }
     }
+    // The ASCII control code of a key that types no character, or -1.
+    static int control_code(int key) {
+        switch (key) {
+        case GLFW_KEY_ESCAPE: return 27;
+        case GLFW_KEY_ENTER: return 13;
+        case GLFW_KEY_TAB: return 9;
+        case GLFW_KEY_BACKSPACE: return 8;
+        case GLFW_KEY_DELETE: return 127;
+        default: return -1;
+        }
+    }
+
+    // Keys that produce no character reach GLUT as glutSpecialFunc keys, or
+    // as their ASCII control code (Esc 27, Enter 13, Tab 9, Backspace 8,
+    // Delete 127). A key's release reaches glutKeyboardUpFunc or
+    // glutSpecialUpFunc with what its press gave. Esc ends the program only
+    // when the program has no keyboard callback (else the program decides).
+    static void on_key(GLFWwindow *w, int key, int, int action, int mods) {
+        GlfwBackend *b = self(w);
+        if (!b->cb_) return;
+        b->set_modifiers(mods);
+        b->repeat_ = action == GLFW_REPEAT;
+        if (b->repeat_ && b->cb_->ignore_key_repeat) return;
+        int x, y;
+        b->cursor(&x, &y);
+        const int code = control_code(key), special = special_key(key);
+        if (action == GLFW_RELEASE) {
+            int typed = code;
+            if (typed < 0) {
+                auto it = b->typed_.find(key);
+                if (it != b->typed_.end()) typed = it->second;
+            }
+            if (typed >= 0 && b->cb_->keyboard_up) b->cb_->keyboard_up(static_cast<unsigned char>(typed), x, y);
+            if (special >= 0 && b->cb_->special_up) b->cb_->special_up(special, x, y);
+            return;
+        }
+        b->last_key_ = key;
+        if (code >= 0) {
+            if (b->cb_->keyboard) b->keyboard(static_cast<unsigned char>(code));
+            else if (code == 27) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Esc ends a program that has no keys
+            return;
+        }
+        if (special >= 0 && b->cb_->special) b->cb_->special(special, x, y);
+    }
     static void on_char(GLFWwindow *w, unsigned int codepoint) {
-        if (codepoint < 256) self(w)->keyboard(static_cast<unsigned char>(codepoint));
+        GlfwBackend *b = self(w);
+        if (codepoint >= 256) return;
+        if (b->repeat_ && b->cb_ && b->cb_->ignore_key_repeat) return;
+        b->typed_[b->last_key_] = static_cast<int>(codepoint);  // for its release
+        b->keyboard(static_cast<unsigned char>(codepoint));
+    }
+    static void on_scroll(GLFWwindow *w, double, double dy) {
+        GlfwBackend *b = self(w);
+        if (!b->cb_ || dy == 0) return;
+        int x, y;
+        b->cursor(&x, &y);
+        const int direction = dy > 0 ? 1 : -1;
+        for (int k = 0; k < static_cast<int>(std::abs(dy) + 0.5); k++) {
+            if (b->cb_->mouse_wheel) {
+                b->cb_->mouse_wheel(0, direction, x, y);
+            } else if (b->cb_->mouse) {  // freeglut: the wheel is buttons 3 (up) and 4 (down)
+                b->cb_->mouse(direction > 0 ? 3 : 4, GLUT_DOWN, x, y);
+                b->cb_->mouse(direction > 0 ? 3 : 4, GLUT_UP, x, y);
+            }
+        }
+    }
+    static void on_enter(GLFWwindow *w, int entered) {
+        GlfwBackend *b = self(w);
+        if (b->cb_ && b->cb_->entry) b->cb_->entry(entered ? GLUT_ENTERED : GLUT_LEFT);
+    }
+    static void on_iconify(GLFWwindow *w, int iconified) {
+        GlfwBackend *b = self(w);
+        if (b->cb_ && b->cb_->visibility) b->cb_->visibility(iconified ? GLUT_NOT_VISIBLE : GLUT_VISIBLE);
     }
     static void on_mouse_button(GLFWwindow *w, int button, int action, int mods) {
         GlfwBackend *b = self(w);
@@ -183,8 +307,10 @@ private:
     }
     static void on_cursor(GLFWwindow *w, double x, double y) {
         GlfwBackend *b = self(w);
-        if (b->buttons_down_ > 0 && b->cb_ && b->cb_->motion)
-            b->cb_->motion(static_cast<int>(x), static_cast<int>(y));
+        if (!b->cb_) return;
+        if (b->buttons_down_ > 0 && b->cb_->motion) b->cb_->motion(static_cast<int>(x), static_cast<int>(y));
+        if (b->buttons_down_ == 0 && b->cb_->passive_motion)
+            b->cb_->passive_motion(static_cast<int>(x), static_cast<int>(y));
     }
 
     GLFWwindow *window_ = nullptr;
@@ -193,6 +319,11 @@ private:
     bool resized_ = false;
     int buttons_down_ = 0;
     int modifiers_ = 0;
+    bool shown_ = false, closed_ = false, repeat_ = false;
+    int last_key_ = 0;
+    std::map<int, int> typed_;  // GLFW key -> the character its press typed
+    GLFWcursor *cursor_ = nullptr;
+    int saved_x_ = 0, saved_y_ = 0, saved_w_ = 0, saved_h_ = 0;  // before full screen
 };
 
 }  // namespace

@@ -76,6 +76,38 @@ extern "C" {
 #define GLUT_INIT_DISPLAY_MODE 0x01F8
 #define GLUT_ELAPSED_TIME 0x02BC
 
+/* freeglut's: entry, visibility, window close, cursors, key repeat, glutGet */
+#define GLUT_LEFT 0x0000
+#define GLUT_ENTERED 0x0001
+#define GLUT_NOT_VISIBLE 0x0000
+#define GLUT_VISIBLE 0x0001
+#define GLUT_ACTION_EXIT 0
+#define GLUT_ACTION_GLUTMAINLOOP_RETURNS 1
+#define GLUT_ACTION_CONTINUE_EXECUTION 2
+#define GLUT_ACTION_ON_WINDOW_CLOSE 0x01F9
+#define GLUT_VERSION 0x01FC
+#define GLUT_FULL_SCREEN 0x01FF
+#define GLUT_INIT_STATE 0x007C
+#define GLUT_WINDOW_CURSOR 0x007A
+#define GLUT_CURSOR_RIGHT_ARROW 0x0000
+#define GLUT_CURSOR_LEFT_ARROW 0x0001
+#define GLUT_CURSOR_INFO 0x0002
+#define GLUT_CURSOR_DESTROY 0x0003
+#define GLUT_CURSOR_HELP 0x0004
+#define GLUT_CURSOR_CYCLE 0x0005
+#define GLUT_CURSOR_SPRAY 0x0006
+#define GLUT_CURSOR_WAIT 0x0007
+#define GLUT_CURSOR_TEXT 0x0008
+#define GLUT_CURSOR_CROSSHAIR 0x0009
+#define GLUT_CURSOR_UP_DOWN 0x000A
+#define GLUT_CURSOR_LEFT_RIGHT 0x000B
+#define GLUT_CURSOR_INHERIT 0x0064
+#define GLUT_CURSOR_NONE 0x0065
+#define GLUT_CURSOR_FULL_CROSSHAIR 0x0066
+#define GLUT_KEY_REPEAT_OFF 0x0000
+#define GLUT_KEY_REPEAT_ON 0x0001
+#define GLUT_KEY_REPEAT_DEFAULT 0x0002
+
 /* glutGetModifiers */
 #define GLUT_ACTIVE_SHIFT 0x0001
 #define GLUT_ACTIVE_CTRL 0x0002
@@ -98,6 +130,43 @@ void glutMouseFunc(void (*func)(int button, int state, int x, int y));
 void glutMotionFunc(void (*func)(int x, int y));
 void glutIdleFunc(void (*func)(void));
 void glutTimerFunc(unsigned int millis, void (*func)(int value), int value);
+
+/* freeglut's other callbacks. In a window (--backend glfw) they fire as
+ * freeglut fires them; offscreen there are no events, and they never fire.
+ * The mouse wheel reaches glutMouseWheelFunc, or else glutMouseFunc as
+ * buttons 3 (up) and 4 (down), as in freeglut. */
+void glutKeyboardUpFunc(void (*func)(unsigned char key, int x, int y));
+void glutSpecialUpFunc(void (*func)(int key, int x, int y));
+void glutPassiveMotionFunc(void (*func)(int x, int y));
+void glutEntryFunc(void (*func)(int state));
+void glutVisibilityFunc(void (*func)(int state));
+void glutCloseFunc(void (*func)(void));
+void glutWMCloseFunc(void (*func)(void));
+void glutMouseWheelFunc(void (*func)(int wheel, int direction, int x, int y));
+
+/* The window. Offscreen each is accepted and changes nothing (the image has
+ * the size of --size, else glutInitWindowSize); glutMainLoopEvent there runs
+ * what glutMainLoop runs: the first frame, saved, and the program ends. */
+void glutSetWindowTitle(const char *title);
+void glutSetIconTitle(const char *title);
+void glutReshapeWindow(int width, int height);
+void glutPositionWindow(int x, int y);
+void glutFullScreen(void);
+void glutLeaveFullScreen(void);
+void glutFullScreenToggle(void);
+void glutShowWindow(void);
+void glutHideWindow(void);
+void glutIconifyWindow(void);
+void glutSetCursor(int cursor);
+void glutWarpPointer(int x, int y);
+void glutIgnoreKeyRepeat(int ignore);
+void glutSetKeyRepeat(int repeatMode);
+int glutGetWindow(void);
+void glutSetWindow(int window);
+void glutDestroyWindow(int window);
+void glutPostWindowRedisplay(int window);
+void glutSetOption(GLenum what, int value);
+void glutMainLoopEvent(void);
 
 /* The loop */
 void glutPostRedisplay(void);
