@@ -56,6 +56,11 @@ const std::vector<Quirk> &quirk_table() {
          "draws it as glBegin(GL_QUADS): under GL_FLAT its colour is the last corner's, (x1, y2), and it "
          "joins a GL_QUADS draw before or after it",
          "22.3 (Debian 12)"},
+        {QuirkId::SignedArrayNormalization, "signed-array-normalization", "2.8, Table 2.9",
+         "a colour or normal array of GL_BYTE, GL_SHORT or GL_INT maps c to (2c + 1) / (2^b - 1)",
+         "maps it to max(c / (2^(b-1) - 1), -1), GL 4.2's rule (a GL_BYTE colour of 33 is 66/255, not 67/255), "
+         "while glColor3b and glNormal3b keep GL 2.1's",
+         "22.3 (Debian 12)"},
     };
     return table;
 }

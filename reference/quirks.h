@@ -15,6 +15,7 @@ enum class QuirkId {
     ScalarCallVectorPname,   // glLightf / glMaterialf / glLightModelf take a vector pname
     LineLoopLosesVertex,     // a line loop split twice in a row loses its last vertex
     RectAsQuads,             // glRect draws GL_QUADS, not GL_POLYGON
+    SignedArrayNormalization,  // signed colour/normal arrays: c / (2^(b-1) - 1), GL 4.2's rule
 };
 
 struct Quirk {

@@ -13,8 +13,22 @@ namespace ll::ref {
 
 namespace {
 
-// Reads component `i` of element `index` of a client array as float.
-float fetch(const ClientArray &a, GLint index, int i, int components) {
+// Reads component `i` of element `index` of a client array as float. A
+// colour or normal array (`normalized`) maps its integers to [0, 1] or
+// [-1, 1]: unsigned c / (2^b - 1); signed (2c + 1) / (2^b - 1) by GL 2.1's
+// Table 2.9, or, with quirk signed-array-normalization, max(c / (2^(b-1) -
+// 1), -1) as Mesa's llvmpipe does (GL 4.2's rule; measured: a GL_BYTE colour
+// of 33 is 66/255 on llvmpipe, 67/255 by GL 2.1; Mesa's glColor3b keeps GL
+// 2.1's).
+float snorm(double c, double max) {
+    if (quirk(QuirkId::SignedArrayNormalization)) {
+        const float q = std::max(static_cast<float>(c) * (1.0f / static_cast<float>(max)), -1.0f);
+        if (q != static_cast<float>((2 * c + 1) / (2 * max + 1))) quirk_applied(QuirkId::SignedArrayNormalization);
+        return q;
+    }
+    return static_cast<float>((2 * c + 1) / (2 * max + 1));
+}
+float fetch(const ClientArray &a, GLint index, int i, int components, bool normalized = false) {
     const int type_size = a.type == GL_DOUBLE ? 8 : a.type == GL_FLOAT || a.type == GL_INT || a.type == GL_UNSIGNED_INT ? 4
                           : a.type == GL_SHORT || a.type == GL_UNSIGNED_SHORT ? 2 : 1;
     const GLsizei stride = a.stride ? a.stride : components * type_size;
@@ -26,10 +40,21 @@ float fetch(const ClientArray &a, GLint index, int i, int components) {
     switch (a.type) {
     case GL_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
     case GL_DOUBLE: { double v; std::memcpy(&v, p, 8); return static_cast<float>(v); }
-    case GL_INT: { GLint v; std::memcpy(&v, p, 4); return static_cast<float>(v); }
-    case GL_SHORT: { GLshort v; std::memcpy(&v, p, 2); return static_cast<float>(v); }
+    case GL_INT: {
+        GLint v;
+        std::memcpy(&v, p, 4);
+        return normalized ? snorm(v, 2147483647.0) : static_cast<float>(v);
+    }
+    case GL_SHORT: {
+        GLshort v;
+        std::memcpy(&v, p, 2);
+        return normalized ? snorm(v, 32767.0) : static_cast<float>(v);
+    }
     case GL_UNSIGNED_BYTE: return static_cast<float>(*reinterpret_cast<const GLubyte *>(p)) / 255.0f;
-    case GL_BYTE: return static_cast<float>(*reinterpret_cast<const GLbyte *>(p));
+    case GL_BYTE: {
+        const GLbyte v = *reinterpret_cast<const GLbyte *>(p);
+        return normalized ? snorm(v, 127.0) : static_cast<float>(v);
+    }
     case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, p, 2); return static_cast<float>(v) / 65535.0f; }
     case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, p, 4); return static_cast<float>(v) / 4294967295.0f; }
     default: return 0;
@@ -74,11 +99,11 @@ void submit_vertex(Context &ctx, const Vec4 &position) {
 // current normal and colour.
 static void load_current_values(Context &ctx, GLint index) {
     if (ctx.normal_array.enabled)
-        for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3);
+        for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3, true);
     if (ctx.color_array.enabled) {
         const int n = ctx.color_array.size;
         Vec4 c{0, 0, 0, 1};
-        for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n);
+        for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n, true);
         set_current_color(ctx, c);
     }
 }

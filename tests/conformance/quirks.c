@@ -20,14 +20,17 @@
  *   4 rect-as-quads: a lit glRectf under GL_FLAT: §2.10 makes it a
  *     GL_POLYGON, coloured by its first corner's lighting (bottom left); Mesa
  *     draws GL_QUADS, coloured by the last corner's (top left).
- * Panels 5 to 7 are where Mesa was said to depart and Mesa 22.3 does not
- * (measured: all four modes agree there); panel 8 is empty:
- *   5 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *   5 signed-array-normalization: four bands coloured by a GL_BYTE colour
+ *     array: Table 2.9 maps 33 to 67/255; Mesa's arrays map it to 66/255
+ *     (GL 4.2's rule), one step darker in every channel but a few.
+ * Panels 6 to 8 are where Mesa was said to depart and Mesa 22.3 does not
+ * (measured: all four modes agree there):
+ *   6 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   6 a glColor and a glMaterial new to the vertex format in the middle of
+ *   7 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
  *     the loop, and Mesa does;
- *   7 a glNormal and a glColor new to the vertex format after the second
+ *   8 a glNormal and a glColor new to the vertex format after the second
  *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
@@ -99,6 +102,30 @@ void display(void)
     }
 
     panel(4);
+    {
+        /* Colours from a GL_BYTE array: four bands, a triangle pair each. */
+        static const GLfloat corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+        static GLfloat quad[6 * 4 * 2];
+        static GLbyte colors[6 * 4 * 3];
+        int band, v;
+        for (band = 0; band < 4; band++)
+            for (v = 0; v < 6; v++) {
+                quad[(band * 6 + v) * 2] = corners[v * 2];
+                quad[(band * 6 + v) * 2 + 1] = -1.0f + (band + (corners[v * 2 + 1] + 1.0f) / 2.0f) * 0.5f;
+                colors[(band * 6 + v) * 3] = (GLbyte)(33 + 30 * band);
+                colors[(band * 6 + v) * 3 + 1] = (GLbyte)(100 - 20 * band);
+                colors[(band * 6 + v) * 3 + 2] = (GLbyte)(17 * band + 5);
+            }
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, quad);
+        glColorPointer(3, GL_BYTE, 0, colors);
+        glDrawArrays(GL_TRIANGLES, 0, 24);
+        glDisableClientState(GL_COLOR_ARRAY);
+        glDisableClientState(GL_VERTEX_ARRAY);
+    }
+
+    panel(5);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -119,7 +146,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(5);
+    panel(6);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -142,7 +169,7 @@ void display(void)
     glEnd();
     glDisable(GL_LIGHTING);
 
-    panel(6);
+    panel(7);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 3 */
     glBegin(GL_LINE_LOOP);
