@@ -20,24 +20,6 @@ void APIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { grec_Scalef(x, y, z); 
 
 int main(void)
 {
-    GLUquadric *q = gluNewQuadric();
-#define SHAPE(name, call) grec_case(name, style, normals, orientation, texture); call; grec_end();
-#define SETTING(s, n, o, t)                                                      \
-    {                                                                            \
-        const GLenum style = s, normals = n, orientation = o;                    \
-        const GLboolean texture = t;                                             \
-        gluQuadricDrawStyle(q, style);                                           \
-        gluQuadricNormals(q, normals);                                           \
-        gluQuadricOrientation(q, orientation);                                   \
-        gluQuadricTexture(q, texture);                                           \
-        LL_QUADRIC_SHAPES(SHAPE)                                                 \
-    }
-    LL_QUADRIC_SETTINGS(SETTING)
-    gluDeleteQuadric(q);
-    {
-        GLint v[4] = {0, 0, 640, 480};
-#define PICK(name, call) grec_case(name, 0, 0, 0, 0); call; grec_end();
-        LL_PICK_CASES(PICK)
-    }
+    LL_RUN_GLU_CASES();
     return 0;
 }

@@ -25,4 +25,28 @@
     X("gluPartialDisk(0.25, 1.0, 6, 2, 10, 400)", gluPartialDisk(q, 0.25, 1.0, 6, 2, 10.0, 400.0)) \
     X("gluPartialDisk(0.0, 1.0, 6, 2, 0, 360)", gluPartialDisk(q, 0.0, 1.0, 6, 2, 0.0, 360.0))
 
+/* Runs every case of LL_QUADRIC_SHAPES under every LL_QUADRIC_SETTINGS,
+ * then LL_PICK_CASES (glu_recorder.h), recording each; both trace programs
+ * run exactly this. */
+#define LL_RUN_GLU_CASES()                                                       \
+    do {                                                                         \
+        GLUquadric *q = gluNewQuadric();                                         \
+        GLint v[4] = {0, 0, 640, 480};                                           \
+        LL_QUADRIC_SETTINGS(LL_GLU_SETTING)                                      \
+        gluDeleteQuadric(q);                                                     \
+        LL_PICK_CASES(LL_GLU_PICK)                                               \
+    } while (0)
+#define LL_GLU_SHAPE(name, call) grec_case(name, style, normals, orientation, texture); call; grec_end();
+#define LL_GLU_SETTING(s, n, o, t)                                               \
+    {                                                                            \
+        const GLenum style = s, normals = n, orientation = o;                    \
+        const GLboolean texture = t;                                             \
+        gluQuadricDrawStyle(q, style);                                           \
+        gluQuadricNormals(q, normals);                                           \
+        gluQuadricOrientation(q, orientation);                                   \
+        gluQuadricTexture(q, texture);                                           \
+        LL_QUADRIC_SHAPES(LL_GLU_SHAPE)                                          \
+    }
+#define LL_GLU_PICK(name, call) grec_case(name, 0, 0, 0, 0); call; grec_end();
+
 #endif
