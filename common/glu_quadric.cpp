@@ -44,9 +44,12 @@ void quadric_error(GLUquadric *q, GLenum error) {
 
 float f(double v) { return static_cast<float>(v); }
 
-// sin and cos of an angle rounded to float, stored as float.
-float fsin(float angle) { return f(std::sin(static_cast<double>(angle))); }
-float fcos(float angle) { return f(std::cos(static_cast<double>(angle))); }
+// scale times the sin and cos of an angle rounded to float: the products in
+// double, stored as float (libGLU's tables; a scale of 1 or -1 is exact).
+void polar(double scale, float angle, float *sin_out, float *cos_out) {
+    *sin_out = f(scale * std::sin(static_cast<double>(angle)));
+    *cos_out = f(scale * std::cos(static_cast<double>(angle)));
+}
 
 void begin(GLenum mode) { ll::gl.Begin(mode); }
 void end() { ll::gl.End(); }
@@ -115,10 +118,9 @@ void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
     // lightlab fills them, so they are the GLU_LINE and GLU_SMOOTH ones.
     const bool need2 = normals == GLU_SMOOTH || (normals == GLU_FLAT && style != GLU_FILL);
     const bool need3 = normals == GLU_FLAT && style != GLU_POINT;
+    const double sign = outside ? 1.0 : -1.0;
     for (int i = 0; i < slices; i++) {
-        const float angle = f(2 * kPi * i / slices);
-        sin1a[i] = fsin(angle);
-        cos1a[i] = fcos(angle);
+        polar(1.0, f(2 * kPi * i / slices), &sin1a[i], &cos1a[i]);
         if (need2) {
             sin2a[i] = sin1a[i];
             cos2a[i] = cos1a[i];
@@ -126,26 +128,14 @@ void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
     }
     for (int j = 0; j <= stacks; j++) {
         const float angle = f(kPi * j / stacks);
-        if (need2) {
-            sin2b[j] = outside ? fsin(angle) : -fsin(angle);
-            cos2b[j] = outside ? fcos(angle) : -fcos(angle);
-        }
-        sin1b[j] = f(radius * std::sin(static_cast<double>(angle)));
-        cos1b[j] = f(radius * std::cos(static_cast<double>(angle)));
+        if (need2) polar(sign, angle, &sin2b[j], &cos2b[j]);
+        polar(radius, angle, &sin1b[j], &cos1b[j]);
     }
     sin1b[0] = 0;  // the poles are points
     sin1b[stacks] = 0;
     if (need3) {
-        for (int i = 0; i < slices; i++) {
-            const float angle = f(2 * kPi * (i - 0.5) / slices);
-            sin3a[i] = fsin(angle);
-            cos3a[i] = fcos(angle);
-        }
-        for (int j = 0; j <= stacks; j++) {
-            const float angle = f(kPi * (j - 0.5) / stacks);
-            sin3b[j] = outside ? fsin(angle) : -fsin(angle);
-            cos3b[j] = outside ? fcos(angle) : -fcos(angle);
-        }
+        for (int i = 0; i < slices; i++) polar(1.0, f(2 * kPi * (i - 0.5) / slices), &sin3a[i], &cos3a[i]);
+        for (int j = 0; j <= stacks; j++) polar(sign, f(kPi * (j - 0.5) / stacks), &sin3b[j], &cos3b[j]);
     }
     sin1a[slices] = sin1a[0];
     cos1a[slices] = cos1a[0];
@@ -308,23 +298,14 @@ void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GL
     // unwritten for GLU_FLAT under GLU_SILHOUETTE and GLU_POINT.
     const bool need2 = normals == GLU_SMOOTH || (normals == GLU_FLAT && style != GLU_FILL);
     const bool need3 = normals == GLU_FLAT && style != GLU_POINT;
-    const double sign = outside ? 1.0 : -1.0;
+    const double normal_scale = (outside ? 1.0 : -1.0) * xy_ratio;
     for (int i = 0; i < slices; i++) {
         const float angle = f(2 * kPi * i / slices);
-        if (need2) {
-            sin2[i] = f(sign * xy_ratio * std::sin(static_cast<double>(angle)));
-            cos2[i] = f(sign * xy_ratio * std::cos(static_cast<double>(angle)));
-        }
-        sin1[i] = fsin(angle);
-        cos1[i] = fcos(angle);
+        if (need2) polar(normal_scale, angle, &sin2[i], &cos2[i]);
+        polar(1.0, angle, &sin1[i], &cos1[i]);
     }
-    if (need3) {
-        for (int i = 0; i < slices; i++) {
-            const float angle = f(2 * kPi * (i - 0.5) / slices);
-            sin3[i] = f(sign * xy_ratio * std::sin(static_cast<double>(angle)));
-            cos3[i] = f(sign * xy_ratio * std::cos(static_cast<double>(angle)));
-        }
-    }
+    if (need3)
+        for (int i = 0; i < slices; i++) polar(normal_scale, f(2 * kPi * (i - 0.5) / slices), &sin3[i], &cos3[i]);
     sin1[slices] = sin1[0];
     cos1[slices] = cos1[0];
     sin2[slices] = sin2[0];
@@ -425,9 +406,7 @@ void gluPartialDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices,
     const float offset = f(start / 180.0 * kPi);
     std::vector<float> sin1(kMaxSubdivisions + 1, 0), cos1(kMaxSubdivisions + 1, 0);
     for (int i = 0; i <= slices; i++) {
-        const float angle = f(offset + ((kPi * sweep) / 180.0) * i / slices);
-        sin1[i] = fsin(angle);
-        cos1[i] = fcos(angle);
+        polar(1.0, f(offset + ((kPi * sweep) / 180.0) * i / slices), &sin1[i], &cos1[i]);
     }
     if (whole) {
         sin1[slices] = sin1[0];

@@ -436,9 +436,6 @@ void set_material(Material &m, GLenum prop, const Vec4 &v) {
     }
 }
 
-// A draw begins: the glMaterial values made since the last one are applied
-// again, after a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in
-// between (measured on Mesa 22.3: tests/conformance/material-order.c).
 bool same_material(const Material &a, const Material &b) {
     return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular && a.emission == b.emission &&
            a.shininess == b.shininess;
@@ -452,36 +449,27 @@ void note_if_changed(const Context &c, const Material (&before)[2]) {
         quirk_applied(QuirkId::MaterialAtNextDraw);
 }
 
-void apply_pending_material(Context &c) {
+// Applies what Mesa's vbo keeps pending: the glMaterial values made since the
+// last draw, again, over a glEnable(GL_COLOR_MATERIAL) or glColorMaterial
+// that came in between (tests/conformance/material-order.c), and a glColor
+// made while GL_COLOR_MATERIAL was on; then nothing is pending. A draw (and
+// glGetMaterialfv) applies the materials first and the colour over them.
+// glGet of GL_CURRENT_COLOR or GL_CURRENT_NORMAL (flush_current) applies the
+// colour first and the materials over it (measured on Mesa 22.3 with
+// lightlab-fuzz --errors and tests/conformance/state-queries.c).
+void apply_pending(Context &c, bool color_first) {
     if (c.pending_material.empty() && !c.color_since_draw) return;
     const Material before[2] = {c.material[0], c.material[1]};
+    if (color_first && c.color_since_draw) track_color_material(c);
     for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
-    c.derived.valid = false;
-    c.pending_material.clear();
-    // Then a glColor made while GL_COLOR_MATERIAL was on, which Mesa keeps
-    // as a current attribute too, and applies after the materials.
-    if (c.color_since_draw) track_color_material(c);
-    c.color_since_draw = false;
-    note_if_changed(c, before);
-}
-
-// Quirk material-at-next-draw, when a query reads current state (measured
-// on Mesa 22.3 with lightlab-fuzz --errors and tests/conformance/
-// material-query.c): Mesa's queries first move vbo's pending current
-// attributes into the context, and then nothing is left for the next draw.
-// glGet of GL_CURRENT_COLOR or GL_CURRENT_NORMAL applies a glColor made while
-// GL_COLOR_MATERIAL was on first and the pending glMaterial values over it;
-// glGetMaterialfv applies them as a draw does (apply_pending_material).
-void flush_current(Context &c) {
-    if (c.pending_material.empty() && !c.color_since_draw) return;
-    const Material before[2] = {c.material[0], c.material[1]};
-    if (c.color_since_draw) track_color_material(c);
-    for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
+    if (!color_first && c.color_since_draw) track_color_material(c);
     c.pending_material.clear();
     c.color_since_draw = false;
     c.derived.valid = false;
     note_if_changed(c, before);
 }
+void apply_pending_material(Context &c) { apply_pending(c, false); }
+void flush_current(Context &c) { apply_pending(c, true); }
 
 void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     // Allowed between glBegin and glEnd (§2.6.3).
@@ -631,8 +619,6 @@ float norm(GLint c) { return static_cast<float>((2.0 * c + 1.0) * (1.0 / 4294967
 float norm(GLdouble c) { return static_cast<float>(c); }
 template <class T> float as_float(T c) { return static_cast<float>(c); }
 
-void vertex(const Vec4 &p);
-
 #define LL_VERTEX_FORMS(S, T)                                                                                  \
     void APIENTRY Vertex2##S(T x, T y) { vertex({as_float(x), as_float(y), 0, 1}); }                          \
     void APIENTRY Vertex3##S(T x, T y, T z) { vertex({as_float(x), as_float(y), as_float(z), 1}); }           \
@@ -642,14 +628,9 @@ void vertex(const Vec4 &p);
     void APIENTRY Vertex4##S##v(const T *v) { if (v) Vertex4##S(v[0], v[1], v[2], v[3]); }
 LL_VERTEX_FORMS(s, GLshort)
 LL_VERTEX_FORMS(i, GLint)
+LL_VERTEX_FORMS(f, GLfloat)
 LL_VERTEX_FORMS(d, GLdouble)
 #undef LL_VERTEX_FORMS
-void APIENTRY Vertex2f(GLfloat x, GLfloat y) { vertex({x, y, 0, 1}); }
-void APIENTRY Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex({x, y, z, 1}); }
-void APIENTRY Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { vertex({x, y, z, w}); }
-void APIENTRY Vertex2fv(const GLfloat *v) { if (v) Vertex2f(v[0], v[1]); }
-void APIENTRY Vertex3fv(const GLfloat *v) { if (v) Vertex3f(v[0], v[1], v[2]); }
-void APIENTRY Vertex4fv(const GLfloat *v) { if (v) Vertex4f(v[0], v[1], v[2], v[3]); }
 
 #define LL_NORMAL_FORMS(S, T)                                                                                  \
     void APIENTRY Normal3##S(T x, T y, T z) { Normal3f(norm(x), norm(y), norm(z)); }                          \
