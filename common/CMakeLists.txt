@@ -51,6 +51,7 @@ add_library(lightlab_runtime STATIC
   glu.cpp
   glu_quadric.cpp
   geometry.cpp
+  polyhedra.cpp
   teapot.cpp
   image.cpp
   png.cpp

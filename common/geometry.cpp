@@ -132,6 +132,42 @@ bool cone_vertices(Mesh &m, float base, float height, int slices, int stacks) {
     return true;
 }
 
+// The cylinder: the base disk (centre, then rim, facing -z), stacks+1 side
+// rings from z = 0 up (z stepped, not multiplied), the top rim at the last
+// ring's height (stepped z, which can be off by a bit) and the top centre
+// at `height` itself, both facing +z: slices·(stacks+3)+2
+// vertices. Like the cone, it runs clockwise.
+bool cylinder_vertices(Mesh &m, float radius, float height, int slices, int stacks) {
+    const float z_step = height / static_cast<float>(stacks > 0 ? stacks : 1);
+    if (slices == 0 || stacks < 1) return false;
+    if (slices < 0) negative_slices("fghGenerateCylinder", slices);
+
+    std::vector<float> sint, cost;
+    circle_table(sint, cost, -slices, false);
+    float z = 0.0f;
+    push3(m.vertices, 0.0f, 0.0f, z);
+    push3(m.normals, 0.0f, 0.0f, -1.0f);
+    for (int j = 0; j < slices; j++) {
+        push3(m.vertices, cost[j] * radius, sint[j] * radius, z);
+        push3(m.normals, 0.0f, 0.0f, -1.0f);
+    }
+    for (int i = 0; i < stacks + 1; i++) {
+        for (int j = 0; j < slices; j++) {
+            push3(m.vertices, cost[j] * radius, sint[j] * radius, z);
+            push3(m.normals, cost[j], sint[j], 0.0f);
+        }
+        z += z_step;
+    }
+    z -= z_step;  // back to the last ring
+    for (int j = 0; j < slices; j++) {
+        push3(m.vertices, cost[j] * radius, sint[j] * radius, z);
+        push3(m.normals, 0.0f, 0.0f, 1.0f);
+    }
+    push3(m.vertices, 0.0f, 0.0f, height);  // the centre at the height asked for
+    push3(m.normals, 0.0f, 0.0f, 1.0f);
+    return true;
+}
+
 // The torus: nRings rings around the z axis (angle psi), each a circle of
 // nSides vertices around the tube (angle phi, clockwise).
 bool torus_vertices(Mesh &m, float inner, float outer, int sides, int rings) {
@@ -261,6 +297,43 @@ Mesh wire_cone(GLfloat base, GLfloat height, GLint slices, GLint stacks) {
     }
     m.draws.push_back({GL_LINES, true, 0, 2 * slices});
     add_indexed_parts(m, GL_LINE_LOOP, stacks, slices, rings_first);
+    return m;
+}
+
+Mesh solid_cylinder(GLfloat radius, GLfloat height, GLint slices, GLint stacks) {
+    Mesh m;
+    if (!cylinder_vertices(m, radius, height, slices, stacks)) return Mesh{};
+    const int n_vert = slices * (stacks + 3) + 2;
+    // The base disk as a strip around its centre...
+    for (int j = 0; j < slices; j++) push_pair(m.indices, 0, j + 1);
+    push_pair(m.indices, 0, 1);
+    // ...the side, one strip per stack...
+    for (int i = 0; i < stacks; i++) {
+        const int offset = 1 + (i + 1) * slices;
+        for (int j = 0; j < slices; j++) push_pair(m.indices, offset + j, offset + j + slices);
+        push_pair(m.indices, offset, offset + slices);
+    }
+    // ...and the top disk, rim to centre.
+    const int top = 1 + (stacks + 2) * slices;
+    for (int j = 0; j < slices; j++) push_pair(m.indices, top + j, n_vert - 1);
+    push_pair(m.indices, top, n_vert - 1);
+    add_indexed_parts(m, GL_TRIANGLE_STRIP, stacks + 2, (slices + 1) * 2);
+    return m;
+}
+
+Mesh wire_cylinder(GLfloat radius, GLfloat height, GLint slices, GLint stacks) {
+    Mesh m;
+    if (!cylinder_vertices(m, radius, height, slices, stacks)) return Mesh{};
+    // One line per slice from the lowest side ring to the highest...
+    for (int i = 0; i < slices; i++) push_pair(m.indices, 1 + slices + i, 1 + slices + i + stacks * slices);
+    // ...then a loop for every side ring.
+    const int rings_first = static_cast<int>(m.indices.size());
+    for (int i = 0; i < stacks + 1; i++) {
+        const int offset = 1 + (i + 1) * slices;
+        for (int j = 0; j < slices; j++) m.indices.push_back(static_cast<GLushort>(offset + j));
+    }
+    m.draws.push_back({GL_LINES, true, 0, 2 * slices});
+    add_indexed_parts(m, GL_LINE_LOOP, stacks + 1, slices, rings_first);
     return m;
 }
 

@@ -33,6 +33,23 @@ Mesh solid_cone(GLfloat base, GLfloat height, GLint slices, GLint stacks);
 Mesh wire_cone(GLfloat base, GLfloat height, GLint slices, GLint stacks);
 Mesh solid_torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings);
 Mesh wire_torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings);
+Mesh solid_cylinder(GLfloat radius, GLfloat height, GLint slices, GLint stacks);
+Mesh wire_cylinder(GLfloat radius, GLfloat height, GLint slices, GLint stacks);
+
+// The polyhedra (polyhedra.cpp): fixed size, as freeglut's; the sponge
+// stops with a sentence beyond 10 levels (4^levels tetrahedra).
+Mesh solid_tetrahedron();
+Mesh wire_tetrahedron();
+Mesh solid_octahedron();
+Mesh wire_octahedron();
+Mesh solid_dodecahedron();
+Mesh wire_dodecahedron();
+Mesh solid_icosahedron();
+Mesh wire_icosahedron();
+Mesh solid_rhombic_dodecahedron();
+Mesh wire_rhombic_dodecahedron();
+Mesh solid_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale);
+Mesh wire_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale);
 
 // The teapot, evaluated from Newell's patches as freeglut 3.4 evaluates them
 // (8x8 points a patch solid, 10x10 wire). Like freeglut's, it keeps what it

@@ -540,6 +540,31 @@ void glutWireTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
 void glutSolidTeapot(GLdouble size) { LL_SOLID("glutSolidTeapot", solid_teapot(static_cast<GLfloat>(size))); }
 void glutWireTeapot(GLdouble size) { LL_SOLID("glutWireTeapot", wire_teapot(static_cast<GLfloat>(size))); }
 
+void glutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks) {
+    LL_SOLID("glutSolidCylinder",
+             solid_cylinder(static_cast<GLfloat>(radius), static_cast<GLfloat>(height), slices, stacks));
+}
+void glutWireCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks) {
+    LL_SOLID("glutWireCylinder",
+             wire_cylinder(static_cast<GLfloat>(radius), static_cast<GLfloat>(height), slices, stacks));
+}
+void glutSolidTetrahedron(void) { LL_SOLID("glutSolidTetrahedron", solid_tetrahedron()); }
+void glutWireTetrahedron(void) { LL_SOLID("glutWireTetrahedron", wire_tetrahedron()); }
+void glutSolidOctahedron(void) { LL_SOLID("glutSolidOctahedron", solid_octahedron()); }
+void glutWireOctahedron(void) { LL_SOLID("glutWireOctahedron", wire_octahedron()); }
+void glutSolidDodecahedron(void) { LL_SOLID("glutSolidDodecahedron", solid_dodecahedron()); }
+void glutWireDodecahedron(void) { LL_SOLID("glutWireDodecahedron", wire_dodecahedron()); }
+void glutSolidIcosahedron(void) { LL_SOLID("glutSolidIcosahedron", solid_icosahedron()); }
+void glutWireIcosahedron(void) { LL_SOLID("glutWireIcosahedron", wire_icosahedron()); }
+void glutSolidRhombicDodecahedron(void) { LL_SOLID("glutSolidRhombicDodecahedron", solid_rhombic_dodecahedron()); }
+void glutWireRhombicDodecahedron(void) { LL_SOLID("glutWireRhombicDodecahedron", wire_rhombic_dodecahedron()); }
+void glutSolidSierpinskiSponge(int num_levels, GLdouble offset[3], GLdouble scale) {
+    LL_SOLID("glutSolidSierpinskiSponge", solid_sierpinski_sponge(num_levels, offset, scale));
+}
+void glutWireSierpinskiSponge(int num_levels, GLdouble offset[3], GLdouble scale) {
+    LL_SOLID("glutWireSierpinskiSponge", wire_sierpinski_sponge(num_levels, offset, scale));
+}
+
 #undef LL_SOLID
 
 }  // extern "C"

@@ -37,14 +37,21 @@ struct Expected {
 // other triangle.
 #define SOFTPIPE_EDGES "softpipe: 1 LSB where 255·c is near a half-integer (per-quad stepping, float division by w)"
 const Expected kExpected[] = {
-    // ---- llvmpipe (osmesa and egl): every program bit-identical but one,
-    // a known gap lightlab-fuzz found and kept as a test (see the program).
+    // ---- llvmpipe (osmesa and egl): every program bit-identical but two:
+    // a known Mesa bug lightlab-fuzz found and kept as a test (see the
+    // program), and one pixel of polyhedra.
 #define TWO_SIDED_GAP                                                                                        \
     "known Mesa bug: two-sided lighting, GL_COLOR_MATERIAL on the back face and a glColor inside "         \
     "glBegin/glEnd: Mesa writes saturated green and blue on the back face (14 of lightlab-fuzz's first "  \
     "10000 seeds; see the program's header)"
     {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
+#define POLYHEDRA_GAP                                                                                          \
+    "one pixel of the lit icosahedron (532,89), where the reference's green is 169.500015/255 and rounds up: "  \
+    "llvmpipe's is a hair under the half and rounds down, the kind of 1-ulp lighting difference random "        \
+    "programs still find (lightlab-fuzz); not yet traced to its stage"
+    {"polyhedra", "osmesa-llvmpipe", 1, 1, POLYHEDRA_GAP},
+    {"polyhedra", "egl-llvmpipe", 1, 1, POLYHEDRA_GAP},
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
@@ -86,6 +93,9 @@ const Expected kExpected[] = {
     {"teapots", "osmesa-softpipe", 419, 191,
      "the wire teapot's lines cover other pixels on softpipe (see lines-points), and edge pixels of the "
      "solid teapots' small triangles go to the neighbouring triangle"},
+    {"polyhedra", "osmesa-softpipe", 2002, 204,
+     "the wire solids' lines cover other pixels on softpipe (see lines-points), and its edge rule gives rim "
+     "pixels of the small faces to the neighbouring face or the background"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

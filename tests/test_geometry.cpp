@@ -50,8 +50,8 @@ Cases Geometry::freeglut_, Geometry::lightlab_;
 std::vector<std::string> Geometry::order_;
 
 TEST_F(Geometry, EveryCaseIsTraced) {
-    // 22 cases in recorder.h: both programs must have run all of them.
-    EXPECT_EQ(order_.size(), 22u);
+    // 41 cases in recorder.h: both programs must have run all of them.
+    EXPECT_EQ(order_.size(), 41u);
     EXPECT_EQ(freeglut_.size(), lightlab_.size());
 }
 
@@ -74,10 +74,12 @@ TEST_F(Geometry, SameCallsVerticesNormalsAndIndicesAsFreeglut) {
 }
 
 TEST_F(Geometry, RejectedArgumentsDrawNothing) {
-    // freeglut draws nothing for a sphere of < 2 stacks, a cone of < 1 stack
-    // and a torus of < 2 sides; the trace must be empty on both sides.
+    // freeglut draws nothing for a sphere of < 2 stacks, a cone or cylinder
+    // of < 1 stack, a torus of < 2 sides and a sponge of a negative level;
+    // the trace must be empty on both sides (not even the client state).
     for (const char *name : {"glutSolidSphere(1.0, 40, 1)", "glutSolidCone(1.0, 2.0, 16, 0)",
-                             "glutSolidTorus(0.25, 0.75, 1, 8)"}) {
+                             "glutSolidTorus(0.25, 0.75, 1, 8)", "glutSolidCylinder(1.0, 2.0, 12, 0)",
+                             "glutSolidSierpinskiSponge(-1, sponge_offset, 1.0)"}) {
         EXPECT_TRUE(freeglut_[name].empty()) << name;
         EXPECT_TRUE(lightlab_[name].empty()) << name;
     }
@@ -95,6 +97,39 @@ TEST_F(Geometry, LectureSphereHasFreeglutsShape) {
     for (const auto &l : t)
         saw_pole |= l == "  0 v 0x0p+0 0x0p+0 0x1p+0 n 0x0p+0 0x0p+0 0x1p+0";
     EXPECT_TRUE(saw_pole);
+}
+
+TEST_F(Geometry, PolyhedraHaveFreeglutsShape) {
+    // The draw calls each polyhedron makes, counted on lightlab's trace (the
+    // comparison above then holds every vertex to freeglut's): triangles
+    // in one glDrawArrays, squares and pentagons cut into GL_TRIANGLES
+    // indices (2 and 3 triangles a face), and one GL_LINE_LOOP a face for
+    // the wire forms; the sponge of level n has 4^n tetrahedra of 4 faces.
+    auto count = [this](const char *name, const std::string &call) {
+        int n = 0;
+        for (const auto &l : lightlab_[name]) n += l == call;
+        return n;
+    };
+    EXPECT_EQ(count("glutSolidTetrahedron()", "DrawArrays 0x0004 0 12"), 1);
+    EXPECT_EQ(count("glutSolidOctahedron()", "DrawArrays 0x0004 0 24"), 1);
+    EXPECT_EQ(count("glutSolidIcosahedron()", "DrawArrays 0x0004 0 60"), 1);
+    EXPECT_EQ(count("glutSolidDodecahedron()", "DrawElements 0x0004 108 0x1403"), 1);     // 12 x 3 x 3
+    EXPECT_EQ(count("glutSolidRhombicDodecahedron()", "DrawElements 0x0004 72 0x1403"), 1);  // 12 x 2 x 3
+    EXPECT_EQ(count("glutSolidSierpinskiSponge(2, sponge_offset, 1.5)", "DrawArrays 0x0004 0 192"), 1);
+    int loops = 0;
+    for (const auto &l : lightlab_["glutWireSierpinskiSponge(1, sponge_offset, 0.75)"])
+        loops += l.rfind("DrawArrays 0x0002 ", 0) == 0;
+    EXPECT_EQ(loops, 16);
+    // The cylinder: stacks + 2 strips (two disks and the side) and, wire,
+    // slices lines and stacks + 1 rings.
+    EXPECT_EQ(count("glutSolidCylinder(1.0, 2.0, 12, 4)", "DrawElements 0x0005 26 0x1403"), 6);
+    EXPECT_EQ(count("glutWireCylinder(0.7, 1.5, 8, 3)", "DrawElements 0x0001 16 0x1403"), 1);
+    EXPECT_EQ(count("glutWireCylinder(0.7, 1.5, 8, 3)", "DrawElements 0x0002 8 0x1403"), 4);
+    // freeglut's icosahedron normals are the cross products of two edges,
+    // 0.957 long: the first face's (0.7608452, 0.4702282, 0.3416408).
+    EXPECT_EQ(count("glutSolidIcosahedron()",
+                    "  0 v 0x1p+0 0x0p+0 0x0p+0 n 0x1.858d8p-1 0x1.e1838p-2 0x1.5dd716p-2"),
+              1);
 }
 
 }  // namespace

@@ -290,11 +290,12 @@ TEST(Robust, AbsurdCallsOnTheReference) {
     // can make that read safe; left out). read-pixels: NULL, INT_MAX-wide and far-off rectangles
     // into buffers of the size GL asks for (cases 3, 4, 6 and 7 hand GL a
     // buffer smaller than w·h·4, the program's own fault, left out).
-    // solids: zero and negative counts.
+    // solids: zero and negative counts, a sponge too deep or with no offset.
     const Run runs[] = {{"absurd-draw-arrays", "1 2 4 5 6 7", 0},
                         {"absurd-read-pixels", "1 2 5 8 9 10", 0},
-                        {"absurd-solids", "2 3 4 8", 0},
-                        {"absurd-solids", "1 5 6 7 9", 1}};
+                        {"absurd-solids", "2 3 4 8 21 24", 0},
+                        {"absurd-solids", "1 5 6 7 9 20", 1},
+                        {"absurd-solids", "22 23", 1}};
     for (const Run &run : runs) {
         std::stringstream cases(run.cases);
         for (std::string c; cases >> c;) {
@@ -304,8 +305,12 @@ TEST(Robust, AbsurdCallsOnTheReference) {
             EXPECT_FALSE(r.timed_out);
             EXPECT_EQ(r.signal, 0) << r.err;
             EXPECT_EQ(r.exit_code, run.exit_code) << r.out << r.err;
-            if (run.exit_code == 1)
+            if (run.exit_code == 1 && c != "22" && c != "23")
                 expect_one_line(r, run.program, "freeglut stops here (\"Failed to allocate memory in fgh");
+            // A sponge of 11 levels (4^11 tetrahedra) and a NULL offset:
+            // freeglut allocates 600 MB or dereferences NULL; lightlab stops.
+            if (c == "22") expect_one_line(r, run.program, "glutSolidSierpinskiSponge: num_levels = 11 is more than");
+            if (c == "23") expect_one_line(r, run.program, "glutWireSierpinskiSponge: offset is a null pointer");
         }
     }
 }

@@ -1,7 +1,8 @@
 /*
  * freeglut's solids with zero and negative slices, stacks, sides and rings
- * (CASE=1..9): freeglut 3.4 exits on negative slices, draws nothing on the
- * rest.
+ * (CASE=1..24: spheres, cones, tori, cylinders, sponges): freeglut 3.4
+ * exits on negative slices, draws nothing on the rest; a sponge of 11
+ * levels or with no offset is a sentence in lightlab.
  */
 #include "probe.h"
 void display(void) {
@@ -30,6 +31,11 @@ void display(void) {
     case 17: glutSolidSphere(0.5, INT_MIN, 3); break;
     case 18: glutSolidSphere(0.5, 70000, 2); break;
     case 19: glutSolidSphere(NAN, 8, 8); break;
+    case 20: glutSolidCylinder(1, 2, -4, 2); break;
+    case 21: glutWireCylinder(1, 2, 0, 2); break;
+    case 22: glutSolidSierpinskiSponge(11, NULL, 1); break;
+    case 23: glutWireSierpinskiSponge(1, NULL, 1); break;
+    case 24: { double o[3] = {0, 0, 0}; glutSolidSierpinskiSponge(-7, o, 1); } break;
     }
     glDisable(GL_LIGHTING);
     summary("solid");

@@ -40,6 +40,9 @@ void APIENTRY rec_Other(const char *name);
  * rejects without drawing (a sphere of 1 stack, a cone of 0 stacks, a torus
  * of 1 side); teapots of several sizes in a row, since freeglut keeps the
  * first call's normals (a case name repeated is the same call again). */
+/* The sponge's offset: not at the origin, so the arithmetic on it shows. */
+static double sponge_offset[3] = {0.25, -0.5, 0.125};
+
 #define LL_TRACE_CASES(X)                       \
     X(glutSolidSphere(1.0, 40, 40))             \
     X(glutSolidSphere(0.5, 40, 40))             \
@@ -62,6 +65,25 @@ void APIENTRY rec_Other(const char *name);
     X(glutSolidTeapot(2.25))                    \
     X(glutSolidTeapot(1.0))                     \
     X(glutWireTeapot(0.5))                      \
-    X(glutWireTeapot(1.0))
+    X(glutWireTeapot(1.0))                      \
+    X(glutSolidTetrahedron())                   \
+    X(glutWireTetrahedron())                    \
+    X(glutSolidOctahedron())                    \
+    X(glutWireOctahedron())                     \
+    X(glutSolidDodecahedron())                  \
+    X(glutWireDodecahedron())                   \
+    X(glutSolidIcosahedron())                   \
+    X(glutWireIcosahedron())                    \
+    X(glutSolidRhombicDodecahedron())           \
+    X(glutWireRhombicDodecahedron())            \
+    X(glutSolidSierpinskiSponge(0, sponge_offset, 1.0))\
+    X(glutSolidSierpinskiSponge(2, sponge_offset, 1.5))\
+    X(glutSolidSierpinskiSponge(-1, sponge_offset, 1.0))\
+    X(glutWireSierpinskiSponge(1, sponge_offset, 0.75))\
+    X(glutSolidCylinder(1.0, 2.0, 12, 4))       \
+    X(glutSolidCylinder(0.5, 1.0, 3, 1))        \
+    X(glutSolidCylinder(0.5, 1.0, 3, 10))       \
+    X(glutSolidCylinder(1.0, 2.0, 12, 0))       \
+    X(glutWireCylinder(0.7, 1.5, 8, 3))
 
 #endif
