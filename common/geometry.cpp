@@ -96,6 +96,17 @@ bool sphere_vertices(Mesh &m, float radius, int slices, int stacks) {
     return true;
 }
 
+// The base disk of the cone and the cylinder, at z = 0: its centre, then
+// its rim of `slices` vertices, all facing -z.
+void base_disk(Mesh &m, const std::vector<float> &sint, const std::vector<float> &cost, int slices, float r) {
+    push3(m.vertices, 0.0f, 0.0f, 0.0f);
+    push3(m.normals, 0.0f, 0.0f, -1.0f);
+    for (int j = 0; j < slices; j++) {
+        push3(m.vertices, cost[j] * r, sint[j] * r, 0.0f);
+        push3(m.normals, 0.0f, 0.0f, -1.0f);
+    }
+}
+
 // The cone's side normal leans outwards by the slope: (cos·h/L, sin·h/L, b/L)
 // with L = sqrt(h² + b²); the squares are float, the root and quotients double.
 bool cone_vertices(Mesh &m, float base, float height, int slices, int stacks) {
@@ -112,13 +123,7 @@ bool cone_vertices(Mesh &m, float base, float height, int slices, int stacks) {
     float z = 0.0f;
     float r = base;
 
-    // The base disk: its centre, then its rim, all facing -z.
-    push3(m.vertices, 0.0f, 0.0f, z);
-    push3(m.normals, 0.0f, 0.0f, -1.0f);
-    for (int j = 0; j < slices; j++) {
-        push3(m.vertices, cost[j] * r, sint[j] * r, z);
-        push3(m.normals, 0.0f, 0.0f, -1.0f);
-    }
+    base_disk(m, sint, cost, slices, r);
     // stacks+1 side rings from the base to the apex; z and r are stepped,
     // not multiplied, exactly as freeglut steps them.
     for (int i = 0; i < stacks + 1; i++) {
@@ -144,13 +149,8 @@ bool cylinder_vertices(Mesh &m, float radius, float height, int slices, int stac
 
     std::vector<float> sint, cost;
     circle_table(sint, cost, -slices, false);
+    base_disk(m, sint, cost, slices, radius);
     float z = 0.0f;
-    push3(m.vertices, 0.0f, 0.0f, z);
-    push3(m.normals, 0.0f, 0.0f, -1.0f);
-    for (int j = 0; j < slices; j++) {
-        push3(m.vertices, cost[j] * radius, sint[j] * radius, z);
-        push3(m.normals, 0.0f, 0.0f, -1.0f);
-    }
     for (int i = 0; i < stacks + 1; i++) {
         for (int j = 0; j < slices; j++) {
             push3(m.vertices, cost[j] * radius, sint[j] * radius, z);
