@@ -48,6 +48,7 @@ add_library(lightlab_runtime STATIC
   options.cpp
   glut.cpp
   glut_devices.cpp
+  glut_menu.cpp
   glu.cpp
   glu_quadric.cpp
   geometry.cpp
@@ -112,7 +113,7 @@ if(egl IN_LIST LIGHTLAB_BACKENDS)
   target_include_directories(lightlab_runtime PRIVATE ${EGL_INCLUDE_DIRS})
 endif()
 if(glfw IN_LIST LIGHTLAB_BACKENDS)
-  target_sources(lightlab_runtime PRIVATE backends/glfw.cpp)
+  target_sources(lightlab_runtime PRIVATE backends/glfw.cpp backends/glfw_menu.cpp)
   target_compile_definitions(lightlab_runtime PRIVATE LIGHTLAB_HAVE_GLFW)
   target_link_libraries(lightlab_runtime PRIVATE glfw)
 endif()

@@ -57,18 +57,6 @@ struct Glut {
 // hung EGL). The process's end releases it all.
 Glut &g = *new Glut;
 
-void require_init(const char *function) {
-    if (!g.initialised)
-        throw Error(kRuntimeFailure,
-                    std::string(function) + ": called before glutInit (call glutInit(&argc, argv) first)");
-}
-
-void require_window(const char *function) {
-    require_init(function);
-    if (!g.backend)
-        throw Error(kRuntimeFailure,
-                    std::string(function) + ": called before glutCreateWindow");
-}
 
 std::unique_ptr<Backend> make_backend(const std::string &name) {
     std::unique_ptr<Backend> b;
@@ -176,6 +164,20 @@ void reshape_to_window() {
 }
 
 }  // namespace
+
+void require_init(const char *function) {
+    if (!g.initialised)
+        throw Error(kRuntimeFailure,
+                    std::string(function) + ": called before glutInit (call glutInit(&argc, argv) first)");
+}
+
+void require_window(const char *function) {
+    require_init(function);
+    if (!g.backend)
+        throw Error(kRuntimeFailure,
+                    std::string(function) + ": called before glutCreateWindow");
+}
+
 }  // namespace ll
 
 using namespace ll;

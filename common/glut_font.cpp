@@ -132,3 +132,10 @@ int glutBitmapHeight(void *font) {
 }
 
 }  // extern "C"
+
+namespace ll {
+int bitmap_font_descent(void *font) {
+    const BitmapFont *f = font_for(font, "glutBitmapHeight");
+    return f ? f->yorig : 0;
+}
+}  // namespace ll

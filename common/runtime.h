@@ -49,6 +49,36 @@ bool inside_begin_end();
 // entry point wraps its work in this, so no exception crosses into C code.
 void guarded(const std::function<void()> &body);
 
+// GLUT's preconditions (glut.cpp): throw Error "<function>: called before
+// glutInit" / "... before glutCreateWindow", as freeglut stops there.
+void require_init(const char *function);
+void require_window(const char *function);
+
+// ---------------------------------------------------------------- menus
+// GLUT's pop-up menus, kept by glut_menu.cpp; a window backend opens them.
+struct MenuEntry {
+    std::string label;
+    int value;    // what the menu's callback gets
+    int submenu;  // > 0: the menu it opens; 0: an entry; -1: its menu was destroyed
+};
+struct MenuView {
+    std::vector<MenuEntry> entries;
+    void *font;  // a GLUT_BITMAP_* font
+};
+// The menu attached to GLUT `button` (GLUT_LEFT_BUTTON...), or 0.
+int menu_attached(int button);
+// Menu `id` as it is now, or nullptr when there is no such menu.
+const MenuView *menu_view(int id);
+// A menu opened (true) or all closed, at window position (x, y): runs
+// glutMenuStatusFunc and glutMenuStateFunc.
+void menu_in_use(bool in_use, int x, int y);
+// The user chose an entry of menu `id`: its callback runs with `value`,
+// with `id` the current menu.
+void menu_choose(int id, int value);
+
+// How far a GLUT bitmap font reaches below its baseline, in pixels.
+int bitmap_font_descent(void *font);
+
 // ---------------------------------------------------------------- GL table
 // The single door to GL (DESIGN.md rule 2): one pointer per entry in
 // gl_entry_points.h. Backends fill it; the exported gl* functions call it.

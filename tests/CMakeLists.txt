@@ -100,7 +100,7 @@ endforeach()
 # <GL/glut.h>) and against freeglut, libGLU and libGL, whose first frame
 # intercept.c saves. test_demos --textbook compares freeglut's pixels with
 # every backend's; the conformance loop below compares Mesa with the reference.
-set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra)
+set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab)
 foreach(p ${LIGHTLAB_TEXTBOOK_PROGRAMS})
   add_executable(${p} textbook/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -223,12 +223,12 @@ add_executable(uses-glutSolidTeacup EXCLUDE_FROM_ALL missing/uses-glutSolidTeacu
 target_link_libraries(uses-glutSolidTeacup PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-glut-call
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DTARGET=uses-glutSolidTeacup -DSYMBOL=glutSolidTeacup
-                 "-DSENTENCE=not in lightlab's GLUT yet .it has freeglut's window, callback, device and"
+                 "-DSENTENCE=not in lightlab's GLUT yet .it has freeglut's window, callback, device, menu"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/missing/check.cmake)
 set_tests_properties(cli.missing-glut-call PROPERTIES LABELS cli)
 
 # --- hostile programs: what a program may do to the runtime -------------------
-set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events)
+set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events menu-calls)
 foreach(p ${LIGHTLAB_HOSTILE_PROGRAMS})
   add_executable(${p} hostile/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -244,6 +244,14 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
            COMMAND ${XVFB_WINDOW} ${CMAKE_CURRENT_SOURCE_DIR}/window-events.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-events)
   set_tests_properties(window.freeglut-events PROPERTIES LABELS demo)
+  # GLUT's menus: they open in windows of their own, so xshot reads the screen.
+  find_package(X11 REQUIRED)
+  add_executable(xshot window/xshot.c)
+  target_link_libraries(xshot PRIVATE X11::X11 PNG::PNG)
+  add_test(NAME window.menus
+           COMMAND ${XVFB_WINDOW} ${CMAKE_CURRENT_SOURCE_DIR}/window-menus.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_BINARY_DIR}/test-output/window-menus)
+  set_tests_properties(window.menus PROPERTIES LABELS demo)
 endif()
 add_executable(test_robust test_robust.cpp)
 target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_main)

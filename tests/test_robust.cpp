@@ -277,6 +277,34 @@ TEST(Robust, LightlabDiffOnHostileImages) {
     expect_one_line(r, "lightlab-diff", "needs OpenImageIO");
 }
 
+TEST(Robust, MenuCallsOffscreen) {
+    // GLUT's menu rules offscreen (menus kept, never opened): the answers
+    // are freeglut 3.4's, line for line (measured with the same program
+    // built against freeglut), and every call freeglut silently ignores is
+    // one line on stderr saying why; the run itself succeeds.
+    const std::string dir = lltest::fresh_dir("robust/menu-calls");
+    auto r = lltest::run({lltest::bin("menu-calls"), "--backend", "osmesa", "--output", dir + "/m.png"}, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "before any menu: 0\n"
+                     "menus 1 2, current 2, data 42\n"
+                     "after glutSetMenu(a): current 1, data none\n"
+                     "after glutSetMenu(99): current 1\n"
+                     "destroy callback: current menu 1\n"
+                     "after glutDestroyMenu(a): current 0\n");
+    const std::vector<std::string> warnings = {
+        "menu-calls: glutAddMenuEntry: no current menu, so it does nothing (call glutCreateMenu or glutSetMenu "
+        "first)",
+        "menu-calls: glutAddSubMenu: there is no menu 77, so it does nothing",
+        "menu-calls: glutChangeToMenuEntry: menu 2 has no entry 5 (it has 1; entries are numbered from 1), so it "
+        "does nothing",
+        "menu-calls: glutAttachMenu(7): not GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON, so it does "
+        "nothing",
+        "menu-calls: glutRemoveMenuItem: menu 1 has no entry 2 (it has 1; entries are numbered from 1), so it does "
+        "nothing",
+        "menu-calls: glutSetMenu: there is no menu 99, so it does nothing"};
+    EXPECT_EQ(lltest::lines(r.err), warnings);
+}
+
 TEST(Robust, AbsurdCallsOnTheReference) {
     const std::string dir = lltest::fresh_dir("robust/absurd");
     struct Run {

@@ -1,5 +1,6 @@
 // The glfw backend: a real window (also under Xvfb), GLUT's event loop.
 #include "../runtime.h"
+#include "glfw_menu.h"
 
 #include <GLFW/glfw3.h>
 
@@ -17,6 +18,7 @@ void on_error(int, const char *description) { g_glfw_error = description ? descr
 class GlfwBackend final : public Backend {
 public:
     ~GlfwBackend() override {
+        menus_.reset();
         if (window_) glfwDestroyWindow(window_);
         glfwTerminate();
     }
@@ -78,6 +80,7 @@ public:
         glfwSetScrollCallback(window_, on_scroll);
         glfwSetCursorEnterCallback(window_, on_enter);
         glfwSetWindowIconifyCallback(window_, on_iconify);
+        menus_ = std::make_unique<MenuPopups>(window_);
     }
 
     void run_loop(Callbacks &cb, bool &redisplay, bool &leave,
@@ -142,6 +145,7 @@ private:
     // window was closed (its close callback has then run).
     bool step(Callbacks &cb, bool &redisplay, bool *displayed) {
         cb_ = &cb;
+        menus_->collect();
         redisplay_ = &redisplay;
         if (!shown_) {
             shown_ = true;
@@ -253,6 +257,10 @@ private:
             return;
         }
         b->last_key_ = key;
+        if (b->menus_->open()) {  // keys close an open menu (Esc) or wait for it
+            if (key == GLFW_KEY_ESCAPE) b->menus_->close();
+            return;
+        }
         if (code >= 0) {
             if (b->cb_->keyboard) b->keyboard(static_cast<unsigned char>(code));
             else if (code == 27) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Esc ends a program that has no keys
@@ -264,6 +272,7 @@ private:
         GlfwBackend *b = self(w);
         if (codepoint >= 256) return;
         if (b->repeat_ && b->cb_ && b->cb_->ignore_key_repeat) return;
+        if (b->menus_->open()) return;
         b->typed_[b->last_key_] = static_cast<int>(codepoint);  // for its release
         b->keyboard(static_cast<unsigned char>(codepoint));
     }
@@ -299,14 +308,32 @@ private:
                                                                      : button;
         b->buttons_down_ += action == GLFW_PRESS ? 1 : -1;
         if (b->buttons_down_ < 0) b->buttons_down_ = 0;
+        // An open menu takes every button; a button with a menu attached
+        // opens it instead of reaching glutMouseFunc.
+        int x, y;
+        b->cursor(&x, &y);
+        if (b->menus_->open()) {
+            int wx = 0, wy = 0;
+            glfwGetWindowPos(w, &wx, &wy);
+            b->menus_->button(action == GLFW_PRESS, wx + x, wy + y);
+            return;
+        }
+        if (action == GLFW_PRESS && menu_attached(glut_button)) {
+            b->menus_->show(menu_attached(glut_button), x, y);
+            return;
+        }
         if (b->cb_ && b->cb_->mouse) {
-            int x, y;
-            b->cursor(&x, &y);
             b->cb_->mouse(glut_button, action == GLFW_PRESS ? GLUT_DOWN : GLUT_UP, x, y);
         }
     }
     static void on_cursor(GLFWwindow *w, double x, double y) {
         GlfwBackend *b = self(w);
+        if (b->menus_->open()) {  // a held button's motion reaches the window it was pressed in
+            int wx = 0, wy = 0;
+            glfwGetWindowPos(w, &wx, &wy);
+            b->menus_->pointer(wx + x, wy + y);
+            return;
+        }
         if (!b->cb_) return;
         if (b->buttons_down_ > 0 && b->cb_->motion) b->cb_->motion(static_cast<int>(x), static_cast<int>(y));
         if (b->buttons_down_ == 0 && b->cb_->passive_motion)
@@ -314,6 +341,7 @@ private:
     }
 
     GLFWwindow *window_ = nullptr;
+    std::unique_ptr<MenuPopups> menus_;
     Callbacks *cb_ = nullptr;
     bool *redisplay_ = nullptr;
     bool resized_ = false;

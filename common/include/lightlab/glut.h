@@ -363,8 +363,9 @@ int glutStrokeLength(void *font, const unsigned char *string);
 GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
 GLfloat glutStrokeHeight(void *font);
 
-/* Menus: declared with freeglut's signatures, not yet in lightlab's runtime:
- * a program that uses them fails to link, and lightlab-link-hint says so. */
+/* Menus, with freeglut's rules (common/glut_menu.cpp). In a window (glfw)
+ * an attached button opens the menu; offscreen the menus are kept and never
+ * open, so their callbacks never run. */
 int glutCreateMenu(void (*callback)(int value));
 void glutDestroyMenu(int menu);
 int glutGetMenu(void);
