@@ -61,6 +61,12 @@ add_library(lightlab_runtime STATIC
   backends/reference.cpp
   # The reference GL, one stage a file (reference/context.h lists them).
   ../reference/api.cpp
+  ../reference/state.cpp
+  ../reference/api_vertex.cpp
+  ../reference/api_transform.cpp
+  ../reference/api_lighting.cpp
+  ../reference/api_raster.cpp
+  ../reference/api_fragment.cpp
   ../reference/quirks.cpp
   ../reference/display_list.cpp
   ../reference/matrix.cpp

@@ -1,8 +1,12 @@
 // The reference GL: all of its state, named as the GL 2.1 specification
 // names it. One Context is one GL context; every stage takes it explicitly.
 //
+// The commands, by GL 2.1 chapter (commands.h declares them; api.cpp puts
+// them into the dispatch table): api_vertex.cpp (§2.6-§2.8, §2.10),
+// api_transform.cpp (§2.11), api_lighting.cpp (§2.14), api_raster.cpp
+// (§3), api_fragment.cpp (§4.1-§4.2), display_list.cpp (§5.4), and
+//   state.cpp        enables, queries, errors, pixel storage  (§2.5, §6, §4.3)
 // The stages, one file each, in pipeline order:
-//   state.cpp        enables, queries, errors                 (§2.5, §6)
 //   matrix.cpp       matrix stacks                            (§2.11.2)
 //   vertex.cpp       current attributes, glBegin/glEnd, arrays (§2.6-§2.8)
 //   transform.cpp    eye coordinates, normals, clip coordinates (§2.11)
@@ -138,7 +142,7 @@ struct Context {
     Light lights[kMaxLights];
     Material material[2];  // [0] front, [1] back
     // glMaterial made outside glBegin/glEnd since the last draw, applied
-    // again at the next draw (Mesa's order: see Materialfv in api.cpp).
+    // again at the next draw (Mesa's order: see Materialfv in api_lighting.cpp).
     struct PendingMaterial {
         int face;      // 0 front, 1 back
         GLenum pname;  // one property: GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS

@@ -248,8 +248,9 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
   find_package(X11 REQUIRED)
   add_executable(xshot window/xshot.c)
   target_link_libraries(xshot PRIVATE X11::X11 PNG::PNG)
+  lightlab_xvfb(XVFB_MENUS)  # a display of its own: it runs beside window.freeglut-events
   add_test(NAME window.menus
-           COMMAND ${XVFB_WINDOW} ${CMAKE_CURRENT_SOURCE_DIR}/window-menus.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+           COMMAND ${XVFB_MENUS} ${CMAKE_CURRENT_SOURCE_DIR}/window-menus.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-menus)
   set_tests_properties(window.menus PROPERTIES LABELS demo)
 endif()

@@ -1,0 +1,89 @@
+// The reference's per-fragment and framebuffer commands (GL 2.1 §4.1-§4.2):
+// clears, blending, the depth test, the write masks.
+// Each command has its entry's signature (commands.h); api.cpp puts them
+// into the dispatch table.
+#include "commands.h"
+
+#include "display_list.h"
+#include "matrix.h"
+#include "pipeline.h"
+#include "quirks.h"
+#include "vertex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <string>
+
+namespace ll::ref {
+
+// ---------------------------------------------------------------- framebuffer
+void APIENTRY ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.clear_color = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
+                     std::clamp(a, 0.0f, 1.0f)};
+}
+
+void APIENTRY Clear(GLbitfield mask) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mask & ~(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) {
+        set_error(c, GL_INVALID_VALUE);
+        return;
+    }
+    clear(c, mask);
+}
+
+void APIENTRY ClearDepth(GLclampd d) {
+    Context &c = current();
+    if (outside_begin_end(c)) c.clear_depth = std::clamp(d, 0.0, 1.0);
+}
+
+namespace {
+
+// ---------------------------------------------------------------- fragments
+bool valid_blend_factor(GLenum f, bool src) {
+    switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+        return true;
+    case GL_SRC_ALPHA_SATURATE: return src;
+    default: return false;
+    }
+}
+
+}  // namespace
+
+void APIENTRY BlendFunc(GLenum s, GLenum d) {
+    Context &c = current();
+    if (!outside_begin_end_unflushed(c)) return;
+    if (!valid_blend_factor(s, true) || !valid_blend_factor(d, true)) return set_error(c, GL_INVALID_ENUM);
+    set_flushing(c, c.blend_src, s);
+    set_flushing(c, c.blend_dst, d);
+}
+
+void APIENTRY DepthFunc(GLenum f) {
+    Context &c = current();
+    if (!outside_begin_end_unflushed(c)) return;
+    if (f < GL_NEVER || f > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
+    set_flushing(c, c.depth_func, f);
+}
+
+void APIENTRY DepthMask(GLboolean flag) {
+    Context &c = current();
+    if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_writemask, flag != GL_FALSE);
+}
+
+void APIENTRY ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.color_writemask[0] = r;
+    c.color_writemask[1] = g;
+    c.color_writemask[2] = b;
+    c.color_writemask[3] = a;
+}
+
+}  // namespace ll::ref

@@ -1,0 +1,348 @@
+// The reference's state commands (GL 2.1 §2.5, §6, §4.3): enables, glGet*,
+// glGetError, hints, glFlush/glFinish, pixel storage and glReadPixels.
+// Each command has its entry's signature (commands.h); api.cpp puts them
+// into the dispatch table.
+#include "commands.h"
+
+#include "display_list.h"
+#include "matrix.h"
+#include "pipeline.h"
+#include "quirks.h"
+#include "vertex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <string>
+
+namespace ll::ref {
+
+namespace {
+
+bool *capability(Context &c, GLenum cap) {
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &c.lights[cap - GL_LIGHT0].enabled;
+    switch (cap) {
+    case GL_LIGHTING: return &c.lighting;
+    case GL_DEPTH_TEST: return &c.depth_test;
+    case GL_BLEND: return &c.blend;
+    case GL_CULL_FACE: return &c.cull_face;
+    case GL_NORMALIZE: return &c.normalize;
+    case GL_RESCALE_NORMAL: return &c.rescale_normal;
+    case GL_COLOR_MATERIAL: return &c.color_material;
+    case GL_DITHER: return &c.dither;
+    default: return nullptr;
+    }
+}
+
+// Capabilities GL has and the reference does not implement.
+bool known_unimplemented(GLenum cap) {
+    switch (cap) {
+    case GL_ALPHA_TEST: case GL_STENCIL_TEST: case GL_SCISSOR_TEST: case GL_FOG:
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
+    case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
+    case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
+    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
+    case GL_MULTISAMPLE: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+        return true;
+    default:
+        return false;
+    }
+}
+
+void set_capability(GLenum cap, bool on) {
+    Context &c = current();
+    if (!outside_begin_end_unflushed(c)) return;
+    if (bool *flag = capability(c, cap)) {
+        set_flushing(c, *flag, on);
+        if (cap == GL_COLOR_MATERIAL) track_color_material(c);
+        return;
+    }
+    if (known_unimplemented(cap))
+        unsupported(std::string(on ? "glEnable" : "glDisable") + "(" + hex(cap) + ")");
+    set_error(c, GL_INVALID_ENUM);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- capabilities
+void APIENTRY Enable(GLenum cap) { set_capability(cap, true); }
+
+void APIENTRY Disable(GLenum cap) { set_capability(cap, false); }
+
+GLboolean APIENTRY IsEnabled(GLenum cap) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return GL_FALSE;
+    if (bool *flag = capability(c, cap)) return *flag ? GL_TRUE : GL_FALSE;
+    if (cap == GL_VERTEX_ARRAY) return c.vertex_array.enabled;
+    if (cap == GL_NORMAL_ARRAY) return c.normal_array.enabled;
+    if (cap == GL_COLOR_ARRAY) return c.color_array.enabled;
+    if (cap == GL_TEXTURE_COORD_ARRAY) return c.texcoord_array.enabled;
+    if (known_unimplemented(cap)) return GL_FALSE;  // never enabled: glEnable refuses it
+    set_error(c, GL_INVALID_ENUM);
+    return GL_FALSE;
+}
+
+// ---------------------------------------------------------------- read back, queries
+void APIENTRY Flush() { outside_begin_end(current()); }
+
+void APIENTRY Finish() { outside_begin_end(current()); }
+
+void APIENTRY ReadBuffer(GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_LEFT && mode != GL_BACK_LEFT)
+        return set_error(c, GL_INVALID_ENUM);
+    c.read_buffer = mode;
+}
+
+void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid *pixels) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (w < 0 || h < 0) return set_error(c, GL_INVALID_VALUE);
+    const int comps = format == GL_RGBA ? 4 : format == GL_RGB ? 3 : format == GL_DEPTH_COMPONENT ? 1 : 0;
+    if (!comps) return set_error(c, GL_INVALID_ENUM);
+    if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(c, GL_INVALID_ENUM);
+    if (format == GL_DEPTH_COMPONENT && type != GL_FLOAT) unsupported("glReadPixels(GL_DEPTH_COMPONENT, non-float)");
+    if (format == GL_DEPTH_COMPONENT && !c.has_depth) return set_error(c, GL_INVALID_OPERATION);
+    if (!pixels) return;  // as Mesa (readpix.c): nothing to write to
+    const int elem = type == GL_FLOAT ? 4 : 1;
+    size_t row = static_cast<size_t>(w) * comps * elem;
+    const int align = c.pack_alignment;
+    row = (row + align - 1) / align * align;
+    auto *out = static_cast<uint8_t *>(pixels);
+    // Only the part inside the framebuffer is written (§4.3.2: the rest is
+    // undefined); in 64 bits, so that x + w near INT_MAX cannot overflow.
+    const long long i0 = std::max(0LL, -static_cast<long long>(x));
+    const long long i1 = std::min(static_cast<long long>(w), static_cast<long long>(c.width) - x);
+    const long long j0 = std::max(0LL, -static_cast<long long>(y));
+    const long long j1 = std::min(static_cast<long long>(h), static_cast<long long>(c.height) - y);
+    for (long long j = j0; j < j1; j++) {
+        const long long sy = c.height - 1 - (y + j);  // the stored row, from the top
+        for (long long i = i0; i < i1; i++) {
+            const size_t at = static_cast<size_t>(sy) * c.width + static_cast<size_t>(x + i);
+            uint8_t *dst = out + static_cast<size_t>(j) * row + static_cast<size_t>(i) * comps * elem;
+            if (format == GL_DEPTH_COMPONENT) {
+                const float d = static_cast<float>(c.depth[at] / 16777215.0);
+                std::memcpy(dst, &d, 4);
+                continue;
+            }
+            for (int k = 0; k < comps; k++) {
+                const uint8_t v = c.color[at * 4 + k];
+                if (type == GL_UNSIGNED_BYTE)
+                    dst[k] = v;
+                else {
+                    const float f = v / 255.0f;
+                    std::memcpy(dst + k * 4, &f, 4);
+                }
+            }
+        }
+    }
+}
+
+void APIENTRY PixelStorei(GLenum pname, GLint v) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (pname != GL_PACK_ALIGNMENT && pname != GL_UNPACK_ALIGNMENT) {
+        if (pname == GL_PACK_ROW_LENGTH || pname == GL_PACK_SKIP_ROWS || pname == GL_PACK_SKIP_PIXELS) {
+            if (v != 0) unsupported("glPixelStorei(" + hex(pname) + ", non-zero)");
+            return;
+        }
+        return set_error(c, GL_INVALID_ENUM);
+    }
+    if (v != 1 && v != 2 && v != 4 && v != 8) return set_error(c, GL_INVALID_VALUE);
+    (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = v;
+}
+
+GLenum APIENTRY GetError() {
+    Context &c = current();
+    // §2.6.3: not allowed between glBegin and glEnd. It is then an error
+    // itself (kept unless one is pending), returns 0 and clears nothing.
+    if (c.in_begin_end) {
+        set_error(c, GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
+    }
+    const GLenum e = c.error;
+    c.error = GL_NO_ERROR;
+    return e;
+}
+
+namespace {
+
+// Every glGet answers through one function returning doubles.
+bool get(Context &c, GLenum pname, double *out, int *n) {
+    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL || pname == GL_CURRENT_TEXTURE_COORDS) flush_current(c);
+    auto put = [&](std::initializer_list<double> v) {
+        *n = 0;
+        for (double d : v) out[(*n)++] = d;
+        return true;
+    };
+    auto put4 = [&](const Vec4 &v) { return put({v[0], v[1], v[2], v[3]}); };
+    auto mat = [&](const MatrixStack &s) {
+        for (int i = 0; i < 16; i++) out[i] = s.stack.back()[i];
+        *n = 16;
+        return true;
+    };
+    if (bool *flag = capability(c, pname)) return put({*flag ? 1.0 : 0.0});
+    switch (pname) {
+    case GL_MODELVIEW_MATRIX: return mat(c.modelview);
+    case GL_PROJECTION_MATRIX: return mat(c.projection);
+    case GL_TEXTURE_MATRIX: return mat(c.texture);
+    case GL_MODELVIEW_STACK_DEPTH: return put({static_cast<double>(c.modelview.stack.size())});
+    case GL_PROJECTION_STACK_DEPTH: return put({static_cast<double>(c.projection.stack.size())});
+    case GL_MAX_MODELVIEW_STACK_DEPTH: return put({kModelviewStackDepth});
+    case GL_MAX_PROJECTION_STACK_DEPTH: return put({kProjectionStackDepth});
+    case GL_MATRIX_MODE: return put({static_cast<double>(c.matrix_mode)});
+    case GL_VIEWPORT: return put({double(c.viewport[0]), double(c.viewport[1]), double(c.viewport[2]), double(c.viewport[3])});
+    case GL_MAX_VIEWPORT_DIMS: return put({16384, 16384});
+    case 0x825D: return put({-32768, 32767});  // GL_VIEWPORT_BOUNDS_RANGE: the origin's clamp (Viewport)
+    case GL_DEPTH_RANGE: return put({c.depth_range[0], c.depth_range[1]});
+    case GL_CURRENT_COLOR: return put4(c.current_color);
+    case GL_CURRENT_NORMAL: return put({c.current_normal[0], c.current_normal[1], c.current_normal[2]});
+    case GL_CURRENT_TEXTURE_COORDS: return put4(c.current_texcoord);
+    case GL_SHADE_MODEL: return put({static_cast<double>(c.shade_model)});
+    case GL_MAX_LIGHTS: return put({kMaxLights});
+    case GL_LIGHT_MODEL_AMBIENT: return put4(c.light_model_ambient);
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.light_model_local_viewer ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_TWO_SIDE: return put({c.light_model_two_side ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_COLOR_CONTROL: return put({static_cast<double>(c.light_model_color_control)});
+    case GL_COLOR_MATERIAL_FACE: return put({static_cast<double>(c.color_material_face)});
+    case GL_COLOR_MATERIAL_PARAMETER: return put({static_cast<double>(c.color_material_mode)});
+    case GL_DEPTH_FUNC: return put({static_cast<double>(c.depth_func)});
+    case GL_DEPTH_WRITEMASK: return put({c.depth_writemask ? 1.0 : 0.0});
+    case GL_COLOR_WRITEMASK:
+        return put({double(c.color_writemask[0]), double(c.color_writemask[1]), double(c.color_writemask[2]), double(c.color_writemask[3])});
+    case GL_BLEND_SRC: return put({static_cast<double>(c.blend_src)});
+    case GL_BLEND_DST: return put({static_cast<double>(c.blend_dst)});
+    case GL_COLOR_CLEAR_VALUE: return put4(c.clear_color);
+    case GL_DEPTH_CLEAR_VALUE: return put({c.clear_depth});
+    case GL_CULL_FACE_MODE: return put({static_cast<double>(c.cull_face_mode)});
+    case GL_FRONT_FACE: return put({static_cast<double>(c.front_face)});
+    case GL_POLYGON_MODE: return put({static_cast<double>(c.polygon_mode[0]), static_cast<double>(c.polygon_mode[1])});
+    case GL_LINE_WIDTH: return put({c.line_width});
+    case GL_POINT_SIZE: return put({c.point_size});
+    case GL_PACK_ALIGNMENT: return put({double(c.pack_alignment)});
+    case GL_UNPACK_ALIGNMENT: return put({double(c.unpack_alignment)});
+    case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
+    case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
+    case GL_STENCIL_BITS: return put({0});
+    case GL_DOUBLEBUFFER: return put({1});
+    case GL_VERTEX_ARRAY: return put({double(c.vertex_array.enabled)});
+    case GL_NORMAL_ARRAY: return put({double(c.normal_array.enabled)});
+    case GL_COLOR_ARRAY: return put({double(c.color_array.enabled)});
+    case GL_TEXTURE_COORD_ARRAY: return put({double(c.texcoord_array.enabled)});
+    case GL_LIST_INDEX: return put({double(c.list_index)});
+    case GL_LIST_MODE: return put({double(c.list_mode)});
+    case GL_LIST_BASE: return put({double(c.list_base)});
+    case GL_MAX_LIST_NESTING: return put({64});
+    default: return false;
+    }
+}
+
+}  // namespace
+
+void APIENTRY GetDoublev(GLenum pname, GLdouble *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    std::copy(v, v + n, p);
+}
+
+void APIENTRY GetFloatv(GLenum pname, GLfloat *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    for (int i = 0; i < n; i++) p[i] = static_cast<GLfloat>(v[i]);
+}
+
+void APIENTRY GetIntegerv(GLenum pname, GLint *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    // §6.1.2: colours map [0,1] to the integer range; others round.
+    const bool color = pname == GL_CURRENT_COLOR || pname == GL_COLOR_CLEAR_VALUE || pname == GL_LIGHT_MODEL_AMBIENT;
+    for (int i = 0; i < n; i++)
+        p[i] = color ? static_cast<GLint>(std::lround(v[i] * 2147483647.0)) : static_cast<GLint>(std::lround(v[i]));
+}
+
+void APIENTRY GetBooleanv(GLenum pname, GLboolean *p) {
+    Context &c = current();
+    double v[16];
+    int n = 0;
+    if (!p || !outside_begin_end(c)) return;
+    if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
+    for (int i = 0; i < n; i++) p[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+const GLubyte *APIENTRY GetString(GLenum name) {
+    if (!outside_begin_end(current())) return nullptr;
+    switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte *>("lightlab");
+    case GL_RENDERER: return reinterpret_cast<const GLubyte *>("lightlab reference (CPU, GL 2.1 fixed-function subset)");
+    case GL_VERSION: return reinterpret_cast<const GLubyte *>("2.1 lightlab reference");
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte *>("");
+    default: set_error(current(), GL_INVALID_ENUM); return nullptr;
+    }
+}
+
+void APIENTRY GetLightfv(GLenum light, GLenum pname, GLfloat *p) {
+    Context &c = current();
+    if (!p || !outside_begin_end(c)) return;
+    Light *l = light_for(c, light);
+    if (!l) return;
+    auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
+    switch (pname) {
+    case GL_AMBIENT: put4(l->ambient); break;
+    case GL_DIFFUSE: put4(l->diffuse); break;
+    case GL_SPECULAR: put4(l->specular); break;
+    case GL_POSITION: put4(l->position); break;
+    case GL_SPOT_DIRECTION: std::copy(l->spot_direction.begin(), l->spot_direction.begin() + 3, p); break;
+    case GL_SPOT_EXPONENT: *p = l->spot_exponent; break;
+    case GL_SPOT_CUTOFF: *p = l->spot_cutoff; break;
+    case GL_CONSTANT_ATTENUATION: *p = l->constant_attenuation; break;
+    case GL_LINEAR_ATTENUATION: *p = l->linear_attenuation; break;
+    case GL_QUADRATIC_ATTENUATION: *p = l->quadratic_attenuation; break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+
+void APIENTRY GetMaterialfv(GLenum face, GLenum pname, GLfloat *p) {
+    Context &c = current();
+    if (!p || !outside_begin_end(c)) return;
+    if (face != GL_FRONT && face != GL_BACK) return set_error(c, GL_INVALID_ENUM);
+    apply_pending_material(c);
+    const Material &m = c.material[face == GL_BACK ? 1 : 0];
+    auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
+    switch (pname) {
+    case GL_AMBIENT: put4(m.ambient); break;
+    case GL_DIFFUSE: put4(m.diffuse); break;
+    case GL_SPECULAR: put4(m.specular); break;
+    case GL_EMISSION: put4(m.emission); break;
+    case GL_SHININESS: *p = m.shininess; break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+
+void APIENTRY Hint(GLenum target, GLenum mode) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return set_error(c, GL_INVALID_ENUM);
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: c.hints[0] = mode; break;
+    case GL_POINT_SMOOTH_HINT: c.hints[1] = mode; break;
+    case GL_LINE_SMOOTH_HINT: c.hints[2] = mode; break;
+    case GL_POLYGON_SMOOTH_HINT: c.hints[3] = mode; break;
+    case GL_FOG_HINT: break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+
+}  // namespace ll::ref
