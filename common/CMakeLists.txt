@@ -14,9 +14,10 @@ add_executable(gen-gl-entry-points gen_gl_entry_points.cpp)
 set_target_properties(gen-gl-entry-points PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set(LIGHTLAB_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_command(
-  OUTPUT ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
+  OUTPUT ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   COMMAND ${CMAKE_COMMAND} -E make_directory ${LIGHTLAB_GENERATED_DIR}
   COMMAND gen-gl-entry-points ${LIGHTLAB_GL_XML} ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
+          ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   DEPENDS gen-gl-entry-points ${LIGHTLAB_GL_XML}
   COMMENT "Generating the GL entry points from ${LIGHTLAB_GL_XML}")
 
@@ -42,6 +43,7 @@ add_custom_command(
 
 add_library(lightlab_runtime STATIC
   ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
+  ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h
   glut_font.cpp
   dispatch.cpp

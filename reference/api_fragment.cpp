@@ -72,6 +72,26 @@ void APIENTRY DepthFunc(GLenum f) {
     set_flushing(c, c.depth_func, f);
 }
 
+// §4.1.2: the scissor rectangle; a negative size is GL_INVALID_VALUE.
+void APIENTRY Scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (w < 0 || h < 0) return set_error(c, GL_INVALID_VALUE);
+    c.scissor[0] = x;
+    c.scissor[1] = y;
+    c.scissor[2] = w;
+    c.scissor[3] = h;
+}
+
+// §4.1.4: the alpha test's function and its reference value, clamped to [0, 1].
+void APIENTRY AlphaFunc(GLenum func, GLclampf ref) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (func < GL_NEVER || func > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
+    c.alpha_func = func;
+    c.alpha_ref = std::min(1.0f, std::max(0.0f, ref));
+}
+
 void APIENTRY DepthMask(GLboolean flag) {
     Context &c = current();
     if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_writemask, flag != GL_FALSE);

@@ -53,7 +53,7 @@ bool newer_mode(GLenum mode) { return mode > GL_POLYGON && mode <= 0x000E; }
 void APIENTRY Begin(GLenum mode) {
     Context &c = current();
     if (c.in_begin_end) return set_error(c, GL_INVALID_OPERATION);
-    if (newer_mode(mode)) unsupported("glBegin(" + hex(mode) + ")");
+    if (newer_mode(mode)) unsupported("glBegin(" + enum_name(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     // A batch of GL_QUADS waiting for more (see End) is drawn first when
     // this primitive cannot join it.
@@ -269,7 +269,7 @@ ClientArray *client_array(Context &c, GLenum array) {
     case GL_COLOR_ARRAY: return &c.color_array;
     case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
     case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
-        unsupported("glEnableClientState(" + hex(array) + ")");
+        unsupported("glEnableClientState(" + enum_name(array) + ")");
     default: return nullptr;
     }
 }
@@ -291,7 +291,7 @@ void APIENTRY DisableClientState(GLenum array) {
 void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    if (newer_mode(mode)) unsupported("glDrawArrays(" + hex(mode) + ")");
+    if (newer_mode(mode)) unsupported("glDrawArrays(" + enum_name(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     // GL 2.1 §2.8 errs on a negative count only (a negative first is GL
     // 3's error; Mesa's draw.c takes it too).
@@ -311,7 +311,7 @@ void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
 void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    if (newer_mode(mode)) unsupported("glDrawElements(" + hex(mode) + ")");
+    if (newer_mode(mode)) unsupported("glDrawElements(" + enum_name(mode) + ")");
     if (!valid_mode(mode)) return set_error(c, GL_INVALID_ENUM);
     if (count < 0) return set_error(c, GL_INVALID_VALUE);
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)

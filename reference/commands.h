@@ -25,6 +25,9 @@ namespace ll::ref {
 // --backend osmesa or egl)": a silent no-op would make a wrong image look right.
 [[noreturn]] void unsupported(const std::string &what);
 std::string hex(GLenum e);
+// GL's name for an enum ("GL_FOG"; gl_enum_names.h, generated from the
+// registry), or its hex value when it has none.
+std::string enum_name(GLenum e);
 
 // §2.6.3: most commands are errors between glBegin and glEnd: false (and
 // GL_INVALID_OPERATION) there. outside_begin_end also draws the vertices

@@ -108,7 +108,7 @@ struct Derived {
 };
 
 struct Context {
-    // ---- framebuffer (§4): RGBA8, 24-bit depth, bottom row first
+    // ---- framebuffer (§4): RGBA8, 24-bit depth, rows from the top down (row r is GL's y = height − 1 − r)
     int width = 0, height = 0;
     bool has_depth = true;
     std::vector<uint8_t> color;   // 4 bytes a pixel
@@ -204,6 +204,11 @@ struct Context {
     GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
     bool color_writemask[4] = {true, true, true, true};
     bool dither = true;  // enabled by default; no effect on 8-bit buffers here
+    bool scissor_test = false;   // §4.1.2
+    GLint scissor[4] = {0, 0, 0, 0};  // x, y, width, height: the window's size at first
+    bool alpha_test = false;     // §4.1.4
+    GLenum alpha_func = GL_ALWAYS;
+    float alpha_ref = 0;         // clamped to [0, 1]
 
     // ---- clear values (§4.2.3)
     Vec4 clear_color{0, 0, 0, 0};

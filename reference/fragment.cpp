@@ -1,5 +1,6 @@
 // Per-fragment operations (GL 2.1 §4.1) on an RGBA8 colour buffer and a
-// 24-bit depth buffer: the depth test, blending, the masks, the write.
+// 24-bit depth buffer: the scissor test, the alpha test, the depth test,
+// blending, the masks, the write.
 //
 // Blending (§4.1.8) is C = C_s·S + C_d·D, computed as llvmpipe computes it
 // for 8-bit buffers (lp_bld_blend.c, lp_bld_arit.c lp_build_mul_norm): the
@@ -96,6 +97,14 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
         std::fprintf(stderr, "reference: pixel (%d,%d): fragment colour (%.9g, %.9g, %.9g, %.9g) ×255 = "
                      "(%.6f, %.6f, %.6f, %.6f), depth 0x%06X\n", x, y, color[0], color[1], color[2], color[3],
                      color[0] * 255.0f, color[1] * 255.0f, color[2] * 255.0f, color[3] * 255.0f, depth);
+    if (!scissor_test(ctx, x, y)) {
+        if (trace) std::fprintf(stderr, "reference:   outside the scissor rectangle\n");
+        return;
+    }
+    if (!alpha_test(ctx, color[3])) {
+        if (trace) std::fprintf(stderr, "reference:   alpha test fails\n");
+        return;
+    }
     if (!depth_test(ctx, at, depth)) {
         if (trace) std::fprintf(stderr, "reference:   depth test fails (stored 0x%06X)\n", ctx.depth[at]);
         return;

@@ -32,6 +32,42 @@ inline bool depth_test(Context &ctx, size_t at, uint32_t depth) {
     return pass;
 }
 
+// §4.1.2 the scissor rectangle as stored columns [x0, x1) and rows [r0, r1)
+// (rows run from the top, GL's y from the bottom), not yet cut to the buffer.
+struct ScissorBox {
+    long long x0, x1, r0, r1;
+};
+inline ScissorBox scissor_box(const Context &ctx) {
+    const long long x = ctx.scissor[0], y = ctx.scissor[1], w = ctx.scissor[2], h = ctx.scissor[3];
+    return {x, x + w, ctx.height - (y + h), ctx.height - y};
+}
+
+// §4.1.2 the scissor test for the pixel at column x, row r (from the top),
+// where the rasterizer did not already keep inside the rectangle (lines and
+// points; triangles and glClear cut their box to it).
+inline bool scissor_test(const Context &ctx, int x, int r) {
+    if (!ctx.scissor_test) return true;
+    const ScissorBox b = scissor_box(ctx);
+    return x >= b.x0 && x < b.x1 && r >= b.r0 && r < b.r1;
+}
+
+// §4.1.4 the alpha test: the fragment's alpha, a float as llvmpipe's
+// fragment shader leaves it, against the clamped reference value.
+inline bool alpha_test(const Context &ctx, float alpha) {
+    if (!ctx.alpha_test) return true;
+    const float ref = ctx.alpha_ref;
+    switch (ctx.alpha_func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return alpha < ref;
+    case GL_EQUAL: return alpha == ref;
+    case GL_LEQUAL: return alpha <= ref;
+    case GL_GREATER: return alpha > ref;
+    case GL_NOTEQUAL: return alpha != ref;
+    case GL_GEQUAL: return alpha >= ref;
+    default: return true;  // GL_ALWAYS
+    }
+}
+
 // A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
 inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }
 

@@ -1,5 +1,6 @@
 // The framebuffer (GL 2.1 §4.2.3): glClear of the colour and depth buffers.
 // Colour is RGBA8, depth 24-bit, rows stored from the top row down.
+#include "fragment.h"
 #include "pipeline.h"
 
 #include <algorithm>
@@ -17,33 +18,53 @@ Context::Context(int w, int h, bool depth_buffer)
     texture.stack = modelview.stack;
     viewport[2] = w;
     viewport[3] = h;
+    scissor[2] = w;
+    scissor[3] = h;
     // §2.14.1, Table 2.10: LIGHT0's diffuse and specular default to white.
     lights[0].diffuse = Vec4{1, 1, 1, 1};
     lights[0].specular = Vec4{1, 1, 1, 1};
 }
 
+// §4.2.3: glClear writes every pixel the scissor test passes (all of them
+// with the test off), through the colour and depth write masks.
 void clear(Context &ctx, GLbitfield mask) {
+    long long x0 = 0, y0 = 0, x1 = ctx.width, y1 = ctx.height;  // columns [x0, x1), rows [y0, y1)
+    if (ctx.scissor_test) {
+        const ScissorBox b = scissor_box(ctx);
+        x0 = std::max(x0, b.x0);
+        y0 = std::max(y0, b.r0);
+        x1 = std::min(x1, b.x1);
+        y1 = std::min(y1, b.r1);
+        if (x0 >= x1 || y0 >= y1) return;
+    }
+    const bool whole = x0 == 0 && y0 == 0 && x1 == ctx.width && y1 == ctx.height;
     if (mask & GL_COLOR_BUFFER_BIT) {
         uint8_t c[4];
         for (int k = 0; k < 4; k++)
             c[k] = static_cast<uint8_t>(std::lrint(std::clamp(ctx.clear_color[k], 0.0f, 1.0f) * 255.0f));
         const bool all = ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] &&
                          ctx.color_writemask[3];
-        if (all) {
+        if (all && whole) {
             // One 32-bit pattern, copied across the buffer.
             uint32_t pattern;
             std::memcpy(&pattern, c, 4);
             uint32_t *p = reinterpret_cast<uint32_t *>(ctx.color.data());
             std::fill(p, p + ctx.color.size() / 4, pattern);
         } else {
-            for (size_t i = 0; i < ctx.color.size(); i += 4)
-                for (int k = 0; k < 4; k++)
-                    if (ctx.color_writemask[k]) ctx.color[i + k] = c[k];
+            for (long long y = y0; y < y1; y++)
+                for (long long x = x0; x < x1; x++) {
+                    uint8_t *px = &ctx.color[(static_cast<size_t>(y) * ctx.width + static_cast<size_t>(x)) * 4];
+                    for (int k = 0; k < 4; k++)
+                        if (ctx.color_writemask[k]) px[k] = c[k];
+                }
         }
     }
     if ((mask & GL_DEPTH_BUFFER_BIT) && ctx.has_depth && ctx.depth_writemask) {
         const double d = std::clamp(ctx.clear_depth, 0.0, 1.0);
-        std::fill(ctx.depth.begin(), ctx.depth.end(), static_cast<uint32_t>(std::lrint(d * 16777215.0)));
+        const uint32_t value = static_cast<uint32_t>(std::lrint(d * 16777215.0));
+        for (long long y = y0; y < y1; y++)
+            std::fill(ctx.depth.begin() + static_cast<std::ptrdiff_t>(y * ctx.width + x0),
+                      ctx.depth.begin() + static_cast<std::ptrdiff_t>(y * ctx.width + x1), value);
     }
 }
 

@@ -113,6 +113,8 @@ LL_REF(BlendFunc)
 LL_REF(DepthFunc)
 LL_REF(DepthMask)
 LL_REF(ColorMask)
+LL_REF(Scissor)
+LL_REF(AlphaFunc)
 
 /* Polygons, lines, points (§3.4-§3.5) */
 LL_REF(CullFace)

@@ -200,10 +200,20 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     Edge e[3];
     for (int i = 0; i < 3; i++) e[i] = make_edge(X[i], Y[i], X[(i + 1) % 3], Y[(i + 1) % 3]);
     // The bounding box, exact for this fill rule, clipped to the framebuffer.
-    const int x0 = std::max<long long>(0, std::min({X[0], X[1], X[2]}) >> 8);
-    const int x1 = std::min<long long>(ctx.width - 1, (std::max({X[0], X[1], X[2]}) - 1) >> 8);
-    const int y0 = std::max<long long>(0, (std::min({Y[0], Y[1], Y[2]}) + 1) >> 8);
-    const int y1 = std::min<long long>(ctx.height - 1, std::max({Y[0], Y[1], Y[2]}) >> 8);
+    // With the scissor test on, the box is clipped to its rectangle too
+    // (§4.1.2: a fragment outside it is discarded).
+    long long bx0 = 0, by0 = 0, bx1 = ctx.width - 1, by1 = ctx.height - 1;
+    if (ctx.scissor_test) {
+        const ScissorBox b = scissor_box(ctx);
+        bx0 = std::max(bx0, b.x0);
+        by0 = std::max(by0, b.r0);
+        bx1 = std::min(bx1, b.x1 - 1);
+        by1 = std::min(by1, b.r1 - 1);
+    }
+    const int x0 = static_cast<int>(std::max<long long>(bx0, std::min({X[0], X[1], X[2]}) >> 8));
+    const int x1 = static_cast<int>(std::min<long long>(bx1, (std::max({X[0], X[1], X[2]}) - 1) >> 8));
+    const int y0 = static_cast<int>(std::max<long long>(by0, (std::min({Y[0], Y[1], Y[2]}) + 1) >> 8));
+    const int y1 = static_cast<int>(std::min<long long>(by1, std::max({Y[0], Y[1], Y[2]}) >> 8));
     if (x0 > x1 || y0 > y1) return;
 
     // Plane equations from the float window positions (lp_state_setup.c).
@@ -248,8 +258,14 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
                 continue;
             }
             // The depth test first (as llvmpipe's early depth test): colours
-            // are only computed for fragments that pass.
+            // are only computed for fragments that pass. With the alpha test
+            // on, the colour decides first (§4.1.4 comes before §4.1.6).
             const size_t at = row_at + px;
+            if (ctx.alpha_test) {
+                const Vec4 col = colors.at(fx, fy);
+                if (alpha_test(ctx, col[3]) && depth_test(ctx, at, depth)) write_color(ctx, at, col);
+                continue;
+            }
             if (!depth_test(ctx, at, depth)) continue;
             write_color(ctx, at, colors.at(fx, fy));
         }

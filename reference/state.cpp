@@ -31,6 +31,8 @@ bool *capability(Context &c, GLenum cap) {
     case GL_RESCALE_NORMAL: return &c.rescale_normal;
     case GL_COLOR_MATERIAL: return &c.color_material;
     case GL_DITHER: return &c.dither;
+    case GL_SCISSOR_TEST: return &c.scissor_test;
+    case GL_ALPHA_TEST: return &c.alpha_test;
     default: return nullptr;
     }
 }
@@ -38,7 +40,7 @@ bool *capability(Context &c, GLenum cap) {
 // Capabilities GL has and the reference does not implement.
 bool known_unimplemented(GLenum cap) {
     switch (cap) {
-    case GL_ALPHA_TEST: case GL_STENCIL_TEST: case GL_SCISSOR_TEST: case GL_FOG:
+    case GL_STENCIL_TEST: case GL_FOG:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
     case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
@@ -60,7 +62,7 @@ void set_capability(GLenum cap, bool on) {
         return;
     }
     if (known_unimplemented(cap))
-        unsupported(std::string(on ? "glEnable" : "glDisable") + "(" + hex(cap) + ")");
+        unsupported(std::string(on ? "glEnable" : "glDisable") + "(" + enum_name(cap) + ")");
     set_error(c, GL_INVALID_ENUM);
 }
 
@@ -146,7 +148,7 @@ void APIENTRY PixelStorei(GLenum pname, GLint v) {
     if (!outside_begin_end(c)) return;
     if (pname != GL_PACK_ALIGNMENT && pname != GL_UNPACK_ALIGNMENT) {
         if (pname == GL_PACK_ROW_LENGTH || pname == GL_PACK_SKIP_ROWS || pname == GL_PACK_SKIP_PIXELS) {
-            if (v != 0) unsupported("glPixelStorei(" + hex(pname) + ", non-zero)");
+            if (v != 0) unsupported("glPixelStorei(" + enum_name(pname) + ", non-zero)");
             return;
         }
         return set_error(c, GL_INVALID_ENUM);
@@ -213,6 +215,9 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_DEPTH_WRITEMASK: return put({c.depth_writemask ? 1.0 : 0.0});
     case GL_COLOR_WRITEMASK:
         return put({double(c.color_writemask[0]), double(c.color_writemask[1]), double(c.color_writemask[2]), double(c.color_writemask[3])});
+    case GL_SCISSOR_BOX: return put({double(c.scissor[0]), double(c.scissor[1]), double(c.scissor[2]), double(c.scissor[3])});
+    case GL_ALPHA_TEST_FUNC: return put({static_cast<double>(c.alpha_func)});
+    case GL_ALPHA_TEST_REF: return put({c.alpha_ref});
     case GL_BLEND_SRC: return put({static_cast<double>(c.blend_src)});
     case GL_BLEND_DST: return put({static_cast<double>(c.blend_dst)});
     case GL_COLOR_CLEAR_VALUE: return put4(c.clear_color);
@@ -268,7 +273,8 @@ void APIENTRY GetIntegerv(GLenum pname, GLint *p) {
     if (!p || !outside_begin_end(c)) return;
     if (!get(c, pname, v, &n)) return set_error(c, GL_INVALID_ENUM);
     // §6.1.2: colours map [0,1] to the integer range; others round.
-    const bool color = pname == GL_CURRENT_COLOR || pname == GL_COLOR_CLEAR_VALUE || pname == GL_LIGHT_MODEL_AMBIENT;
+    const bool color = pname == GL_CURRENT_COLOR || pname == GL_COLOR_CLEAR_VALUE || pname == GL_LIGHT_MODEL_AMBIENT ||
+                       pname == GL_ALPHA_TEST_REF;
     for (int i = 0; i < n; i++)
         p[i] = color ? static_cast<GLint>(std::lround(v[i] * 2147483647.0)) : static_cast<GLint>(std::lround(v[i]));
 }

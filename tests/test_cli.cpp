@@ -116,6 +116,19 @@ TEST(CliReference, RefusesAGlCallItLacksByName) {
     EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"m.png"});
 }
 
+TEST(CliReference, RefusesACapabilityByItsGlName) {
+    // glEnable(GL_FOG) draws on Mesa; the reference names the call and the
+    // capability by the name the registry gives its value, not 0x0B60.
+    const std::string dir = lltest::fresh_dir("cli/refuses-fog");
+    auto mesa = lltest::run({lltest::bin("uses-fog"), "--backend", "osmesa", "--output", dir + "/m.png"});
+    EXPECT_EQ(mesa.exit_code, 0) << mesa.err;
+    auto ref = lltest::run({lltest::bin("uses-fog"), "--backend", "reference", "--output", dir + "/r.png"});
+    EXPECT_EQ(ref.exit_code, 1);
+    EXPECT_EQ(ref.err, "uses-fog: glEnable(GL_FOG): not implemented by the reference backend (use --backend osmesa "
+                       "or egl)\n");
+    EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"m.png"});
+}
+
 TEST(CliReference, RefusesBitmapTextByName) {
     // GLUT's bitmap text (glRasterPos, glBitmap) is not in the reference
     // yet: text-lab stops there with one line naming the first GL call it

@@ -96,6 +96,9 @@ const Expected kExpected[] = {
     {"polyhedra", "osmesa-softpipe", 2002, 204,
      "the wire solids' lines cover other pixels on softpipe (see lines-points), and its edge rule gives rim "
      "pixels of the small faces to the neighbouring face or the background"},
+    {"scissor-alpha", "osmesa-softpipe", 14, 204,
+     "14 rim pixels of the scissored sphere that softpipe's edge rule gives to the background (up to 204 LSB); "
+     "the scissor and alpha tests themselves agree"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,
