@@ -64,6 +64,7 @@ add_library(lightlab_runtime STATIC
   # The reference GL, one stage a file (reference/context.h lists them).
   ../reference/api.cpp
   ../reference/state.cpp
+  ../reference/attrib.cpp
   ../reference/api_vertex.cpp
   ../reference/api_transform.cpp
   ../reference/api_lighting.cpp

@@ -232,6 +232,11 @@ struct Context {
     GLuint list_base = 0;        // GL_LIST_BASE (glCallLists)
     int list_nesting = 0;        // glCallList depth now
 
+    // ---- attribute stacks (§6.1.14): what glPushAttrib and
+    // glPushClientAttrib saved (attrib.cpp), the top last
+    std::vector<std::shared_ptr<const struct SavedAttribs>> attrib_stack;
+    std::vector<std::shared_ptr<const struct SavedClientAttribs>> client_attrib_stack;
+
     Context(int w, int h, bool depth_buffer);
 };
 

@@ -98,6 +98,12 @@ LL_REF(DisableClientState)
 LL_REF(DrawArrays)
 LL_REF(DrawElements)
 
+/* Attribute stacks (§6.1.14): attrib.cpp */
+LL_REF(PushAttrib)
+LL_REF(PopAttrib)
+LL_REF(PushClientAttrib)
+LL_REF(PopClientAttrib)
+
 /* Display lists (§5.4): display_list.cpp */
 LL_REF(GenLists)
 LL_REF(NewList)

@@ -33,8 +33,14 @@ void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, cons
     for (std::size_t i = 2; i < wv.size(); i++) raster_triangle(ctx, wv[i - 1], wv[i], wv[0], flat);
 }
 
+// Edge flags (§2.6.2, §3.5.4): bit i set when the edge from vertex i to
+// vertex i+1 is an edge of the primitive GL was given, not one made by
+// cutting a quad or polygon into triangles; glPolygonMode's GL_LINE draws
+// only those, GL_POINT only the vertices that begin one.
+constexpr unsigned kAllEdges = 7;
+
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
-                   const ProcessedVertex &c, const ProcessedVertex &provoking) {
+                   const ProcessedVertex &c, const ProcessedVertex &provoking, unsigned edges = kAllEdges) {
     const bool is_flat = ctx.shade_model == GL_FLAT;
     const bool filled = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL;
     if (filled && !is_flat) return fill(ctx, a, b, c, false);  // the common case, without copies
@@ -67,10 +73,16 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
     std::vector<WindowVertex> wv;
     for (const auto &p : clip_polygon({v[0], v[1], v[2]})) wv.push_back(to_window(ctx, p));
-    if (mode == GL_LINE) {
-        for (std::size_t i = 0; i < wv.size(); i++) raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
-    } else {
-        for (const auto &p : wv) raster_point(ctx, p, face);
+    // Unclipped, the edge flags say which edges (and vertices) are drawn; a
+    // clipped triangle draws every edge of what is left (not yet compared
+    // with llvmpipe, whose clipper carries the flags to the new edges).
+    const unsigned drawn = wv.size() == 3 ? edges : ~0u;
+    for (std::size_t i = 0; i < wv.size(); i++) {
+        if (!(drawn & (1u << std::min<std::size_t>(i, 31)))) continue;
+        if (mode == GL_LINE)
+            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
+        else
+            raster_point(ctx, wv[i], face);
     }
 }
 
@@ -149,12 +161,14 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
             const bool flat = ctx.shade_model == GL_FLAT && !ctx.draw_color_constant;
             const bool pipeline = flat || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0;
             for (int i = first; i + 3 < end; i += 4) {
+                // The diagonal is no edge of the quad (edge flags 0b101 and
+                // 0b011, or 0b011 and 0b110).
                 if (pipeline) {
-                    draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
-                    draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], v[i + 3]);
+                    draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b101);
+                    draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], v[i + 3], 0b011);
                 } else {
-                    draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3]);
-                    draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3]);
+                    draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3], 0b011);
+                    draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3], 0b110);
                 }
             }
         }
@@ -168,14 +182,18 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         // order of the vertices changes pixels by 1 LSB where setup rounds).
         const bool pipeline = segment_needs_clipping(v, 0, n - n % 2);
         for (int i = 0; i + 3 < n; i += 2) {
-            if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
-            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3]);
-            if (pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3]);
+            if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
+            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3], 0b101);
+            if (pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
         }
         break;
     }
     case GL_POLYGON:
-        for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[i + 1], v[i + 2], v[0], v[0]);
+        // Triangle (i+1, i+2, 0): its first edge is the polygon's; the
+        // other two only for the last and the first triangle.
+        for (int i = 0; i + 2 < n; i++)
+            draw_triangle(ctx, v[i + 1], v[i + 2], v[0], v[0],
+                          1u | (i + 3 == n ? 2u : 0u) | (i == 0 ? 4u : 0u));
         break;
     default:
         break;  // rejected with GL_INVALID_ENUM before assembly

@@ -242,6 +242,10 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_LIST_MODE: return put({double(c.list_mode)});
     case GL_LIST_BASE: return put({double(c.list_base)});
     case GL_MAX_LIST_NESTING: return put({64});
+    case GL_ATTRIB_STACK_DEPTH: return put({double(c.attrib_stack.size())});
+    case GL_MAX_ATTRIB_STACK_DEPTH: return put({16});
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: return put({double(c.client_attrib_stack.size())});
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: return put({16});
     default: return false;
     }
 }

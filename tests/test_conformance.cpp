@@ -99,6 +99,9 @@ const Expected kExpected[] = {
     {"scissor-alpha", "osmesa-softpipe", 14, 204,
      "14 rim pixels of the scissored sphere that softpipe's edge rule gives to the background (up to 204 LSB); "
      "the scissor and alpha tests themselves agree"},
+    {"push-attrib", "osmesa-softpipe", 6227, 204,
+     "the blended rectangle (softpipe blends in float: 1 LSB), the outlined square's lines (see lines-points) "
+     "and sphere rim pixels by softpipe's edge rule; the attribute stacks themselves agree"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,
