@@ -60,14 +60,16 @@ ProcessedVertex crossing(const ProcessedVertex &prev, float dp_prev, const Proce
 
 }  // namespace
 
-std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly) {
+std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly, std::vector<bool> *edge_flags) {
     unsigned mask = 0;
     for (const auto &v : poly) mask |= outside_mask(v);
     if (mask == 0) return poly;
     std::vector<ProcessedVertex> in = poly, out;
+    std::vector<bool> flags_in = edge_flags ? *edge_flags : std::vector<bool>(poly.size(), true), flags_out;
     for (int k = 0; k < 6 && in.size() >= 3; k++) {
         if (!(mask & (1u << k))) continue;
         out.clear();
+        flags_out.clear();
         const size_t n = in.size();
         float dp_prev = distance(in[0], k);
         if (!std::isfinite(dp_prev)) return {};
@@ -78,16 +80,26 @@ std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &po
             bool crosses;
             if (dp_prev >= 0.0f) {
                 out.push_back(prev);
+                flags_out.push_back(flags_in[i - 1]);
                 crosses = dp < 0.0f;
             } else {
                 crosses = !(dp < 0.0f);
             }
-            if (crosses) out.push_back(crossing(prev, dp_prev, vert, dp));
+            if (crosses) {
+                out.push_back(crossing(prev, dp_prev, vert, dp));
+                // Edge flags, as draw_pipe_clip.c sets them: the edge that
+                // runs along the plane from where the polygon leaves it is
+                // not drawn; the one from where it comes back in is part of
+                // the edge it cut, and drawn if that edge was.
+                flags_out.push_back(dp < 0.0f ? false : flags_in[i - 1]);
+            }
             dp_prev = dp;
         }
         in.swap(out);
+        flags_in.swap(flags_out);
     }
     if (in.size() < 3) return {};
+    if (edge_flags) *edge_flags = flags_in;
     return in;
 }
 

@@ -27,8 +27,11 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v);
 
 // clip.cpp (§2.12): the parts of a primitive inside the view volume. A
-// triangle becomes a convex polygon of 0, 3 or more vertices.
-std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly);
+// triangle becomes a convex polygon of 0, 3 or more vertices. With
+// edge_flags (one per vertex: is the edge from it to the next drawn in
+// glPolygonMode GL_LINE?), they are carried to the clipped polygon.
+std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly,
+                                          std::vector<bool> *edge_flags = nullptr);
 bool clip_line(ProcessedVertex &a, ProcessedVertex &b);
 bool point_inside(const ProcessedVertex &v);
 

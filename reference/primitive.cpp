@@ -58,31 +58,57 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
 
     // glPolygonMode needs the facing before the triangle becomes lines or
     // points. Mesa's draw module decides it from the float window
-    // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), zero area culled,
-    // det < 0 counter-clockwise (our y runs down).
+    // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), det < 0
+    // counter-clockwise (our y runs down), and det = 0 (no area: the poles
+    // of glutSolidSphere, a cone's apex) clockwise for the polygon mode:
+    // such a triangle's edges are drawn too.
     WindowVertex w[3];
     for (int i = 0; i < 3; i++) w[i] = to_window(ctx, v[i]);
     const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
     const float det = ex * fy - ey * fx;
-    if (det == 0.0f) return;
     const bool front = (ctx.front_face == GL_CCW) == (det < 0);
-    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
+    // Culling takes a triangle of no area for a back face whichever winding
+    // is front (measured on llvmpipe: culled by GL_BACK, kept by GL_FRONT).
+    const bool cull_front = det == 0.0f ? false : front;
+    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == cull_front))
         return;
-    const GLenum mode = ctx.polygon_mode[front ? 0 : 1];
+    // With culling on, Mesa gives the culled face the drawn face's polygon
+    // mode (only a triangle of no area can then still use it).
+    GLenum front_mode = ctx.polygon_mode[0], back_mode = ctx.polygon_mode[1];
+    if (ctx.cull_face && ctx.cull_face_mode == GL_FRONT) front_mode = back_mode;
+    if (ctx.cull_face && ctx.cull_face_mode == GL_BACK) back_mode = front_mode;
+    const GLenum mode = front ? front_mode : back_mode;
     if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat);
-    const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
-    std::vector<WindowVertex> wv;
-    for (const auto &p : clip_polygon({v[0], v[1], v[2]})) wv.push_back(to_window(ctx, p));
-    // Unclipped, the edge flags say which edges (and vertices) are drawn; a
-    // clipped triangle draws every edge of what is left (not yet compared
-    // with llvmpipe, whose clipper carries the flags to the new edges).
-    const unsigned drawn = wv.size() == 3 ? edges : ~0u;
-    for (std::size_t i = 0; i < wv.size(); i++) {
-        if (!(drawn & (1u << std::min<std::size_t>(i, 31)))) continue;
-        if (mode == GL_LINE)
-            raster_line(ctx, wv[i], wv[(i + 1) % wv.size()], is_flat, face);
-        else
-            raster_point(ctx, wv[i], face);
+    // The colours: Mesa's two-sided stage takes the back ones only where
+    // det has the back face's sign, so a triangle of no area keeps its
+    // front colours though its polygon mode is the back face's.
+    const int face = (front || det == 0.0f || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
+    // As llvmpipe's draw module: the triangle is clipped first, the edge
+    // flags carried along (clip_polygon), and the pieces, a fan (v[i−1],
+    // v[i], v[0]) as for filled triangles, become their flagged edges or
+    // the vertices that begin one. Unclipped, that is the triangle itself.
+    std::vector<bool> flags = {(edges & 1u) != 0, (edges & 2u) != 0, (edges & 4u) != 0};
+    const std::vector<ProcessedVertex> poly = clip_polygon({v[0], v[1], v[2]}, &flags);
+    const size_t n = poly.size();
+    auto emit = [&](const ProcessedVertex *t[3], const bool f[3]) {
+        for (int e = 0; e < 3; e++) {
+            if (!f[e]) continue;
+            if (mode == GL_LINE)
+                raster_line(ctx, to_window(ctx, *t[e]), to_window(ctx, *t[(e + 1) % 3]), is_flat, face);
+            else
+                raster_point(ctx, to_window(ctx, *t[e]), face);
+        }
+    };
+    if (n == 3 && !poly[0].from_clipping && !poly[1].from_clipping && !poly[2].from_clipping &&
+        point_inside(poly[0]) && point_inside(poly[1]) && point_inside(poly[2])) {
+        const ProcessedVertex *t[3] = {&poly[0], &poly[1], &poly[2]};
+        const bool f[3] = {flags[0], flags[1], flags[2]};
+        return emit(t, f);
+    }
+    for (size_t i = 2; i < n; i++) {
+        const ProcessedVertex *t[3] = {&poly[i - 1], &poly[i], &poly[0]};
+        const bool f[3] = {flags[i - 1], i == n - 1 && flags[n - 1], i == 2 && flags[0]};
+        emit(t, f);
     }
 }
 
@@ -100,6 +126,11 @@ void draw_point(Context &ctx, const ProcessedVertex &p) {
     if (!point_inside(p)) return;
     raster_point(ctx, to_window(ctx, p), 0);
 }
+
+// glPolygonMode other than GL_FILL for either face: llvmpipe then sends the
+// whole draw through its draw module's pipeline (the unfilled stage), so
+// its quads are split as clipped ones are.
+bool unfilled(const Context &ctx) { return ctx.polygon_mode[0] != GL_FILL || ctx.polygon_mode[1] != GL_FILL; }
 
 // Mesa's draw module runs a draw in segments of at most this many
 // vertices, and decides for each whether it needs clipping (measured: a
@@ -155,11 +186,12 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         // colour is a constant: see unlit_constant_color), and for
         // every quad of a segment (kDrawSegment vertices of one draw) in
         // which any vertex is outside the view volume (measured with
-        // lightlab-fuzz; see tests/conformance/quad-split.c).
+        // lightlab-fuzz; see tests/conformance/quad-split.c), and in every
+        // draw with a polygon mode other than GL_FILL.
         for (int first = 0; first + 3 < n; first += kDrawSegment) {
             const int end = std::min(n - n % 4, first + kDrawSegment);
             const bool flat = ctx.shade_model == GL_FLAT && !ctx.draw_color_constant;
-            const bool pipeline = flat || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0;
+            const bool pipeline = flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0;
             for (int i = first; i + 3 < end; i += 4) {
                 // The diagonal is no edge of the quad (edge flags 0b101 and
                 // 0b011, or 0b011 and 0b110).
@@ -180,7 +212,7 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         // vertex of the strip is outside the view volume (measured: which
         // comes first shows where a folded quad overlaps itself; another
         // order of the vertices changes pixels by 1 LSB where setup rounds).
-        const bool pipeline = segment_needs_clipping(v, 0, n - n % 2);
+        const bool pipeline = unfilled(ctx) || segment_needs_clipping(v, 0, n - n % 2);
         for (int i = 0; i + 3 < n; i += 2) {
             if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
             draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3], 0b101);

@@ -35,6 +35,8 @@ inline const std::vector<EnumName> &enums() {
         E(GL_ONE), E(GL_ZERO), E(GL_CW), E(GL_CCW), E(GL_LESS), E(GL_LEQUAL), E(GL_TRIANGLES),
         E(GL_TRIANGLE_STRIP), E(GL_TRIANGLE_FAN), E(GL_QUADS), E(GL_QUAD_STRIP), E(GL_POLYGON), E(GL_LINES),
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
+        // per-fragment state (glPushAttrib around an object)
+        E(GL_SCISSOR_TEST), E(GL_ALPHA_TEST), E(GL_GEQUAL), E(GL_NOTEQUAL), E(GL_LINE), E(GL_POINT), E(GL_FILL),
         // GLU's quadric settings
         E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
         E(GLU_OUTSIDE), E(GLU_INSIDE),

@@ -93,8 +93,39 @@ void extra_object(Gen &g, std::vector<Call> &p) {
     add("glPopMatrix");
 }
 
+// Around an object, from a third stream of its own: per-fragment state a
+// glPushAttrib saves and the glPopAttrib after the object restores (the
+// scissor and alpha tests, polygon mode, a light's colour, lighting off),
+// so the objects after it must look as if nothing had changed. Returns
+// whether it pushed (the caller pops after the object).
+bool fragment_state(Gen &g, std::vector<Call> &p) {
+    if (!g.chance(20)) return false;
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    const GLbitfield masks[] = {GL_ENABLE_BIT, GL_ENABLE_BIT | GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT,
+                                GL_POLYGON_BIT | GL_LIGHTING_BIT, GL_ALL_ATTRIB_BITS};
+    add("glPushAttrib", {std::to_string(masks[g.pick(4)])});
+    if (g.chance(50)) {
+        add("glEnable", {"GL_SCISSOR_TEST"});
+        add("glScissor", {g.integer(0, 96), g.integer(0, 96), g.integer(0, 128), g.integer(0, 128)});
+    }
+    if (g.chance(50)) {
+        add("glEnable", {"GL_ALPHA_TEST"});
+        add("glAlphaFunc", {g.one_of<std::string>({"GL_GREATER", "GL_LESS", "GL_GEQUAL", "GL_NOTEQUAL"}), g.num(0, 1)});
+    }
+    // GL_LINE is left out: where two edges of unfilled triangles meet, the
+    // shared pixel still takes the other edge's colour than on llvmpipe in
+    // 5 of seeds 1-1000 (141, 205, 219, 519, 890; 2 to 78 LSB, up to 13
+    // pixels). README, Limits.
+    if (g.chance(30))
+        add("glPolygonMode", {g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK"}),
+                              g.one_of<std::string>({"GL_POINT", "GL_FILL"})});
+    if (g.chance(30)) add("glLightfv", {"GL_LIGHT0", "GL_DIFFUSE", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
+    if (g.chance(20)) add("glDisable", {"GL_LIGHTING"});
+    return true;
+}
+
 std::vector<Call> generate(unsigned seed) {
-    Gen g(seed), extra(seed * 2654435761u + 12345u);
+    Gen g(seed), extra(seed * 2654435761u + 12345u), fragment(seed * 40503u + 977u);
     std::vector<Call> p;
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const std::string grey = g.num(0, 1);
@@ -152,6 +183,7 @@ std::vector<Call> generate(unsigned seed) {
     }
     const unsigned objects = 1 + g.pick(4);
     for (unsigned o = 0; o < objects; o++) {
+        const bool pushed = fragment_state(fragment, p);
         add("glPushMatrix");
         add("glTranslatef", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
         if (g.chance(60)) add("glRotatef", {g.num(-180, 180), g.num(-1, 1), g.num(-1, 1), g.num(0.25, 1)});
@@ -190,6 +222,7 @@ std::vector<Call> generate(unsigned seed) {
         }
         }
         add("glPopMatrix");
+        if (pushed) add("glPopAttrib");
         if (lighting && g.chance(30)) add("glDisable", {"GL_COLOR_MATERIAL"});
         extra_object(extra, p);
     }

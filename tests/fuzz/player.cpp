@@ -108,6 +108,11 @@ void play(const fuzz::Call &c) {
     else if (n == "gluCylinder") gluCylinder(g_quadric, F(c, 0), F(c, 1), F(c, 2), I(c, 3), I(c, 4));
     else if (n == "gluDisk") gluDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3));
     else if (n == "gluPartialDisk") gluPartialDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3), F(c, 4), F(c, 5));
+    else if (n == "glPushAttrib") glPushAttrib(static_cast<GLbitfield>(I(c, 0)));
+    else if (n == "glPopAttrib") glPopAttrib();
+    else if (n == "glScissor") glScissor(I(c, 0), I(c, 1), I(c, 2), I(c, 3));
+    else if (n == "glAlphaFunc") glAlphaFunc(E(c, 0), F(c, 1));
+    else if (n == "glPolygonMode") glPolygonMode(E(c, 0), E(c, 1));
     else if (n == "glLineWidth") glLineWidth(F(c, 0));
     else if (n == "glPointSize") glPointSize(F(c, 0));
     else if (n == "glGetError") std::printf("glGetError = 0x%04X\n", glGetError());
