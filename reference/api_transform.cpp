@@ -156,6 +156,29 @@ void APIENTRY Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n
                  static_cast<float>(n), static_cast<float>(f)));
 }
 
+// ---------------------------------------------------------------- user clip planes
+// §2.12: the plane (p1 p2 p3 p4) is kept in eye coordinates,
+// (p1' p2' p3' p4') = (p1 p2 p3 p4)·M⁻¹ with M the modelview matrix now and
+// Mesa's inverse of it, in float (Mesa converts the doubles first).
+void APIENTRY ClipPlane(GLenum plane, const GLdouble *equation) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return set_error(c, GL_INVALID_ENUM);
+    if (!equation) return;
+    const Vec4 p{static_cast<float>(equation[0]), static_cast<float>(equation[1]), static_cast<float>(equation[2]),
+                 static_cast<float>(equation[3])};
+    const Mat4 &mv = c.modelview.stack.back();
+    c.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, mesa_inverse(mv, analyse(mv)));
+}
+
+void APIENTRY GetClipPlane(GLenum plane, GLdouble *equation) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return set_error(c, GL_INVALID_ENUM);
+    if (!equation) return;
+    for (int k = 0; k < 4; k++) equation[k] = c.clip_plane[plane - GL_CLIP_PLANE0][k];
+}
+
 // ---------------------------------------------------------------- viewport
 void APIENTRY Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     Context &c = current();

@@ -52,6 +52,8 @@ struct SavedAttribs {
     // GL_TRANSFORM_BIT
     GLenum matrix_mode;
     bool normalize, rescale_normal;
+    bool clip_plane_enabled[kMaxClipPlanes];
+    Vec4 clip_plane[kMaxClipPlanes];
     // GL_COLOR_BUFFER_BIT
     bool alpha_test, blend, dither, color_writemask[4];
     GLenum alpha_func, blend_src, blend_dst;
@@ -127,6 +129,8 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.matrix_mode, s.matrix_mode);
         move(c.normalize, s.normalize);
         move(c.rescale_normal, s.rescale_normal);
+        move(c.clip_plane_enabled, s.clip_plane_enabled);
+        move(c.clip_plane, s.clip_plane);
     }
     if (mask & GL_COLOR_BUFFER_BIT) {
         move(c.alpha_test, s.alpha_test);
@@ -158,6 +162,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.normalize, s.normalize);
         move(c.rescale_normal, s.rescale_normal);
         move(c.scissor_test, s.scissor_test);
+        move(c.clip_plane_enabled, s.clip_plane_enabled);
     }
 }
 

@@ -1,5 +1,7 @@
 // Clipping (GL 2.1 §2.12): against the view volume
-//   −w_c ≤ x_c ≤ w_c,  −w_c ≤ y_c ≤ w_c,  −w_c ≤ z_c ≤ w_c.
+//   −w_c ≤ x_c ≤ w_c,  −w_c ≤ y_c ≤ w_c,  −w_c ≤ z_c ≤ w_c,
+// then against each enabled user clip plane, (p1 p2 p3 p4)·P⁻¹·(x_c y_c z_c w_c)ᵀ ≥ 0
+// (Mesa keeps the planes in clip coordinates: Derived::user_planes).
 // A new vertex on a plane gets P = t·P1 + (1−t)·P2 for every attribute
 // (position, colours), t from the plane distances.
 #include "pipeline.h"
@@ -17,16 +19,25 @@ namespace {
 // vertex's distance to plane k is dot4(clip, plane_k), summed left to right.
 constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
 
+// The user clip planes of the draw in progress, after the six (planes 6...).
+const std::vector<Vec4> &user_planes() { return derive(current()).user_planes; }
+int plane_count() { return 6 + static_cast<int>(user_planes().size()); }
+
 float distance(const ProcessedVertex &v, int k) {
-    const float *p = kPlanes[k];
+    const float *p = k < 6 ? kPlanes[k] : user_planes()[k - 6].data();
     return v.clip[0] * p[0] + v.clip[1] * p[1] + v.clip[2] * p[2] + v.clip[3] * p[3];
 }
 
-// Which planes a vertex is strictly outside of (bit k: plane k).
+// Which planes a vertex is strictly outside of (bit k: plane k); a user
+// plane's distance is negative there (draw_llvm's clip mask).
 unsigned outside_mask(const ProcessedVertex &v) {
     const float x = v.clip[0], y = v.clip[1], z = v.clip[2], w = v.clip[3];
-    return (x > w ? 1u : 0u) | (0 > x + w ? 2u : 0u) | (y > w ? 4u : 0u) | (0 > y + w ? 8u : 0u) |
-           (0 > z + w ? 16u : 0u) | (z > w ? 32u : 0u);
+    unsigned mask = (x > w ? 1u : 0u) | (0 > x + w ? 2u : 0u) | (y > w ? 4u : 0u) | (0 > y + w ? 8u : 0u) |
+                    (0 > z + w ? 16u : 0u) | (z > w ? 32u : 0u);
+    const int n = plane_count();
+    for (int k = 6; k < n; k++)
+        if (distance(v, k) < 0.0f) mask |= 1u << k;
+    return mask;
 }
 
 // out + t·(in − out), for every component.
@@ -61,12 +72,18 @@ ProcessedVertex crossing(const ProcessedVertex &prev, float dp_prev, const Proce
 }  // namespace
 
 std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly, std::vector<bool> *edge_flags) {
-    unsigned mask = 0;
-    for (const auto &v : poly) mask |= outside_mask(v);
+    unsigned mask = 0, all = ~0u;
+    for (const auto &v : poly) {
+        const unsigned m = outside_mask(v);
+        mask |= m;
+        all &= m;
+    }
     if (mask == 0) return poly;
+    if (all != 0) return {};  // every vertex outside one plane: gone, as draw_pipe_clip.c's clip_tri
     std::vector<ProcessedVertex> in = poly, out;
     std::vector<bool> flags_in = edge_flags ? *edge_flags : std::vector<bool>(poly.size(), true), flags_out;
-    for (int k = 0; k < 6 && in.size() >= 3; k++) {
+    const int planes = plane_count();
+    for (int k = 0; k < planes && in.size() >= 3; k++) {
         if (!(mask & (1u << k))) continue;
         out.clear();
         flags_out.clear();
@@ -89,9 +106,10 @@ std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &po
                 out.push_back(crossing(prev, dp_prev, vert, dp));
                 // Edge flags, as draw_pipe_clip.c sets them: the edge that
                 // runs along the plane from where the polygon leaves it is
-                // not drawn; the one from where it comes back in is part of
-                // the edge it cut, and drawn if that edge was.
-                flags_out.push_back(dp < 0.0f ? false : flags_in[i - 1]);
+                // drawn for a user clip plane and not for the view volume;
+                // the one from where it comes back in is part of the edge
+                // it cut, and drawn if that edge was.
+                flags_out.push_back(dp < 0.0f ? k >= 6 : flags_in[i - 1]);
             }
             dp_prev = dp;
         }
@@ -112,8 +130,10 @@ bool clip_line(ProcessedVertex &a, ProcessedVertex &b) {
     // t rounds to 1 and Mesa drops the line, where crossing each plane in
     // turn would keep it.
     const unsigned ma = outside_mask(a), mb = outside_mask(b), mask = ma | mb;
+    if (ma & mb) return false;  // both ends outside one plane: gone, as draw_pipe_clip.c's clip_line
     float t0 = 0, t1 = 0;
-    for (int k = 0; k < 6; k++) {
+    const int planes = plane_count();
+    for (int k = 0; k < planes; k++) {
         if (!(mask & (1u << k))) continue;
         const float dp0 = distance(a, k), dp1 = distance(b, k);
         if (!std::isfinite(dp0) || !std::isfinite(dp1)) return false;
@@ -128,7 +148,8 @@ bool clip_line(ProcessedVertex &a, ProcessedVertex &b) {
 }
 
 bool point_inside(const ProcessedVertex &v) {
-    for (int k = 0; k < 6; k++)
+    const int planes = plane_count();
+    for (int k = 0; k < planes; k++)
         if (distance(v, k) < 0) return false;
     return true;
 }

@@ -33,6 +33,7 @@ using Vec4 = std::array<float, 4>;
 using Mat4 = std::array<float, 16>;  // column-major, as GL stores it
 
 constexpr int kMaxLights = 8;
+constexpr int kMaxClipPlanes = 8;  // GL_MAX_CLIP_PLANES (Mesa's llvmpipe)
 constexpr int kModelviewStackDepth = 32;   // GL_MAX_MODELVIEW_STACK_DEPTH (Mesa)
 constexpr int kProjectionStackDepth = 32;  // GL_MAX_PROJECTION_STACK_DEPTH (Mesa)
 constexpr int kTextureStackDepth = 10;     // GL_MAX_TEXTURE_STACK_DEPTH (Mesa)
@@ -105,6 +106,9 @@ struct Derived {
     float eye_z[3] = {0, 0, 1};  // the viewer direction in lighting space
     bool shininess_zero = false;
     std::vector<LightSetup> lights;
+    // The enabled user clip planes (§2.12) in clip coordinates, in plane
+    // order: each eye-space plane times Mesa's inverse of P.
+    std::vector<Vec4> user_planes;
 };
 
 struct Context {
@@ -128,6 +132,10 @@ struct Context {
     double depth_range[2] = {0.0, 1.0};
     bool normalize = false;        // GL_NORMALIZE
     bool rescale_normal = false;   // GL_RESCALE_NORMAL
+    // §2.12: the user clip planes, in eye coordinates (glClipPlane
+    // transforms them by the inverse of the modelview matrix then).
+    bool clip_plane_enabled[kMaxClipPlanes] = {};
+    Vec4 clip_plane[kMaxClipPlanes] = {};
 
     // ---- current values (§2.7)
     Vec4 current_color{1, 1, 1, 1};

@@ -42,6 +42,10 @@ LL_REF(Scaled)
 LL_REF(Ortho)
 LL_REF(Frustum)
 
+/* User clip planes (§2.12) */
+LL_REF(ClipPlane)
+LL_REF(GetClipPlane)
+
 /* Viewport and depth range (§2.11.1) */
 LL_REF(Viewport)
 LL_REF(DepthRange)

@@ -141,6 +141,12 @@ Mat4 inverse(const Mat4 &m) {
     return inv;
 }
 
+Vec4 row_times(const Vec4 &v, const Mat4 &m) {
+    Vec4 u;
+    for (int j = 0; j < 4; j++) u[j] = v[0] * m[4 * j] + v[1] * m[4 * j + 1] + v[2] * m[4 * j + 2] + v[3] * m[4 * j + 3];
+    return u;
+}
+
 Vec4 transform(const Mat4 &m, const Vec4 &v) {
     Vec4 out;
     for (int i = 0; i < 4; i++)

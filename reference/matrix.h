@@ -22,6 +22,10 @@ Mat4 inverse(const Mat4 &m);
 // order of the vertex program's MUL/MAD chain).
 Vec4 transform(const Mat4 &m, const Vec4 &v);
 
+// v·M for a row vector: component j is v · (column j of M), summed left to
+// right (Mesa's _mesa_transform_vector, for clip planes).
+Vec4 row_times(const Vec4 &v, const Mat4 &m);
+
 // The stack glMatrixMode selects.
 MatrixStack &current_stack(Context &ctx);
 

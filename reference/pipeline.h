@@ -13,6 +13,9 @@ struct VertexInput {
     Vec4 color;        // the current colour (GL_COLOR_MATERIAL and unlit colour)
 };
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in);
+// transform.cpp: the state the vertex stage and the clipper derive from
+// the GL state, recomputed after a state change.
+const Derived &derive(Context &ctx);
 
 // lighting.cpp (§2.14.1): the lit colour of one face, from the state `d`
 // derived for this vertex. `eye` and `normal` are in lighting space, the

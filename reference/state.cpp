@@ -22,6 +22,7 @@ namespace {
 
 bool *capability(Context &c, GLenum cap) {
     if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &c.lights[cap - GL_LIGHT0].enabled;
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &c.clip_plane_enabled[cap - GL_CLIP_PLANE0];
     switch (cap) {
     case GL_LIGHTING: return &c.lighting;
     case GL_DEPTH_TEST: return &c.depth_test;
@@ -44,8 +45,7 @@ bool known_unimplemented(GLenum cap) {
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
     case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
-    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
-    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
+    case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
     case GL_MULTISAMPLE: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
         return true;
     default:
@@ -205,6 +205,7 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_CURRENT_TEXTURE_COORDS: return put4(c.current_texcoord);
     case GL_SHADE_MODEL: return put({static_cast<double>(c.shade_model)});
     case GL_MAX_LIGHTS: return put({kMaxLights});
+    case GL_MAX_CLIP_PLANES: return put({kMaxClipPlanes});
     case GL_LIGHT_MODEL_AMBIENT: return put4(c.light_model_ambient);
     case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.light_model_local_viewer ? 1.0 : 0.0});
     case GL_LIGHT_MODEL_TWO_SIDE: return put({c.light_model_two_side ? 1.0 : 0.0});

@@ -77,6 +77,17 @@ const Derived &derive(Context &ctx) {
         s.cos_cutoff = c < 0.0f ? 0.0f : c;
         d.lights.push_back(s);
     }
+    // §2.12: (p1 p2 p3 p4)·P⁻¹, as Mesa keeps the planes in clip
+    // coordinates (_ClipUserPlane; _mesa_transform_vector, row by column).
+    d.user_planes.clear();
+    bool any_plane = false;
+    for (bool on : ctx.clip_plane_enabled) any_plane |= on;
+    if (any_plane) {
+        const Mat4 &p = ctx.projection.stack.back();
+        const Mat4 p_inv = mesa_inverse(p, analyse(p));
+        for (int i = 0; i < kMaxClipPlanes; i++)
+            if (ctx.clip_plane_enabled[i]) d.user_planes.push_back(row_times(ctx.clip_plane[i], p_inv));
+    }
     d.valid = true;
     return d;
 }

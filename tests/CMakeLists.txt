@@ -100,7 +100,7 @@ endforeach()
 # <GL/glut.h>) and against freeglut, libGLU and libGL, whose first frame
 # intercept.c saves. test_demos --textbook compares freeglut's pixels with
 # every backend's; the conformance loop below compares Mesa with the reference.
-set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab)
+set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab clip-plane)
 foreach(p ${LIGHTLAB_TEXTBOOK_PROGRAMS})
   add_executable(${p} textbook/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)

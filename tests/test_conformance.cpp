@@ -102,6 +102,11 @@ const Expected kExpected[] = {
     {"push-attrib", "osmesa-softpipe", 6227, 204,
      "the blended rectangle (softpipe blends in float: 1 LSB), the outlined square's lines (see lines-points) "
      "and sphere rim pixels by softpipe's edge rule; the attribute stacks themselves agree"},
+    {"clip-plane", "osmesa-softpipe", 196, 210,
+     "the wire cube's lines cover other pixels on softpipe (see lines-points), and its edge rule moves rim "
+     "pixels of the cut surfaces; where the planes cut is the same"},
+    {"polygon-modes", "osmesa-softpipe", 1582, 229,
+     "softpipe's lines and points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

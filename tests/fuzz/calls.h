@@ -37,6 +37,7 @@ inline const std::vector<EnumName> &enums() {
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
         // per-fragment state (glPushAttrib around an object)
         E(GL_SCISSOR_TEST), E(GL_ALPHA_TEST), E(GL_GEQUAL), E(GL_NOTEQUAL), E(GL_LINE), E(GL_POINT), E(GL_FILL),
+        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1),
         // GLU's quadric settings
         E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
         E(GLU_OUTSIDE), E(GLU_INSIDE),
@@ -203,6 +204,8 @@ inline std::string c_statement(const Call &c) {
         return "{ int i; for (i = 0; i < " + (c.args.empty() ? std::string("0") : c.args[0]) + "; i++) " +
                c_statement(inner) + " }";
     }
+    if (c.name == "glClipPlane")  // glClipPlane P a b c d -> { GLdouble v[] = {a, b, c, d}; glClipPlane(P, v); }
+        return "{ GLdouble v[] = {" + list(1) + "}; glClipPlane(" + (c.args.empty() ? "" : c.args[0]) + ", v); }";
     const bool vector = c.name.size() > 2 && c.name.compare(c.name.size() - 2, 2, "fv") == 0;
     if (vector) {
         // glLightfv L P x y z w -> { GLfloat v[] = {x, y, z, w}; glLightfv(L, P, v); }

@@ -96,13 +96,14 @@ void extra_object(Gen &g, std::vector<Call> &p) {
 // Around an object, from a third stream of its own: per-fragment state a
 // glPushAttrib saves and the glPopAttrib after the object restores (the
 // scissor and alpha tests, polygon mode, a light's colour, lighting off),
-// so the objects after it must look as if nothing had changed. Returns
+// so the objects after it must look as if nothing had changed; and a user
+// clip plane, given in the object's frame before its own transformations. Returns
 // whether it pushed (the caller pops after the object).
 bool fragment_state(Gen &g, std::vector<Call> &p) {
     if (!g.chance(20)) return false;
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const GLbitfield masks[] = {GL_ENABLE_BIT, GL_ENABLE_BIT | GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT,
-                                GL_POLYGON_BIT | GL_LIGHTING_BIT, GL_ALL_ATTRIB_BITS};
+                                GL_POLYGON_BIT | GL_LIGHTING_BIT | GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS};
     add("glPushAttrib", {std::to_string(masks[g.pick(4)])});
     if (g.chance(50)) {
         add("glEnable", {"GL_SCISSOR_TEST"});
@@ -121,6 +122,11 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
                               g.one_of<std::string>({"GL_POINT", "GL_FILL"})});
     if (g.chance(30)) add("glLightfv", {"GL_LIGHT0", "GL_DIFFUSE", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
     if (g.chance(20)) add("glDisable", {"GL_LIGHTING"});
+    if (g.chance(30)) {
+        const std::string plane = g.one_of<std::string>({"GL_CLIP_PLANE0", "GL_CLIP_PLANE1"});
+        add("glClipPlane", {plane, g.num(-1, 1), g.num(-1, 1), g.num(-1, 1), g.num(-0.5, 0.5)});
+        add("glEnable", {plane});
+    }
     return true;
 }
 

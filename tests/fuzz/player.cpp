@@ -113,6 +113,10 @@ void play(const fuzz::Call &c) {
     else if (n == "glScissor") glScissor(I(c, 0), I(c, 1), I(c, 2), I(c, 3));
     else if (n == "glAlphaFunc") glAlphaFunc(E(c, 0), F(c, 1));
     else if (n == "glPolygonMode") glPolygonMode(E(c, 0), E(c, 1));
+    else if (n == "glClipPlane") {
+        const GLdouble eq[4] = {F(c, 1), F(c, 2), F(c, 3), F(c, 4)};
+        glClipPlane(E(c, 0), eq);
+    }
     else if (n == "glLineWidth") glLineWidth(F(c, 0));
     else if (n == "glPointSize") glPointSize(F(c, 0));
     else if (n == "glGetError") std::printf("glGetError = 0x%04X\n", glGetError());
