@@ -105,6 +105,20 @@ template <> struct Compiled<&DrawElements> {
     }
 };
 
+// glBitmap in a list keeps its bits as the unpack state gave them then
+// (api_raster.cpp).
+std::function<void()> compile_bitmap(Context &c, GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xmove,
+                                     GLfloat ymove, const GLubyte *bits);
+template <> struct Compiled<&Bitmap> {
+    static inline const char *command_name = "Bitmap";
+    static inline bool compiles = true, vertex_data = false;
+    static void APIENTRY call(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym, const GLubyte *b) {
+        Context &c = current();
+        if (!compiled_only(c, vertex_data, [&] { return compile_bitmap(c, w, h, xo, yo, xm, ym, b); }))
+            Bitmap(w, h, xo, yo, xm, ym, b);
+    }
+};
+
 void fill_table(GlTable &t) {
 #define LL_GL(ret, name, params, args) t.name = refuse::name;
 #include "gl_entry_points.h"

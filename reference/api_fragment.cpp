@@ -33,6 +33,8 @@ void APIENTRY Clear(GLbitfield mask) {
         set_error(c, GL_INVALID_VALUE);
         return;
     }
+    flush_bitmap_cache(c);
+    validate_fragment_state(c);
     clear(c, mask);
 }
 

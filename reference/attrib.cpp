@@ -31,6 +31,8 @@ struct SavedAttribs {
     // GL_CURRENT_BIT
     Vec4 current_color, current_texcoord;
     float current_normal[3];
+    Vec4 raster_pos, raster_color;
+    bool raster_valid;
     // GL_POINT_BIT, GL_LINE_BIT
     float point_size, line_width;
     // GL_POLYGON_BIT
@@ -71,6 +73,8 @@ struct SavedAttribs {
 struct SavedClientAttribs {
     GLbitfield mask;
     GLint pack_alignment, unpack_alignment;                             // GL_CLIENT_PIXEL_STORE_BIT
+    bool unpack_lsb_first, unpack_swap_bytes;
+    GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     ClientArray vertex_array, normal_array, color_array, texcoord_array;  // GL_CLIENT_VERTEX_ARRAY_BIT
 };
 
@@ -93,6 +97,9 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.current_color, s.current_color);
         move(c.current_normal, s.current_normal);
         move(c.current_texcoord, s.current_texcoord);
+        move(c.raster_pos, s.raster_pos);
+        move(c.raster_color, s.raster_color);
+        move(c.raster_valid, s.raster_valid);
     }
     if (mask & GL_POINT_BIT) move(c.point_size, s.point_size);
     if (mask & GL_LINE_BIT) move(c.line_width, s.line_width);
@@ -174,6 +181,11 @@ template <class C, class S> void transfer_client(C &c, S &s, GLbitfield mask, bo
     if (mask & GL_CLIENT_PIXEL_STORE_BIT) {
         move(c.pack_alignment, s.pack_alignment);
         move(c.unpack_alignment, s.unpack_alignment);
+        move(c.unpack_lsb_first, s.unpack_lsb_first);
+        move(c.unpack_swap_bytes, s.unpack_swap_bytes);
+        move(c.unpack_row_length, s.unpack_row_length);
+        move(c.unpack_skip_rows, s.unpack_skip_rows);
+        move(c.unpack_skip_pixels, s.unpack_skip_pixels);
     }
     if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         move(c.vertex_array, s.vertex_array);

@@ -222,8 +222,35 @@ struct Context {
     Vec4 clear_color{0, 0, 0, 0};
     double clear_depth = 1.0;
 
-    // ---- pixel transfer (§4.3.2)
+    // ---- the current raster position (§2.13): window coordinates (y up,
+    // as GL counts), validity, the colour glBitmap draws with
+    Vec4 raster_pos{0, 0, 0, 1};
+    bool raster_valid = true;
+    Vec4 raster_color{1, 1, 1, 1};
+    // Quirk bitmap-cache (api_raster.cpp): the bitmaps Mesa has not drawn
+    // yet, one bit a pixel of a 512x32 window at (x, y) (GL's window
+    // coordinates), all of one colour and depth.
+    struct BitmapCache {
+        bool empty = true;
+        long long x = 0, y = 0;
+        float z = 0;
+        Vec4 color{0, 0, 0, 0};
+        std::vector<uint8_t> bits;
+    } bitmap_cache;
+    // The per-fragment state Mesa last handed to llvmpipe (at each glBitmap
+    // and each draw): the one the cached bitmaps are drawn with.
+    struct FragmentState {
+        bool depth_test = false, depth_writemask = true, blend = false, scissor_test = false, alpha_test = false;
+        GLenum depth_func = GL_LESS, blend_src = GL_ONE, blend_dst = GL_ZERO, alpha_func = GL_ALWAYS;
+        float alpha_ref = 0;
+        bool color_writemask[4] = {true, true, true, true};
+        GLint scissor[4] = {0, 0, 0, 0};
+    } validated;
+
+    // ---- pixel transfer (§4.3.2); the unpack state glBitmap reads (§3.7)
     GLint pack_alignment = 4, unpack_alignment = 4;
+    bool unpack_lsb_first = false, unpack_swap_bytes = false;
+    GLint unpack_row_length = 0, unpack_skip_rows = 0, unpack_skip_pixels = 0;
     GLenum read_buffer = GL_BACK;
     GLenum hints[4] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
 

@@ -126,6 +126,16 @@ LL_REF(ColorMask)
 LL_REF(Scissor)
 LL_REF(AlphaFunc)
 
+/* The raster position (§2.13, GL 1.4's glWindowPos) and bitmaps (§3.7): api_raster.cpp */
+LL_REF(RasterPos2s) LL_REF(RasterPos2sv) LL_REF(RasterPos2i) LL_REF(RasterPos2iv) LL_REF(RasterPos2f) LL_REF(RasterPos2fv)
+LL_REF(RasterPos2d) LL_REF(RasterPos2dv) LL_REF(RasterPos3s) LL_REF(RasterPos3sv) LL_REF(RasterPos3i) LL_REF(RasterPos3iv)
+LL_REF(RasterPos3f) LL_REF(RasterPos3fv) LL_REF(RasterPos3d) LL_REF(RasterPos3dv) LL_REF(RasterPos4s) LL_REF(RasterPos4sv)
+LL_REF(RasterPos4i) LL_REF(RasterPos4iv) LL_REF(RasterPos4f) LL_REF(RasterPos4fv) LL_REF(RasterPos4d) LL_REF(RasterPos4dv)
+LL_REF(WindowPos2s) LL_REF(WindowPos2sv) LL_REF(WindowPos2i) LL_REF(WindowPos2iv) LL_REF(WindowPos2f) LL_REF(WindowPos2fv)
+LL_REF(WindowPos2d) LL_REF(WindowPos2dv) LL_REF(WindowPos3s) LL_REF(WindowPos3sv) LL_REF(WindowPos3i) LL_REF(WindowPos3iv)
+LL_REF(WindowPos3f) LL_REF(WindowPos3fv) LL_REF(WindowPos3d) LL_REF(WindowPos3dv)
+LL_REF(Bitmap)
+
 /* Polygons, lines, points (§3.4-§3.5) */
 LL_REF(CullFace)
 LL_REF(FrontFace)

@@ -29,6 +29,14 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
 // call, split into points, lines and triangles.
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v);
 
+// api_raster.cpp: draws the bitmaps Mesa keeps back (quirk bitmap-cache)
+// with the state of now; nothing when there are none. Every draw, clear,
+// read-back and flush calls it first.
+void flush_bitmap_cache(Context &ctx);
+// Notes the per-fragment state as Mesa hands it to llvmpipe (at a draw,
+// after flush_bitmap_cache): what bitmaps collected later are drawn with.
+void validate_fragment_state(Context &ctx);
+
 // clip.cpp (§2.12): the parts of a primitive inside the view volume. A
 // triangle becomes a convex polygon of 0, 3 or more vertices. With
 // edge_flags (one per vertex: is the edge from it to the next drawn in

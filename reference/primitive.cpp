@@ -148,6 +148,8 @@ bool segment_needs_clipping(const std::vector<ProcessedVertex> &v, int first, in
 }  // namespace
 
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) {
+    flush_bitmap_cache(ctx);
+    validate_fragment_state(ctx);
     const FlushDenormals ftz;  // clipping and setup, as draw and lp_setup run them
     const int n = static_cast<int>(v.size());
     switch (mode) {

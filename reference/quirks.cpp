@@ -61,6 +61,13 @@ const std::vector<Quirk> &quirk_table() {
          "maps it to max(c / (2^(b-1) - 1), -1), GL 4.2's rule (a GL_BYTE colour of 33 is 66/255, not 67/255), "
          "while glColor3b and glNormal3b keep GL 2.1's",
          "22.3 (Debian 12)"},
+        {QuirkId::BitmapCache, "bitmap-cache", "3.7",
+         "glBitmap's fragments go through the per-fragment operations at once, with the state at the call",
+         "keeps bitmaps of one raster colour and depth that fit a 512x32 window together, and draws them at the "
+         "next draw, glClear, glReadPixels or glFlush (or bitmap of another colour, depth or place) with the "
+         "state of then: text drawn with blending on and then turned off is drawn opaque, overlapping bits "
+         "once",
+         "22.3 (Debian 12)"},
     };
     return table;
 }

@@ -16,6 +16,7 @@ enum class QuirkId {
     LineLoopLosesVertex,     // a line loop split twice in a row loses its last vertex
     RectAsQuads,             // glRect draws GL_QUADS, not GL_POLYGON
     SignedArrayNormalization,  // signed colour/normal arrays: c / (2^(b-1) - 1), GL 4.2's rule
+    BitmapCache,             // glBitmap drawn later, with the state of then
 };
 
 struct Quirk {

@@ -108,6 +108,7 @@ void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
     if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) return set_error(c, GL_INVALID_ENUM);
     if (format == GL_DEPTH_COMPONENT && type != GL_FLOAT) unsupported("glReadPixels(GL_DEPTH_COMPONENT, non-float)");
     if (format == GL_DEPTH_COMPONENT && !c.has_depth) return set_error(c, GL_INVALID_OPERATION);
+    flush_bitmap_cache(c);
     if (!pixels) return;  // as Mesa (readpix.c): nothing to write to
     const int elem = type == GL_FLOAT ? 4 : 1;
     size_t row = static_cast<size_t>(w) * comps * elem;
@@ -146,15 +147,32 @@ void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
 void APIENTRY PixelStorei(GLenum pname, GLint v) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    if (pname != GL_PACK_ALIGNMENT && pname != GL_UNPACK_ALIGNMENT) {
-        if (pname == GL_PACK_ROW_LENGTH || pname == GL_PACK_SKIP_ROWS || pname == GL_PACK_SKIP_PIXELS) {
-            if (v != 0) unsupported("glPixelStorei(" + enum_name(pname) + ", non-zero)");
-            return;
-        }
-        return set_error(c, GL_INVALID_ENUM);
+    switch (pname) {
+    case GL_PACK_ALIGNMENT:
+    case GL_UNPACK_ALIGNMENT:
+        if (v != 1 && v != 2 && v != 4 && v != 8) return set_error(c, GL_INVALID_VALUE);
+        (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = v;
+        return;
+    // The unpack state glBitmap reads (§3.7, Table 3.1).
+    case GL_UNPACK_LSB_FIRST: c.unpack_lsb_first = v != 0; return;
+    case GL_UNPACK_SWAP_BYTES: c.unpack_swap_bytes = v != 0; return;  // no effect on bitmaps
+    case GL_UNPACK_ROW_LENGTH:
+    case GL_UNPACK_SKIP_ROWS:
+    case GL_UNPACK_SKIP_PIXELS:
+        if (v < 0) return set_error(c, GL_INVALID_VALUE);
+        (pname == GL_UNPACK_ROW_LENGTH ? c.unpack_row_length
+         : pname == GL_UNPACK_SKIP_ROWS ? c.unpack_skip_rows
+                                        : c.unpack_skip_pixels) = v;
+        return;
+    // Packing other than the alignment, and images (glReadPixels writes
+    // rows as they are): the reference keeps the defaults only.
+    case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS: case GL_PACK_LSB_FIRST:
+    case GL_PACK_SWAP_BYTES: case GL_UNPACK_IMAGE_HEIGHT: case GL_UNPACK_SKIP_IMAGES: case GL_PACK_IMAGE_HEIGHT:
+    case GL_PACK_SKIP_IMAGES:
+        if (v != 0) unsupported("glPixelStorei(" + enum_name(pname) + ", " + std::to_string(v) + ")");
+        return;
+    default: return set_error(c, GL_INVALID_ENUM);
     }
-    if (v != 1 && v != 2 && v != 4 && v != 8) return set_error(c, GL_INVALID_VALUE);
-    (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = v;
 }
 
 GLenum APIENTRY GetError() {
@@ -230,6 +248,14 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_POINT_SIZE: return put({c.point_size});
     case GL_PACK_ALIGNMENT: return put({double(c.pack_alignment)});
     case GL_UNPACK_ALIGNMENT: return put({double(c.unpack_alignment)});
+    case GL_UNPACK_LSB_FIRST: return put({c.unpack_lsb_first ? 1.0 : 0.0});
+    case GL_UNPACK_SWAP_BYTES: return put({c.unpack_swap_bytes ? 1.0 : 0.0});
+    case GL_UNPACK_ROW_LENGTH: return put({double(c.unpack_row_length)});
+    case GL_UNPACK_SKIP_ROWS: return put({double(c.unpack_skip_rows)});
+    case GL_UNPACK_SKIP_PIXELS: return put({double(c.unpack_skip_pixels)});
+    case GL_CURRENT_RASTER_POSITION: return put4(c.raster_pos);
+    case GL_CURRENT_RASTER_POSITION_VALID: return put({c.raster_valid ? 1.0 : 0.0});
+    case GL_CURRENT_RASTER_COLOR: return put4(c.raster_color);
     case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
     case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});

@@ -142,7 +142,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
-  integer-arrays display-lists scissor-alpha push-attrib polygon-modes)
+  integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -155,13 +155,6 @@ target_compile_definitions(test_conformance PRIVATE LIGHTLAB_SOURCE_DIR="${PROJE
 add_dependencies(test_conformance ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS})
 foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS})
   if(p STREQUAL "gl-errors")
-    continue()
-  endif()
-  if(p STREQUAL "text-lab")
-    # Bitmap text (glRasterPos, glBitmap, glWindowPos) is not in the
-    # reference yet: it refuses the program by name (test_cli's
-    # CliReference.RefusesBitmapTextByName), and the Mesa backends are
-    # compared with freeglut by textbook.text-lab.
     continue()
   endif()
   foreach(config "osmesa;llvmpipe" "osmesa;softpipe" "egl;llvmpipe")

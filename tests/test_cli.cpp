@@ -129,19 +129,6 @@ TEST(CliReference, RefusesACapabilityByItsGlName) {
     EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"m.png"});
 }
 
-TEST(CliReference, RefusesBitmapTextByName) {
-    // GLUT's bitmap text (glRasterPos, glBitmap) is not in the reference
-    // yet: text-lab stops there with one line naming the first GL call it
-    // lacks, and writes no image (on Mesa it is freeglut's pixels:
-    // textbook.text-lab).
-    const std::string dir = lltest::fresh_dir("cli/refuses-text");
-    auto ref = lltest::run({lltest::bin("text-lab"), "--backend", "reference", "--output", dir + "/r.png"});
-    EXPECT_EQ(ref.exit_code, 1);
-    EXPECT_EQ(ref.err, "text-lab: glRasterPos2i: not implemented by the reference backend (use --backend osmesa or "
-                       "egl)\n");
-    EXPECT_TRUE(lltest::list_dir(dir).empty());
-}
-
 TEST(CliHelp, PrintsUsageAndExitsZero) {
     auto r = lltest::run({lltest::bin(kDemo), "--help"});
     EXPECT_EQ(r.exit_code, 0);

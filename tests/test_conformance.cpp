@@ -107,6 +107,9 @@ const Expected kExpected[] = {
      "pixels of the cut surfaces; where the planes cut is the same"},
     {"polygon-modes", "osmesa-softpipe", 1582, 229,
      "softpipe's lines and points cover other pixels than llvmpipe's (see lines-points: against the background)"},
+    {"text-lab", "osmesa-softpipe", 4, 143,
+     "4 rim pixels of the sphere that softpipe's edge rule gives to the background; the text is identical"},
+    {"bitmap-text", "osmesa-softpipe", 0, 0, "identical: softpipe draws bitmaps through the same state tracker"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,
@@ -377,8 +380,8 @@ int main(int argc, char **argv) {
             return 1;
         }
         const ll::Image ia = lltest::load(mesa), ib = lltest::load(spec);
-        // Panels in a 4x2 grid, left to right, top to bottom (quirks.c).
-        constexpr int kColumns = 4, kRows = 2, kPanels = kColumns * kRows;
+        // Panels in a 4x3 grid, left to right, top to bottom (quirks.c).
+        constexpr int kColumns = 4, kRows = 3, kPanels = kColumns * kRows;
         const int pw = ia.width / kColumns, ph = ia.height / kRows;
         long long differing[kPanels] = {};
         for (int y = 0; y < ia.height; y++)

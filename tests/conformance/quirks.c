@@ -1,6 +1,6 @@
 /*
  * quirks — conformance: where Mesa departs from GL 2.1, one panel each
- * (left to right, top to bottom). The reference copies each departure as
+ * (left to right, top to bottom, in a 4x3 grid). The reference copies each departure as
  * a named quirk (reference/quirks.cpp) so that it stays bit-identical with
  * Mesa; with --reference spec it follows the specification instead, and
  * differs from Mesa in these panels only.
@@ -23,21 +23,26 @@
  *   5 signed-array-normalization: four bands coloured by a GL_BYTE colour
  *     array: Table 2.9 maps 33 to 67/255; Mesa's arrays map it to 66/255
  *     (GL 4.2's rule), one step darker in every channel but a few.
- * Panels 6 to 8 are where Mesa was said to depart and Mesa 22.3 does not
+ *   6 bitmap-cache: text drawn with half alpha and blending on, then
+ *     blending turned off and text of another colour drawn: §3.7 blends
+ *     the first text; Mesa keeps its bitmaps back and draws them when the
+ *     second text comes, with the state validated for it: no blending
+ *     (opaque yellow).
+ * Panels 7 to 9 are where Mesa was said to depart and Mesa 22.3 does not
  * (measured: all four modes agree there):
- *   6 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *   7 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   7 a glColor and a glMaterial new to the vertex format in the middle of
+ *   8 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
  *     the loop, and Mesa does;
- *   8 a glNormal and a glColor new to the vertex format after the second
+ *   9 a glNormal and a glColor new to the vertex format after the second
  *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
 
 static void panel(int i)
 {
-    glViewport((i % 4) * 200, (1 - i / 4) * 200, 200, 200);
+    glViewport((i % 4) * 200, (2 - i / 4) * 200, 200, 200);
 }
 
 void display(void)
@@ -126,6 +131,19 @@ void display(void)
     }
 
     panel(5);
+    /* Text blended, then blending off and text of another colour: Mesa
+     * draws the first text when the second comes, without blending. */
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1.0, 0.8, 0.2, 0.5);
+    glRasterPos2f(-1.0, 0.1);
+    glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"blended");
+    glDisable(GL_BLEND);
+    glColor3f(0.3, 0.3, 0.9);
+    glRasterPos2f(-1.0, -0.5);
+    glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"opaque");
+
+    panel(6);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -146,7 +164,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(6);
+    panel(7);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -169,9 +187,9 @@ void display(void)
     glEnd();
     glDisable(GL_LIGHTING);
 
-    panel(7);
+    panel(8);
     glColor3f(1.0, 1.0, 0.0);
-    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 3 */
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 4 */
     glBegin(GL_LINE_LOOP);
     glVertex2f(-0.8, -0.8);
     glVertex2f(0.8, -0.8);
@@ -187,7 +205,7 @@ int main(int argc, char **argv)
 {
     glutInit(&argc, argv);
     glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(800, 400);
+    glutInitWindowSize(800, 600);
     glutCreateWindow("quirks");
     glutDisplayFunc(display);
     glutMainLoop();
