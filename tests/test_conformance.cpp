@@ -109,7 +109,6 @@ const Expected kExpected[] = {
      "softpipe's lines and points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"text-lab", "osmesa-softpipe", 4, 143,
      "4 rim pixels of the sphere that softpipe's edge rule gives to the background; the text is identical"},
-    {"bitmap-text", "osmesa-softpipe", 0, 0, "identical: softpipe draws bitmaps through the same state tracker"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,
