@@ -41,11 +41,25 @@ add_custom_command(
   DEPENDS gen-bitmap-fonts
   COMMENT "Generating GLUT's bitmap fonts from ${LIGHTLAB_X11_FONTS}")
 
+# GLUT's stroke fonts, from the X11 PEX fonts kept in common/fonts/
+# (gen_stroke_fonts.cpp says how, and what differs from freeglut's).
+add_executable(gen-stroke-fonts gen_stroke_fonts.cpp)
+set_target_properties(gen-stroke-fonts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_custom_command(
+  OUTPUT ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LIGHTLAB_GENERATED_DIR}
+  COMMAND gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman_M.src
+          ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
+  DEPENDS gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman_M.src
+  COMMENT "Generating GLUT's stroke fonts from the PEX Roman fonts")
+
 add_library(lightlab_runtime STATIC
   ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
   ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h
   glut_font.cpp
+  ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
+  glut_stroke.cpp
   dispatch.cpp
   options.cpp
   glut.cpp

@@ -39,6 +39,10 @@ add_executable(freeglut-trace trace/freeglut_trace.c trace/recorder.c)
 target_link_libraries(freeglut-trace PRIVATE ${FREEGLUT_LINK_LIBRARIES} ${LIBGL})
 add_executable(lightlab-trace trace/lightlab_trace.cpp trace/recorder.c)
 target_link_libraries(lightlab-trace PRIVATE lightlab_runtime)
+add_executable(freeglut-stroke-trace trace/freeglut_stroke_trace.c)
+target_link_libraries(freeglut-stroke-trace PRIVATE ${FREEGLUT_LINK_LIBRARIES} ${LIBGL})
+add_executable(lightlab-stroke-trace trace/lightlab_stroke_trace.cpp)
+target_link_libraries(lightlab-stroke-trace PRIVATE lightlab_runtime)
 # GLU: gluErrorString's table, built with libGLU and with lightlab.
 add_executable(glu-errors-libglu glu/errors.c)
 target_link_libraries(glu-errors-libglu PRIVATE ${LIBGLU} ${LIBGL})
@@ -57,7 +61,7 @@ add_executable(lightlab-glu-trace glu/lightlab_glu_trace.cpp glu/glu_recorder.c)
 target_link_libraries(lightlab-glu-trace PRIVATE lightlab_runtime)
 add_executable(test_geometry test_geometry.cpp)
 target_link_libraries(test_geometry PRIVATE lltest_support GTest::gtest_main)
-add_dependencies(test_geometry freeglut-trace lightlab-trace glu-errors-libglu glu-errors glu-trace lightlab-glu-trace
+add_dependencies(test_geometry freeglut-trace lightlab-trace freeglut-stroke-trace lightlab-stroke-trace glu-errors-libglu glu-errors glu-trace lightlab-glu-trace
                  glu-math-libglu glu-math)
 lightlab_xvfb(XVFB)
 add_test(NAME geometry.freeglut COMMAND ${XVFB} $<TARGET_FILE:test_geometry>)
@@ -100,7 +104,7 @@ endforeach()
 # <GL/glut.h>) and against freeglut, libGLU and libGL, whose first frame
 # intercept.c saves. test_demos --textbook compares freeglut's pixels with
 # every backend's; the conformance loop below compares Mesa with the reference.
-set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab clip-plane)
+set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab clip-plane stroke-text)
 foreach(p ${LIGHTLAB_TEXTBOOK_PROGRAMS})
   add_executable(${p} textbook/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -218,7 +222,7 @@ add_executable(uses-glutSolidTeacup EXCLUDE_FROM_ALL missing/uses-glutSolidTeacu
 target_link_libraries(uses-glutSolidTeacup PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-glut-call
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DTARGET=uses-glutSolidTeacup -DSYMBOL=glutSolidTeacup
-                 "-DSENTENCE=not in lightlab's GLUT yet .it has freeglut's window, callback, device, menu"
+                 "-DSENTENCE=not in lightlab's GLUT yet .it has freeglut's window, callback, device, menu,"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/missing/check.cmake)
 set_tests_properties(cli.missing-glut-call PROPERTIES LABELS cli)
 

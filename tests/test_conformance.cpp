@@ -109,6 +109,8 @@ const Expected kExpected[] = {
      "softpipe's lines and points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"text-lab", "osmesa-softpipe", 4, 143,
      "4 rim pixels of the sphere that softpipe's edge rule gives to the background; the text is identical"},
+    {"stroke-text", "osmesa-softpipe", 323, 229,
+     "the stroke letters are lines, and softpipe's lines cover other pixels (see lines-points)"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

@@ -9,6 +9,7 @@
  * alignment), a font compiled into display lists one list a character (the
  * bits unpacked at compile time), blending, and glBitmap(NULL) to move.
  */
+#define GL_GLEXT_PROTOTYPES /* glWindowPos (GL 1.4) */
 #include <lightlab/glut.h>
 
 static const GLubyte arrow[] = {0x18, 0x00, 0x3C, 0x00, 0x7E, 0x00, 0xFF, 0x00,

@@ -348,8 +348,9 @@ void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLin
 #define GLUT_BITMAP_HELVETICA_10 ((void *)0x0006)
 #define GLUT_BITMAP_HELVETICA_12 ((void *)0x0007)
 #define GLUT_BITMAP_HELVETICA_18 ((void *)0x0008)
-/* Stroke fonts (glutStroke*) are declared below and not yet in lightlab's
- * runtime: their data, X11's PEX Roman fonts, is in no Debian package. */
+/* The stroke fonts are X11's PEX Roman fonts (common/fonts/): the
+ * monospaced one is freeglut's exactly; the proportional one has its
+ * letters' shapes with an even spacing, not GLUT's own per letter. */
 void glutBitmapCharacter(void *font, int character);
 void glutBitmapString(void *font, const unsigned char *string);
 int glutBitmapWidth(void *font, int character);
