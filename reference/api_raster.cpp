@@ -81,6 +81,7 @@ void raster_pos(float x, float y, float z, float w) {
     std::memcpy(in.normal, c.current_normal, sizeof in.normal);
     in.color = c.current_color;
     const ProcessedVertex v = process_vertex(c, in);
+    const UserClipPlanes planes(derive(c).user_planes);
     c.raster_valid = point_inside(v);
     if (!c.raster_valid) return;
     const WindowVertex wv = to_window(c, v);
@@ -214,9 +215,14 @@ void draw_bitmap(Context &c, GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLflo
     if (bits && w > 0 && h > 0) {
         validate_fragment_state(c);  // st_Bitmap validates first, then collects or flushes
         const float epsilon = 0.0001f;
-        const long long x0 = static_cast<long long>(std::floor(c.raster_pos[0] + epsilon - xo));
-        const long long y0 = static_cast<long long>(std::floor(c.raster_pos[1] + epsilon - yo));
-        if (!quirk(QuirkId::BitmapCache) || !accumulate(c, x0, y0, w, h, bits, layout)) {
+        const double fx = std::floor(c.raster_pos[0] + epsilon - xo), fy = std::floor(c.raster_pos[1] + epsilon - yo);
+        // A position beyond any framebuffer (or not a number) draws nothing;
+        // the raster position still moves.
+        const bool placeable = std::fabs(fx) < 1e9 && std::fabs(fy) < 1e9;
+        const long long x0 = placeable ? static_cast<long long>(fx) : 0, y0 = placeable ? static_cast<long long>(fy) : 0;
+        if (!placeable) {
+            // nothing to draw
+        } else if (!quirk(QuirkId::BitmapCache) || !accumulate(c, x0, y0, w, h, bits, layout)) {
             flush_bitmap_cache(c);
             bitmap_fragments(c, x0, y0, w, h, c.raster_pos[2], c.raster_color,
                              [&](long long i, long long j) { return layout.bit(bits, i, j); });

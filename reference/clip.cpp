@@ -19,8 +19,13 @@ namespace {
 // vertex's distance to plane k is dot4(clip, plane_k), summed left to right.
 constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
 
-// The user clip planes of the draw in progress, after the six (planes 6...).
-const std::vector<Vec4> &user_planes() { return derive(current()).user_planes; }
+// The user clip planes of the draw in progress (UserClipPlanes), after the
+// six (planes 6...); none outside a draw.
+const std::vector<Vec4> *g_user_planes = nullptr;
+const std::vector<Vec4> &user_planes() {
+    static const std::vector<Vec4> none;
+    return g_user_planes ? *g_user_planes : none;
+}
 int plane_count() { return 6 + static_cast<int>(user_planes().size()); }
 
 float distance(const ProcessedVertex &v, int k) {
@@ -70,6 +75,9 @@ ProcessedVertex crossing(const ProcessedVertex &prev, float dp_prev, const Proce
 }
 
 }  // namespace
+
+UserClipPlanes::UserClipPlanes(const std::vector<Vec4> &planes) : previous_(g_user_planes) { g_user_planes = &planes; }
+UserClipPlanes::~UserClipPlanes() { g_user_planes = previous_; }
 
 std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly, std::vector<bool> *edge_flags) {
     unsigned mask = 0, all = ~0u;

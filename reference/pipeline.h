@@ -37,6 +37,20 @@ void flush_bitmap_cache(Context &ctx);
 // after flush_bitmap_cache): what bitmaps collected later are drawn with.
 void validate_fragment_state(Context &ctx);
 
+// clip.cpp (§2.12): the user clip planes (in clip coordinates) the
+// clipper uses while one of these lives: assemble() and glRasterPos make one
+// for the draw; with none, only the view volume clips.
+class UserClipPlanes {
+public:
+    explicit UserClipPlanes(const std::vector<Vec4> &planes);
+    ~UserClipPlanes();
+    UserClipPlanes(const UserClipPlanes &) = delete;
+    UserClipPlanes &operator=(const UserClipPlanes &) = delete;
+
+private:
+    const std::vector<Vec4> *previous_;
+};
+
 // clip.cpp (§2.12): the parts of a primitive inside the view volume. A
 // triangle becomes a convex polygon of 0, 3 or more vertices. With
 // edge_flags (one per vertex: is the edge from it to the next drawn in

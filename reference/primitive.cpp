@@ -150,6 +150,7 @@ bool segment_needs_clipping(const std::vector<ProcessedVertex> &v, int first, in
 void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) {
     flush_bitmap_cache(ctx);
     validate_fragment_state(ctx);
+    const UserClipPlanes planes(derive(ctx).user_planes);
     const FlushDenormals ftz;  // clipping and setup, as draw and lp_setup run them
     const int n = static_cast<int>(v.size());
     switch (mode) {
