@@ -94,6 +94,41 @@ void APIENTRY AlphaFunc(GLenum func, GLclampf ref) {
     c.alpha_ref = std::min(1.0f, std::max(0.0f, ref));
 }
 
+// §4.1.5: the stencil test's function, reference and mask; its operations
+// on failing the stencil test, failing the depth test, passing both; the
+// stencil write mask (§4.2.2) and clear value (§4.2.3).
+void APIENTRY StencilFunc(GLenum func, GLint ref, GLuint mask) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    if (func < GL_NEVER || func > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
+    c.stencil_func = func;
+    c.stencil_ref = ref;
+    c.stencil_value_mask = mask;
+}
+
+void APIENTRY StencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    auto valid = [](GLenum op) {
+        return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR ||
+               op == GL_INVERT || op == GL_INCR_WRAP || op == GL_DECR_WRAP;
+    };
+    if (!valid(fail) || !valid(zfail) || !valid(zpass)) return set_error(c, GL_INVALID_ENUM);
+    c.stencil_fail = fail;
+    c.stencil_zfail = zfail;
+    c.stencil_zpass = zpass;
+}
+
+void APIENTRY StencilMask(GLuint mask) {
+    Context &c = current();
+    if (outside_begin_end(c)) c.stencil_writemask = mask;
+}
+
+void APIENTRY ClearStencil(GLint s) {
+    Context &c = current();
+    if (outside_begin_end(c)) c.clear_stencil = s;
+}
+
 void APIENTRY DepthMask(GLboolean flag) {
     Context &c = current();
     if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_writemask, flag != GL_FALSE);

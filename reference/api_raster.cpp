@@ -248,6 +248,14 @@ void swap_fragment_state(Context &c, Context::FragmentState &s) {
     std::swap(c.alpha_test, s.alpha_test);
     std::swap(c.alpha_func, s.alpha_func);
     std::swap(c.alpha_ref, s.alpha_ref);
+    std::swap(c.stencil_test, s.stencil_test);
+    std::swap(c.stencil_func, s.stencil_func);
+    std::swap(c.stencil_fail, s.stencil_fail);
+    std::swap(c.stencil_zfail, s.stencil_zfail);
+    std::swap(c.stencil_zpass, s.stencil_zpass);
+    std::swap(c.stencil_ref, s.stencil_ref);
+    std::swap(c.stencil_value_mask, s.stencil_value_mask);
+    std::swap(c.stencil_writemask, s.stencil_writemask);
     for (int k = 0; k < 4; k++) {
         std::swap(c.color_writemask[k], s.color_writemask[k]);
         std::swap(c.scissor[k], s.scissor[k]);

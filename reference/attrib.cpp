@@ -1,7 +1,7 @@
 // glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib (GL 2.1
 // §6.1.14, Tables 6.2-6.45 say which state each group holds), for the state
 // the reference has. A group whose state the reference does not have (fog,
-// stencil, accumulation, textures, evaluators, pixel modes) saves nothing:
+// accumulation, textures, evaluators, pixel modes) saves nothing:
 // none of it can differ from GL's initial values, since the commands that
 // would change it stop the program.
 //
@@ -61,6 +61,11 @@ struct SavedAttribs {
     GLenum alpha_func, blend_src, blend_dst;
     float alpha_ref;
     Vec4 clear_color;
+    // GL_STENCIL_BUFFER_BIT
+    bool stencil_test;
+    GLenum stencil_func, stencil_fail, stencil_zfail, stencil_zpass;
+    GLint stencil_ref, clear_stencil;
+    GLuint stencil_value_mask, stencil_writemask;
     // GL_SCISSOR_BIT
     bool scissor_test;
     GLint scissor[4];
@@ -150,6 +155,17 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.color_writemask, s.color_writemask);
         move(c.clear_color, s.clear_color);
     }
+    if (mask & GL_STENCIL_BUFFER_BIT) {
+        move(c.stencil_test, s.stencil_test);
+        move(c.stencil_func, s.stencil_func);
+        move(c.stencil_ref, s.stencil_ref);
+        move(c.stencil_value_mask, s.stencil_value_mask);
+        move(c.stencil_fail, s.stencil_fail);
+        move(c.stencil_zfail, s.stencil_zfail);
+        move(c.stencil_zpass, s.stencil_zpass);
+        move(c.stencil_writemask, s.stencil_writemask);
+        move(c.clear_stencil, s.clear_stencil);
+    }
     if (mask & GL_SCISSOR_BIT) {
         move(c.scissor_test, s.scissor_test);
         move(c.scissor, s.scissor);
@@ -169,6 +185,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.normalize, s.normalize);
         move(c.rescale_normal, s.rescale_normal);
         move(c.scissor_test, s.scissor_test);
+        move(c.stencil_test, s.stencil_test);
         move(c.clip_plane_enabled, s.clip_plane_enabled);
     }
 }

@@ -117,6 +117,8 @@ struct Context {
     bool has_depth = true;
     std::vector<uint8_t> color;   // 4 bytes a pixel
     std::vector<uint32_t> depth;  // 24-bit values
+    bool has_stencil = false;     // GLUT_STENCIL: 8 bits, as Mesa gives
+    std::vector<uint8_t> stencil;
 
     Derived derived;  // invalidated by every state change
 
@@ -217,6 +219,14 @@ struct Context {
     bool alpha_test = false;     // §4.1.4
     GLenum alpha_func = GL_ALWAYS;
     float alpha_ref = 0;         // clamped to [0, 1]
+    // §4.1.5 the stencil test, one state for both faces (glStencilFunc,
+    // glStencilOp, glStencilMask; GL 2.0's separate faces are not GL 1.x)
+    bool stencil_test = false;
+    GLenum stencil_func = GL_ALWAYS;
+    GLint stencil_ref = 0;
+    GLuint stencil_value_mask = ~0u, stencil_writemask = ~0u;
+    GLenum stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
+    GLint clear_stencil = 0;
 
     // ---- clear values (§4.2.3)
     Vec4 clear_color{0, 0, 0, 0};
@@ -245,6 +255,10 @@ struct Context {
         float alpha_ref = 0;
         bool color_writemask[4] = {true, true, true, true};
         GLint scissor[4] = {0, 0, 0, 0};
+        bool stencil_test = false;
+        GLenum stencil_func = GL_ALWAYS, stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
+        GLint stencil_ref = 0;
+        GLuint stencil_value_mask = ~0u, stencil_writemask = ~0u;
     } validated;
 
     // ---- pixel transfer (§4.3.2); the unpack state glBitmap reads (§3.7)
@@ -272,7 +286,7 @@ struct Context {
     std::vector<std::shared_ptr<const struct SavedAttribs>> attrib_stack;
     std::vector<std::shared_ptr<const struct SavedClientAttribs>> client_attrib_stack;
 
-    Context(int w, int h, bool depth_buffer);
+    Context(int w, int h, bool depth_buffer, bool stencil_buffer = false);
 };
 
 // The context the gl* entry points act on (GL's "current context").

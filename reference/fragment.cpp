@@ -105,8 +105,9 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
         if (trace) std::fprintf(stderr, "reference:   alpha test fails\n");
         return;
     }
-    if (!depth_test(ctx, at, depth)) {
-        if (trace) std::fprintf(stderr, "reference:   depth test fails (stored 0x%06X)\n", ctx.depth[at]);
+    if (!stencil_and_depth_test(ctx, at, depth)) {
+        if (trace) std::fprintf(stderr, "reference:   stencil or depth test fails (stored depth 0x%06X)\n",
+                                ctx.has_depth ? ctx.depth[at] : 0xffffffu);
         return;
     }
     write_color(ctx, at, color);

@@ -68,6 +68,50 @@ inline bool alpha_test(const Context &ctx, float alpha) {
     }
 }
 
+// §4.1.5-§4.1.6 the stencil test, then the depth test, with the stencil
+// operation their outcome selects; with the stencil test off (or no stencil
+// buffer) the depth test alone. True when the fragment passes both.
+inline uint8_t stencil_op(GLenum op, uint8_t s, GLint ref) {
+    switch (op) {
+    case GL_ZERO: return 0;
+    case GL_REPLACE: return static_cast<uint8_t>(ref);
+    case GL_INCR: return s == 255 ? s : static_cast<uint8_t>(s + 1);
+    case GL_DECR: return s == 0 ? s : static_cast<uint8_t>(s - 1);
+    case GL_INVERT: return static_cast<uint8_t>(~s);
+    case GL_INCR_WRAP: return static_cast<uint8_t>(s + 1);
+    case GL_DECR_WRAP: return static_cast<uint8_t>(s - 1);
+    default: return s;  // GL_KEEP
+    }
+}
+inline bool stencil_and_depth_test(Context &ctx, size_t at, uint32_t depth) {
+    if (!ctx.stencil_test || !ctx.has_stencil) return depth_test(ctx, at, depth);
+    uint8_t &s = ctx.stencil[at];
+    const GLint ref = ctx.stencil_ref < 0 ? 0 : ctx.stencil_ref > 255 ? 255 : ctx.stencil_ref;
+    const unsigned m = ctx.stencil_value_mask & 0xffu, r = static_cast<unsigned>(ref) & m, v = s & m;
+    bool pass;
+    switch (ctx.stencil_func) {
+    case GL_NEVER: pass = false; break;
+    case GL_LESS: pass = r < v; break;
+    case GL_LEQUAL: pass = r <= v; break;
+    case GL_GREATER: pass = r > v; break;
+    case GL_GEQUAL: pass = r >= v; break;
+    case GL_EQUAL: pass = r == v; break;
+    case GL_NOTEQUAL: pass = r != v; break;
+    default: pass = true; break;  // GL_ALWAYS
+    }
+    auto write = [&](GLenum op) {
+        const uint8_t keep = static_cast<uint8_t>(~ctx.stencil_writemask);
+        s = static_cast<uint8_t>((s & keep) | (stencil_op(op, s, ref) & ~keep));
+    };
+    if (!pass) {
+        write(ctx.stencil_fail);
+        return false;
+    }
+    const bool depth_pass = depth_test(ctx, at, depth);
+    write(depth_pass ? ctx.stencil_zpass : ctx.stencil_zfail);
+    return depth_pass;
+}
+
 // A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
 inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }
 

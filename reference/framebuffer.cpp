@@ -9,10 +9,11 @@
 
 namespace ll::ref {
 
-Context::Context(int w, int h, bool depth_buffer)
+Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer)
     : width(w), height(h), has_depth(depth_buffer),
       color(static_cast<size_t>(w) * h * 4, 0),
-      depth(depth_buffer ? static_cast<size_t>(w) * h : 0, 0xffffff) {
+      depth(depth_buffer ? static_cast<size_t>(w) * h : 0, 0xffffff),
+      has_stencil(stencil_buffer), stencil(stencil_buffer ? static_cast<size_t>(w) * h : 0, 0) {
     modelview.stack.push_back(Mat4{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
     projection.stack = modelview.stack;
     texture.stack = modelview.stack;
@@ -58,6 +59,15 @@ void clear(Context &ctx, GLbitfield mask) {
                         if (ctx.color_writemask[k]) px[k] = c[k];
                 }
         }
+    }
+    if ((mask & GL_STENCIL_BUFFER_BIT) && ctx.has_stencil) {
+        // The clear value through the write mask, on 8 bits.
+        const uint8_t value = static_cast<uint8_t>(ctx.clear_stencil), keep = static_cast<uint8_t>(~ctx.stencil_writemask);
+        for (long long y = y0; y < y1; y++)
+            for (long long x = x0; x < x1; x++) {
+                uint8_t &s = ctx.stencil[static_cast<size_t>(y * ctx.width + x)];
+                s = static_cast<uint8_t>((s & keep) | (value & ~keep));
+            }
     }
     if ((mask & GL_DEPTH_BUFFER_BIT) && ctx.has_depth && ctx.depth_writemask) {
         const double d = std::clamp(ctx.clear_depth, 0.0, 1.0);

@@ -125,6 +125,10 @@ LL_REF(DepthMask)
 LL_REF(ColorMask)
 LL_REF(Scissor)
 LL_REF(AlphaFunc)
+LL_REF(StencilFunc)
+LL_REF(StencilOp)
+LL_REF(StencilMask)
+LL_REF(ClearStencil)
 
 /* The raster position (§2.13, GL 1.4's glWindowPos) and bitmaps (§3.7): api_raster.cpp */
 LL_REF(RasterPos2s) LL_REF(RasterPos2sv) LL_REF(RasterPos2i) LL_REF(RasterPos2iv) LL_REF(RasterPos2f) LL_REF(RasterPos2fv)

@@ -263,10 +263,10 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
             const size_t at = row_at + px;
             if (ctx.alpha_test) {
                 const Vec4 col = colors.at(fx, fy);
-                if (alpha_test(ctx, col[3]) && depth_test(ctx, at, depth)) write_color(ctx, at, col);
+                if (alpha_test(ctx, col[3]) && stencil_and_depth_test(ctx, at, depth)) write_color(ctx, at, col);
                 continue;
             }
-            if (!depth_test(ctx, at, depth)) continue;
+            if (!stencil_and_depth_test(ctx, at, depth)) continue;
             write_color(ctx, at, colors.at(fx, fy));
         }
     }

@@ -33,6 +33,7 @@ bool *capability(Context &c, GLenum cap) {
     case GL_COLOR_MATERIAL: return &c.color_material;
     case GL_DITHER: return &c.dither;
     case GL_SCISSOR_TEST: return &c.scissor_test;
+    case GL_STENCIL_TEST: return &c.stencil_test;
     case GL_ALPHA_TEST: return &c.alpha_test;
     default: return nullptr;
     }
@@ -41,7 +42,7 @@ bool *capability(Context &c, GLenum cap) {
 // Capabilities GL has and the reference does not implement.
 bool known_unimplemented(GLenum cap) {
     switch (cap) {
-    case GL_STENCIL_TEST: case GL_FOG:
+    case GL_FOG:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
     case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
@@ -259,7 +260,15 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
     case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
-    case GL_STENCIL_BITS: return put({0});
+    case GL_STENCIL_BITS: return put({c.has_stencil ? 8.0 : 0.0});
+    case GL_STENCIL_FUNC: return put({double(c.stencil_func)});
+    case GL_STENCIL_REF: return put({double(c.stencil_ref)});
+    case GL_STENCIL_VALUE_MASK: return put({double(c.stencil_value_mask)});
+    case GL_STENCIL_WRITEMASK: return put({double(c.stencil_writemask)});
+    case GL_STENCIL_FAIL: return put({double(c.stencil_fail)});
+    case GL_STENCIL_PASS_DEPTH_FAIL: return put({double(c.stencil_zfail)});
+    case GL_STENCIL_PASS_DEPTH_PASS: return put({double(c.stencil_zpass)});
+    case GL_STENCIL_CLEAR_VALUE: return put({double(c.clear_stencil)});
     case GL_DOUBLEBUFFER: return put({1});
     case GL_VERTEX_ARRAY: return put({double(c.vertex_array.enabled)});
     case GL_NORMAL_ARRAY: return put({double(c.normal_array.enabled)});

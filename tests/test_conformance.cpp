@@ -111,6 +111,8 @@ const Expected kExpected[] = {
      "4 rim pixels of the sphere that softpipe's edge rule gives to the background; the text is identical"},
     {"stroke-text", "osmesa-softpipe", 323, 229,
      "the stroke letters are lines, and softpipe's lines cover other pixels (see lines-points)"},
+    {"stencil", "osmesa-softpipe", 721, 1,
+     "the blended floor: softpipe blends in float and rounds once (see transparency); the stencil values agree"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

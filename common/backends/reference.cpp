@@ -24,7 +24,8 @@ public:
             throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                                          ": larger than the reference backend allows (at most " +
                                          std::to_string(kMaxSize) + "x" + std::to_string(kMaxSize) + ")");
-        ctx_ = std::make_unique<ref::Context>(r.width, r.height, (r.mode & GLUT_DEPTH) != 0);
+        ctx_ = std::make_unique<ref::Context>(r.width, r.height, (r.mode & GLUT_DEPTH) != 0,
+                                              (r.mode & GLUT_STENCIL) != 0);
         ref::make_current(ctx_.get());
         GlTable t{};
         ref::fill_table(t);
