@@ -60,7 +60,6 @@ void APIENTRY PointSize(GLfloat s) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (s <= 0) return set_error(c, GL_INVALID_VALUE);
-    if (s != 1.0f) unsupported("glPointSize(" + std::to_string(s) + ")");
     c.point_size = s;
 }
 

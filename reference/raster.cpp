@@ -416,20 +416,30 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
 
 void raster_point(Context &ctx, const WindowVertex &p, int face) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;  // as a NaN triangle: nothing
-    // §3.3, size 1: the pixel containing the point, after llvmpipe snaps it
-    // to 1/256 (rounding halves away from zero): (⌊x⌋, ⌊y⌋) of the snapped point.
-    // (Y is one less than the rounded y, taken only once that is positive.)
-    const int X = iround(256.0f * p.x), Y1 = iround(256.0f * p.y);
-    if (X < 0 || Y1 < 1) return;
-    const int px = X >> 8, py = (Y1 - 1) >> 8;
-    if (px >= ctx.width || py >= ctx.height) return;
+    // §3.3: a square of n x n pixels, n the point size rounded to the
+    // nearest integer, halves down (2.5 is 2: measured on llvmpipe for
+    // sizes 1 to 12.75 in quarters, the same at every position). After
+    // llvmpipe snaps the point to 1/256 (rounding halves away from zero),
+    // its first column is ⌊x − n/2 + 1/2⌋ and its first row (y down) one
+    // less than the rounded y − n/2 + 1/2, taken only once that is positive;
+    // for n = 1, the pixel containing the point. Pixels outside the
+    // framebuffer are left out.
+    const float size = ctx.point_size;
+    const long long n = std::max<long long>(1, static_cast<long long>(std::ceil(size - 0.5f)));
+    if (std::fabs(p.x) > 1e9f || std::fabs(p.y) > 1e9f) return;
+    const long long X = iround(256.0f * p.x) - 128 * n + 128, Y1 = iround(256.0f * p.y) - 128 * n + 128;
+    const long long x0 = floor_div(X, 256), y0 = floor_div(Y1 - 1, 256);
     // The colour is the vertex's, through llvmpipe's perspective divide
     // (none for a constant colour: see unlit_constant_color).
     Vec4 col = p.color[face];
     if (!ctx.draw_color_constant)
         for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
     if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face]);
-    fragment(ctx, px, py, depth24(p.z), col);
+    if (n == 1 && (X < 0 || Y1 < 1)) return;  // size 1: the pixel is off the framebuffer
+    const uint32_t depth = depth24(p.z);
+    for (long long py = std::max(0LL, y0); py < std::min<long long>(ctx.height, y0 + n); py++)
+        for (long long px = std::max(0LL, x0); px < std::min<long long>(ctx.width, x0 + n); px++)
+            fragment(ctx, static_cast<int>(px), static_cast<int>(py), depth, col);
 }
 
 }  // namespace ll::ref::LL_RASTER_NS

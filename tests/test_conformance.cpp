@@ -113,6 +113,8 @@ const Expected kExpected[] = {
      "the stroke letters are lines, and softpipe's lines cover other pixels (see lines-points)"},
     {"stencil", "osmesa-softpipe", 721, 1,
      "the blended floor: softpipe blends in float and rounds once (see transparency); the stencil values agree"},
+    {"wide-points", "osmesa-softpipe", 1298, 229,
+     "softpipe's points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,
