@@ -52,7 +52,6 @@ void APIENTRY LineWidth(GLfloat w) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (w <= 0) return set_error(c, GL_INVALID_VALUE);
-    if (w != 1.0f) unsupported("glLineWidth(" + std::to_string(w) + ")");
     c.line_width = w;
 }
 

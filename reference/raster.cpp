@@ -316,8 +316,8 @@ bool draws_end(float xoff, float yoff, float dx, float dy, float frac_minor, flo
 void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, bool flat, int face) {
     if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
         return;  // as a NaN triangle: nothing
-    // §3.4.1, width 1. llvmpipe (lp_setup_line.c) draws a segment as a
-    // parallelogram one pixel wide across its minor axis, rasterized with
+    // §3.4.1. llvmpipe (lp_setup_line.c) draws a segment as a
+    // parallelogram the line width wide across its minor axis, rasterized with
     // the triangles' edge rule, and moves its two ends along the line by
     // the amount that makes it start and stop where GL's diamond-exit rule
     // does. These are the same decisions, in the same float arithmetic.
@@ -332,7 +332,11 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
     float coef_dx = dx, coef_dy = dy;                  // the attribute gradient's direction
     const bool x_major = std::fabs(dx) >= std::fabs(dy);
     long long X[4], Y[4];
-    constexpr int kHalfWidth = 128;  // half of one pixel in 1/256
+    // Half the line width across the minor axis, in 1/256. The width is
+    // rounded to the nearest integer, halves up (1.5 is 2; measured on
+    // llvmpipe: points round halves down), then halved: 128 for width 1.
+    const long long width = std::min(255.0f, std::max(1.0f, std::floor(ctx.line_width + 0.5f)));  // at most llvmpipe's 255
+    const long long kHalfWidth = width * 256 / 2;
     if (x_major) {
         const float slope = dy / dx;
         if (yd2 == -0.5f && dy < 0) yd2 = 0.5f;
@@ -425,7 +429,7 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     // for n = 1, the pixel containing the point. Pixels outside the
     // framebuffer are left out.
     const float size = ctx.point_size;
-    const long long n = std::max<long long>(1, static_cast<long long>(std::ceil(size - 0.5f)));
+    const long long n = std::min<long long>(255, std::max<long long>(1, static_cast<long long>(std::ceil(size - 0.5f))));
     if (std::fabs(p.x) > 1e9f || std::fabs(p.y) > 1e9f) return;
     const long long X = iround(256.0f * p.x) - 128 * n + 128, Y1 = iround(256.0f * p.y) - 128 * n + 128;
     const long long x0 = floor_div(X, 256), y0 = floor_div(Y1 - 1, 256);

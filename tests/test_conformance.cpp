@@ -115,6 +115,8 @@ const Expected kExpected[] = {
      "the blended floor: softpipe blends in float and rounds once (see transparency); the stencil values agree"},
     {"wide-points", "osmesa-softpipe", 1298, 229,
      "softpipe's points cover other pixels than llvmpipe's (see lines-points: against the background)"},
+    {"wide-lines", "osmesa-softpipe", 5421, 255,
+     "softpipe draws wide lines its own way (other pixels at the sides and ends: line against background)"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

@@ -123,6 +123,7 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     if (g.chance(30)) add("glLightfv", {"GL_LIGHT0", "GL_DIFFUSE", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
     if (g.chance(20)) add("glDisable", {"GL_LIGHTING"});
     if (g.chance(25)) add("glPointSize", {g.num(1, 9)});
+    if (g.chance(25)) add("glLineWidth", {g.num(1, 6)});
     if (g.chance(30)) {
         const std::string plane = g.one_of<std::string>({"GL_CLIP_PLANE0", "GL_CLIP_PLANE1"});
         add("glClipPlane", {plane, g.num(-1, 1), g.num(-1, 1), g.num(-1, 1), g.num(-0.5, 0.5)});
