@@ -48,6 +48,14 @@ void APIENTRY PolygonMode(GLenum face, GLenum mode) {
     if (face != GL_FRONT) c.polygon_mode[1] = mode;
 }
 
+// §3.5.5: the offset's factor and units (GL_POLYGON_OFFSET_FILL turns it on).
+void APIENTRY PolygonOffset(GLfloat factor, GLfloat units) {
+    Context &c = current();
+    if (!outside_begin_end(c)) return;
+    c.polygon_offset_factor = factor;
+    c.polygon_offset_units = units;
+}
+
 void APIENTRY LineWidth(GLfloat w) {
     Context &c = current();
     if (!outside_begin_end(c)) return;

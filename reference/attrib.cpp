@@ -36,8 +36,9 @@ struct SavedAttribs {
     // GL_POINT_BIT, GL_LINE_BIT
     float point_size, line_width;
     // GL_POLYGON_BIT
-    bool cull_face;
+    bool cull_face, polygon_offset_fill;
     GLenum cull_face_mode, front_face, polygon_mode[2];
+    float polygon_offset_factor, polygon_offset_units;
     // GL_LIGHTING_BIT
     bool lighting, color_material, light_model_local_viewer, light_model_two_side;
     Light lights[kMaxLights];
@@ -113,6 +114,9 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.cull_face_mode, s.cull_face_mode);
         move(c.front_face, s.front_face);
         move(c.polygon_mode, s.polygon_mode);
+        move(c.polygon_offset_fill, s.polygon_offset_fill);
+        move(c.polygon_offset_factor, s.polygon_offset_factor);
+        move(c.polygon_offset_units, s.polygon_offset_units);
     }
     if (mask & GL_LIGHTING_BIT) {
         move(c.lighting, s.lighting);
@@ -186,6 +190,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.rescale_normal, s.rescale_normal);
         move(c.scissor_test, s.scissor_test);
         move(c.stencil_test, s.stencil_test);
+        move(c.polygon_offset_fill, s.polygon_offset_fill);
         move(c.clip_plane_enabled, s.clip_plane_enabled);
     }
 }

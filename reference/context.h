@@ -196,6 +196,8 @@ struct Context {
     GLenum cull_face_mode = GL_BACK;
     GLenum front_face = GL_CCW;
     GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
+    bool polygon_offset_fill = false;            // §3.5.5; GL_LINE and GL_POINT offset: not yet
+    float polygon_offset_factor = 0, polygon_offset_units = 0;
     float line_width = 1, point_size = 1;
 
     // ---- vertex arrays (§2.8)

@@ -144,6 +144,7 @@ LL_REF(Bitmap)
 LL_REF(CullFace)
 LL_REF(FrontFace)
 LL_REF(PolygonMode)
+LL_REF(PolygonOffset)
 LL_REF(LineWidth)
 LL_REF(PointSize)
 

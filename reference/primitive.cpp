@@ -11,8 +11,11 @@
 #include "float_ops.h"
 #include "pipeline.h"
 
+#include "../common/runtime.h"
+
 #include <algorithm>
 #include <cstddef>
+#include <string>
 
 namespace ll::ref {
 
@@ -55,6 +58,15 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         }
     }
     if (filled) return fill(ctx, v[0], v[1], v[2], is_flat);
+    // Polygon offset on a draw with a polygon mode other than GL_FILL goes
+    // through Mesa's draw module differently (measured: not yet the
+    // reference's pixels); a sentence rather than wrong pixels.
+    if (ctx.polygon_offset_fill)
+        die(kRuntimeFailure, "glPolygonOffset with glPolygonMode(" +
+                                 std::string(ctx.polygon_mode[0] != GL_FILL ? "GL_FRONT" : "GL_BACK") + ", " +
+                                 (ctx.polygon_mode[0] != GL_FILL ? (ctx.polygon_mode[0] == GL_LINE ? "GL_LINE" : "GL_POINT")
+                                                                 : (ctx.polygon_mode[1] == GL_LINE ? "GL_LINE" : "GL_POINT")) +
+                                 "): not implemented by the reference backend (use --backend osmesa or egl)");
 
     // glPolygonMode needs the facing before the triangle becomes lines or
     // points. Mesa's draw module decides it from the float window

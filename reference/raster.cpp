@@ -232,7 +232,20 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         const float values[3] = {value(*v[0]), value(*v[1]), value(*v[2])};
         return s.plane(values);
     };
-    const Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
+    Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
+    // §3.5.5 polygon offset (GL_POLYGON_OFFSET_FILL): the depth moves by
+    // o = m·factor + r·units, m = max(|∂z/∂x|, |∂z/∂y|) from the setup's
+    // cross product, r = 2/(2^24 − 1) as llvmpipe takes it (lp_state_setup.c
+    // lp_do_offset_tri, a multiply-add); o is added to the z plane's start
+    // value, and each fragment's depth clamped as any (measured: the same
+    // 24-bit depths at 240 slopes, factors and units).
+    if (ctx.polygon_offset_fill) {
+        const float dz01 = v[0]->z - v[1]->z, dz20 = v[2]->z - v[0]->z;
+        const float dzdx = std::fabs((dy01 * dz20 - dz01 * dy20) * ooa);
+        const float dzdy = std::fabs((dz01 * dx20 - dx01 * dz20) * ooa);
+        const float units = static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
+        z_plane.a0 += LL_FMA(dzdx > dzdy ? dzdx : dzdy, ctx.polygon_offset_factor, units);
+    }
     const ColorPlanes colors = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
 
     for (int py = y0; py <= y1; py++) {

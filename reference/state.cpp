@@ -34,6 +34,7 @@ bool *capability(Context &c, GLenum cap) {
     case GL_DITHER: return &c.dither;
     case GL_SCISSOR_TEST: return &c.scissor_test;
     case GL_STENCIL_TEST: return &c.stencil_test;
+    case GL_POLYGON_OFFSET_FILL: return &c.polygon_offset_fill;
     case GL_ALPHA_TEST: return &c.alpha_test;
     default: return nullptr;
     }
@@ -45,7 +46,7 @@ bool known_unimplemented(GLenum cap) {
     case GL_FOG:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
-    case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
     case GL_MULTISAMPLE: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
         return true;
@@ -261,6 +262,8 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
     case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
     case GL_STENCIL_BITS: return put({c.has_stencil ? 8.0 : 0.0});
+    case GL_POLYGON_OFFSET_FACTOR: return put({c.polygon_offset_factor});
+    case GL_POLYGON_OFFSET_UNITS: return put({c.polygon_offset_units});
     case GL_STENCIL_FUNC: return put({double(c.stencil_func)});
     case GL_STENCIL_REF: return put({double(c.stencil_ref)});
     case GL_STENCIL_VALUE_MASK: return put({double(c.stencil_value_mask)});

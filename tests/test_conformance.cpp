@@ -117,6 +117,9 @@ const Expected kExpected[] = {
      "softpipe's points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"wide-lines", "osmesa-softpipe", 5421, 255,
      "softpipe draws wide lines its own way (other pixels at the sides and ends: line against background)"},
+    {"polygon-offset", "osmesa-softpipe", 2319, 216,
+     "the wire outlines are lines, and softpipe's cover other pixels (see lines-points); the offset solids agree "
+     "but for rim pixels of its edge rule"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
     {"quirks", "osmesa-softpipe", 7437, 255,

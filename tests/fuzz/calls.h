@@ -37,7 +37,7 @@ inline const std::vector<EnumName> &enums() {
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
         // per-fragment state (glPushAttrib around an object)
         E(GL_SCISSOR_TEST), E(GL_ALPHA_TEST), E(GL_GEQUAL), E(GL_NOTEQUAL), E(GL_LINE), E(GL_POINT), E(GL_FILL),
-        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1),
+        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL),
         // GLU's quadric settings
         E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
         E(GLU_OUTSIDE), E(GLU_INSIDE),

@@ -104,7 +104,9 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const GLbitfield masks[] = {GL_ENABLE_BIT, GL_ENABLE_BIT | GL_SCISSOR_BIT | GL_COLOR_BUFFER_BIT,
                                 GL_POLYGON_BIT | GL_LIGHTING_BIT | GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS};
-    add("glPushAttrib", {std::to_string(masks[g.pick(4)])});
+    GLbitfield mask = masks[g.pick(4)];
+    const size_t push = p.size();
+    add("glPushAttrib", {std::to_string(mask)});
     if (g.chance(50)) {
         add("glEnable", {"GL_SCISSOR_TEST"});
         add("glScissor", {g.integer(0, 96), g.integer(0, 96), g.integer(0, 128), g.integer(0, 128)});
@@ -117,13 +119,23 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     // shared pixel still takes the other edge's colour than on llvmpipe in
     // 5 of seeds 1-1000 (141, 205, 219, 519, 890; 2 to 78 LSB, up to 13
     // pixels). README, Limits.
-    if (g.chance(30))
+    // A polygon mode is always popped with the rest (GL_POLYGON_BIT), and
+    // never meets a polygon offset: the reference refuses the two together.
+    const bool mode = g.chance(30);
+    if (mode) {
         add("glPolygonMode", {g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK"}),
                               g.one_of<std::string>({"GL_POINT", "GL_FILL"})});
+        mask |= GL_POLYGON_BIT;
+        p[push].args[0] = std::to_string(mask);
+    }
     if (g.chance(30)) add("glLightfv", {"GL_LIGHT0", "GL_DIFFUSE", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
     if (g.chance(20)) add("glDisable", {"GL_LIGHTING"});
     if (g.chance(25)) add("glPointSize", {g.num(1, 9)});
     if (g.chance(25)) add("glLineWidth", {g.num(1, 6)});
+    if (g.chance(25) && !mode) {
+        add("glEnable", {"GL_POLYGON_OFFSET_FILL"});
+        add("glPolygonOffset", {g.num(-4, 4), g.num(-8, 8)});
+    }
     if (g.chance(30)) {
         const std::string plane = g.one_of<std::string>({"GL_CLIP_PLANE0", "GL_CLIP_PLANE1"});
         add("glClipPlane", {plane, g.num(-1, 1), g.num(-1, 1), g.num(-1, 1), g.num(-0.5, 0.5)});

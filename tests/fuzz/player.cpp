@@ -31,6 +31,10 @@ float F(const fuzz::Call &c, size_t i) {
 }
 
 int I(const fuzz::Call &c, size_t i) { return static_cast<int>(F(c, i)); }
+// A bit mask as written (GL_ALL_ATTRIB_BITS is 4294967295: past an int).
+GLbitfield bits(const fuzz::Call &c, size_t i) {
+    return i < c.args.size() ? static_cast<GLbitfield>(std::strtoul(c.args[i].c_str(), nullptr, 0)) : 0;
+}
 
 void vec(const fuzz::Call &c, size_t from, GLfloat out[4]) {
     for (size_t k = 0; k < 4; k++) out[k] = from + k < c.args.size() ? F(c, from + k) : 0.0f;
@@ -108,11 +112,12 @@ void play(const fuzz::Call &c) {
     else if (n == "gluCylinder") gluCylinder(g_quadric, F(c, 0), F(c, 1), F(c, 2), I(c, 3), I(c, 4));
     else if (n == "gluDisk") gluDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3));
     else if (n == "gluPartialDisk") gluPartialDisk(g_quadric, F(c, 0), F(c, 1), I(c, 2), I(c, 3), F(c, 4), F(c, 5));
-    else if (n == "glPushAttrib") glPushAttrib(static_cast<GLbitfield>(I(c, 0)));
+    else if (n == "glPushAttrib") glPushAttrib(bits(c, 0));
     else if (n == "glPopAttrib") glPopAttrib();
     else if (n == "glScissor") glScissor(I(c, 0), I(c, 1), I(c, 2), I(c, 3));
     else if (n == "glAlphaFunc") glAlphaFunc(E(c, 0), F(c, 1));
     else if (n == "glPolygonMode") glPolygonMode(E(c, 0), E(c, 1));
+    else if (n == "glPolygonOffset") glPolygonOffset(F(c, 0), F(c, 1));
     else if (n == "glClipPlane") {
         const GLdouble eq[4] = {F(c, 1), F(c, 2), F(c, 3), F(c, 4)};
         glClipPlane(E(c, 0), eq);
