@@ -5,8 +5,11 @@
 // none of it can differ from GL's initial values, since the commands that
 // would change it stop the program.
 //
-// As in Mesa, the buffered vertices are drawn and the pending current
-// values applied first (FLUSH_CURRENT), and popping GL_LIGHTING_BIT or
+// As in Mesa, the buffered vertices are drawn first. A glPushAttrib applies
+// the pending current values (the glMaterial Mesa's vbo keeps back), a
+// glPopAttrib does not: a glMaterial made after the push is still pending
+// at the pop and takes effect after it (measured with ci/fuzz --errors, seed
+// 971), and popping GL_LIGHTING_BIT or
 // GL_ENABLE_BIT with GL_COLOR_MATERIAL on makes the material follow the
 // current colour again, as glEnable(GL_COLOR_MATERIAL) does.
 #include "commands.h"
@@ -234,7 +237,6 @@ void APIENTRY PopAttrib() {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (c.attrib_stack.empty()) return set_error(c, GL_STACK_UNDERFLOW);
-    flush_current(c);
     SavedAttribs s = *c.attrib_stack.back();
     c.attrib_stack.pop_back();
     transfer(c, s, s.mask, false);

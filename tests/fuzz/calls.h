@@ -37,7 +37,9 @@ inline const std::vector<EnumName> &enums() {
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
         // per-fragment state (glPushAttrib around an object)
         E(GL_SCISSOR_TEST), E(GL_ALPHA_TEST), E(GL_GEQUAL), E(GL_NOTEQUAL), E(GL_LINE), E(GL_POINT), E(GL_FILL),
-        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL),
+        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL), E(GL_SCISSOR_BOX),
+        E(GL_ALPHA_TEST_FUNC), E(GL_ALPHA_TEST_REF), E(GL_POLYGON_OFFSET_FACTOR), E(GL_POLYGON_OFFSET_UNITS),
+        E(GL_ATTRIB_STACK_DEPTH), E(GL_POLYGON_MODE),
         // GLU's quadric settings
         E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
         E(GLU_OUTSIDE), E(GLU_INSIDE),
@@ -107,7 +109,8 @@ inline const std::vector<StateQuery> &state_queries() {
     static const std::vector<StateQuery> list = [] {
         std::vector<StateQuery> q;
         for (const char *cap : {"GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_LIGHT2", "GL_DEPTH_TEST", "GL_NORMALIZE",
-                                "GL_RESCALE_NORMAL", "GL_BLEND", "GL_CULL_FACE", "GL_COLOR_MATERIAL"})
+                                "GL_RESCALE_NORMAL", "GL_BLEND", "GL_CULL_FACE", "GL_COLOR_MATERIAL", "GL_SCISSOR_TEST",
+                                "GL_ALPHA_TEST", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_POLYGON_OFFSET_FILL"})
             q.push_back({"glIsEnabled", cap, nullptr, 1});
         for (const char *pname : {"GL_SHADE_MODEL", "GL_MATRIX_MODE", "GL_MODELVIEW_STACK_DEPTH",
                                   "GL_PROJECTION_STACK_DEPTH", "GL_BLEND_SRC", "GL_BLEND_DST", "GL_CULL_FACE_MODE",
@@ -116,6 +119,12 @@ inline const std::vector<StateQuery> &state_queries() {
                                   "GL_LIGHT_MODEL_TWO_SIDE"})
             q.push_back({"glGetIntegerv", pname, nullptr, 1});
         q.push_back({"glGetIntegerv", "GL_VIEWPORT", nullptr, 4});
+        q.push_back({"glGetIntegerv", "GL_SCISSOR_BOX", nullptr, 4});
+        q.push_back({"glGetIntegerv", "GL_POLYGON_MODE", nullptr, 2});
+        for (const char *pname : {"GL_ALPHA_TEST_FUNC", "GL_ATTRIB_STACK_DEPTH"})
+            q.push_back({"glGetIntegerv", pname, nullptr, 1});
+        for (const char *pname : {"GL_ALPHA_TEST_REF", "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS"})
+            q.push_back({"glGetFloatv", pname, nullptr, 1});
         q.push_back({"glGetFloatv", "GL_CURRENT_COLOR", nullptr, 4});
         q.push_back({"glGetFloatv", "GL_CURRENT_NORMAL", nullptr, 3});
         q.push_back({"glGetFloatv", "GL_LIGHT_MODEL_AMBIENT", nullptr, 4});

@@ -260,7 +260,7 @@ std::vector<Call> invalid_calls(Gen &g) {
     const std::string L = "GL_LIGHT" + g.integer(0, 2);
     const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"});
     const std::string four[] = {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"};
-    switch (g.pick(22)) {
+    switch (g.pick(23)) {
     case 0: return {{g.one_of<std::string>({"glEnable", "glDisable"}), {g.one_of<std::string>({"0x4008", "GL_FLAT", "0x7FFF", "GL_AMBIENT"})}}};
     case 1: return {{"glShadeModel", {g.one_of<std::string>({"GL_LIGHTING", "0x1B01", "GL_FRONT"})}}};
     case 2: return {{"glMatrixMode", {g.one_of<std::string>({"GL_LIGHTING", "GL_FLAT", "0x7FFF"})}}};
@@ -321,6 +321,18 @@ std::vector<Call> invalid_calls(Gen &g) {
         if (which == 1) return {{"glShadeModel", {"GL_SMOOTH"}}};
         if (which == 2) return {{"glLightModeli", {"GL_LIGHT_MODEL_TWO_SIDE", "1"}}};
         return {{"glPushMatrix", {}}};
+    }
+    case 21: {  // the per-fragment state and the attribute stack
+        // Not glPopAttrib or glPushAttrib: an unbalanced stack would carry
+        // an object's per-fragment state past its pop (conformance.push-attrib
+        // checks the stack's errors).
+        switch (g.pick(5)) {
+        case 0: return {{"glScissor", {"0", "0", g.one_of<std::string>({"-1", "64"}), g.one_of<std::string>({"-3", "64"})}}};
+        case 1: return {{"glAlphaFunc", {g.one_of<std::string>({"GL_FRONT", "0x7FFF", "GL_LIGHTING"}), "0.5"}}};
+        case 2: return {{"glPolygonMode", {g.one_of<std::string>({"GL_LIGHTING", "GL_FRONT"}), g.one_of<std::string>({"GL_FILL", "0x7FFF"})}}};
+        case 3: return {{"glClipPlane", {g.one_of<std::string>({"0x3008", "GL_LIGHTING"}), "1", "0", "0", "0"}}};
+        default: return {{"glPolygonOffset", {"1", "1"}}};  // an error only inside glBegin/glEnd
+        }
     }
     default: return {{"glGetError", {}}};  // inside glBegin/glEnd, an error itself
     }
