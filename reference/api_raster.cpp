@@ -224,14 +224,13 @@ void draw_bitmap(Context &c, GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLflo
         const double fx = std::floor(c.raster_pos[0] + epsilon - xo), fy = std::floor(c.raster_pos[1] + epsilon - yo);
         // A position beyond any framebuffer (or not a number) draws nothing;
         // the raster position still moves.
-        const bool placeable = std::fabs(fx) < 1e9 && std::fabs(fy) < 1e9;
-        const long long x0 = placeable ? static_cast<long long>(fx) : 0, y0 = placeable ? static_cast<long long>(fy) : 0;
-        if (!placeable) {
-            // nothing to draw
-        } else if (!quirk(QuirkId::BitmapCache) || !accumulate(c, x0, y0, w, h, bits, layout)) {
-            flush_bitmap_cache(c);
-            bitmap_fragments(c, x0, y0, w, h, c.raster_pos[2], c.raster_color,
-                             [&](long long i, long long j) { return layout.bit(bits, i, j); });
+        if (std::fabs(fx) < 1e9 && std::fabs(fy) < 1e9) {
+            const long long x0 = static_cast<long long>(fx), y0 = static_cast<long long>(fy);
+            if (!quirk(QuirkId::BitmapCache) || !accumulate(c, x0, y0, w, h, bits, layout)) {
+                flush_bitmap_cache(c);
+                bitmap_fragments(c, x0, y0, w, h, c.raster_pos[2], c.raster_color,
+                                 [&](long long i, long long j) { return layout.bit(bits, i, j); });
+            }
         }
     }
     c.raster_pos[0] += xmove;
