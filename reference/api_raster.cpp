@@ -168,7 +168,7 @@ void bitmap_fragments(Context &c, long long x0, long long y0, long long w, long 
     // The fragment's depth: the raster z as Mesa's bitmap quad carries it,
     // to normalized device coordinates and back through [0, 1].
     const float z = (raster_z * 2.0f - 1.0f) * 0.5f + 0.5f;
-    const uint32_t depth = static_cast<uint32_t>(std::lrint(std::min(1.0f, std::max(0.0f, z)) * 16777215.0f));
+    const uint32_t depth = depth24(z);
     for (long long j = 0; j < h; j++) {
         const long long gy = y0 + j;
         if (gy < 0 || gy >= c.height) continue;

@@ -112,6 +112,9 @@ inline bool stencil_and_depth_test(Context &ctx, size_t at, uint32_t depth) {
     return depth_pass;
 }
 
+// A depth to 24 bits: RNE(fl(z·16777215)) after clamping to [0,1] (lp_bld_depth.c).
+inline uint32_t depth24(float z) { return static_cast<uint32_t>(std::lrint(clamp01(z) * 16777215.0f)); }
+
 // A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
 inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }
 

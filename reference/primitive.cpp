@@ -11,7 +11,7 @@
 #include "float_ops.h"
 #include "pipeline.h"
 
-#include "../common/runtime.h"
+#include "commands.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -61,12 +61,11 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     // Polygon offset on a draw with a polygon mode other than GL_FILL goes
     // through Mesa's draw module differently (measured: not yet the
     // reference's pixels); a sentence rather than wrong pixels.
-    if (ctx.polygon_offset_fill)
-        die(kRuntimeFailure, "glPolygonOffset with glPolygonMode(" +
-                                 std::string(ctx.polygon_mode[0] != GL_FILL ? "GL_FRONT" : "GL_BACK") + ", " +
-                                 (ctx.polygon_mode[0] != GL_FILL ? (ctx.polygon_mode[0] == GL_LINE ? "GL_LINE" : "GL_POINT")
-                                                                 : (ctx.polygon_mode[1] == GL_LINE ? "GL_LINE" : "GL_POINT")) +
-                                 "): not implemented by the reference backend (use --backend osmesa or egl)");
+    if (ctx.polygon_offset_fill) {
+        const bool front_unfilled = ctx.polygon_mode[0] != GL_FILL;
+        unsupported("glPolygonOffset with glPolygonMode(" + std::string(front_unfilled ? "GL_FRONT" : "GL_BACK") + ", " +
+                    enum_name(ctx.polygon_mode[front_unfilled ? 0 : 1]) + ")");
+    }
 
     // glPolygonMode needs the facing before the triangle becomes lines or
     // points. Mesa's draw module decides it from the float window

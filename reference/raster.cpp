@@ -35,12 +35,6 @@ namespace ll::ref::LL_RASTER_NS {
 
 namespace {
 
-// RNE(fl(z·16777215)) after clamping to [0,1] (lp_bld_depth.c).
-uint32_t depth24(float z) {
-    const float clamped = clamp01(z);
-    return static_cast<uint32_t>(std::lrint(clamped * 16777215.0f));
-}
-
 // A plane a(x,y) = a0 + dadx·x + dady·y, x and y integer pixel indices.
 struct Plane {
     float a0 = 0, dadx = 0, dady = 0;
