@@ -69,7 +69,7 @@ add_library(lightlab_runtime STATIC
   glu_quadric.cpp
   geometry.cpp
   polyhedra.cpp
-  teapot.cpp
+  teaset.cpp
   image.cpp
   png.cpp
   compare.cpp

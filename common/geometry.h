@@ -19,7 +19,7 @@ struct DrawCall {
 struct Mesh {
     std::vector<GLfloat> vertices;   // 3 per vertex
     std::vector<GLfloat> normals;    // 3 per vertex
-    std::vector<GLfloat> texcoords;  // 2 per vertex, or none (only the teapot has them)
+    std::vector<GLfloat> texcoords;  // 2 per vertex, or none (only the solid tea set has them)
     std::vector<GLushort> indices;   // shared by all indexed draws
     std::vector<DrawCall> draws;     // in freeglut's order
 };
@@ -51,15 +51,19 @@ Mesh wire_rhombic_dodecahedron();
 Mesh solid_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale);
 Mesh wire_sierpinski_sponge(int levels, const GLdouble offset[3], GLdouble scale);
 
-// The teapot, evaluated from Newell's patches as freeglut 3.4 evaluates them
-// (8x8 points a patch solid, 10x10 wire). Like freeglut's, it keeps what it
-// computed: the vertices are computed again when the size changes, the
-// normals, texture coordinates and indices only once, at the first call, so
-// a later call of another size draws the first call's normals (freeglut's
-// bits, call for call).
-// The mesh is the cache itself, valid until the next call.
+// The tea set (teaset.cpp), evaluated from Newell's patches as freeglut 3.4
+// evaluates them (8x8 points a patch solid, 10x10 wire). Like freeglut's,
+// each keeps what it computed: the vertices are computed again when the size
+// changes, the normals, texture coordinates and indices only once, at the
+// first call, so a later call of another size draws the first call's normals
+// (freeglut's bits, call for call).
+// The mesh is the cache itself, valid until the next call of the same one.
 const Mesh &solid_teapot(GLfloat size);
 const Mesh &wire_teapot(GLfloat size);
+const Mesh &solid_teacup(GLfloat size);
+const Mesh &wire_teacup(GLfloat size);
+const Mesh &solid_teaspoon(GLfloat size);
+const Mesh &wire_teaspoon(GLfloat size);
 
 // freeglut's GL 1.1 drawing: enable the vertex and normal arrays, point them
 // at the mesh, issue the draws, disable the arrays. Nothing when draws is empty.

@@ -541,6 +541,10 @@ void glutWireTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
 
 void glutSolidTeapot(GLdouble size) { LL_SOLID("glutSolidTeapot", solid_teapot(static_cast<GLfloat>(size))); }
 void glutWireTeapot(GLdouble size) { LL_SOLID("glutWireTeapot", wire_teapot(static_cast<GLfloat>(size))); }
+void glutSolidTeacup(GLdouble size) { LL_SOLID("glutSolidTeacup", solid_teacup(static_cast<GLfloat>(size))); }
+void glutWireTeacup(GLdouble size) { LL_SOLID("glutWireTeacup", wire_teacup(static_cast<GLfloat>(size))); }
+void glutSolidTeaspoon(GLdouble size) { LL_SOLID("glutSolidTeaspoon", solid_teaspoon(static_cast<GLfloat>(size))); }
+void glutWireTeaspoon(GLdouble size) { LL_SOLID("glutWireTeaspoon", wire_teaspoon(static_cast<GLfloat>(size))); }
 
 void glutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks) {
     LL_SOLID("glutSolidCylinder",

@@ -104,7 +104,7 @@ endforeach()
 # <GL/glut.h>) and against freeglut, libGLU and libGL, whose first frame
 # intercept.c saves. test_demos --textbook compares freeglut's pixels with
 # every backend's; the conformance loop below compares Mesa with the reference.
-set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots polyhedra menu-lab clip-plane stroke-text)
+set(LIGHTLAB_TEXTBOOK_PROGRAMS robot-arm list-quadrics text-lab teapots tea-set polyhedra menu-lab clip-plane stroke-text)
 foreach(p ${LIGHTLAB_TEXTBOOK_PROGRAMS})
   add_executable(${p} textbook/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -219,11 +219,11 @@ add_test(NAME cli.missing-gl-call
                  "-DSENTENCE=not in lightlab's GL, which is fixed-function GL 1.0 to 1.3"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/missing/check.cmake)
 set_tests_properties(cli.missing-gl-call PROPERTIES LABELS cli)
-add_executable(uses-glutSolidTeacup EXCLUDE_FROM_ALL missing/uses-glutSolidTeacup.c)
-target_link_libraries(uses-glutSolidTeacup PRIVATE lightlab::runtime)
+add_executable(uses-glutCheckLoop EXCLUDE_FROM_ALL missing/uses-glutCheckLoop.c)
+target_link_libraries(uses-glutCheckLoop PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-glut-call
-         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DTARGET=uses-glutSolidTeacup -DSYMBOL=glutSolidTeacup
-                 "-DSENTENCE=not in lightlab's GLUT yet .it has freeglut's window, callback, device, menu,"
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DTARGET=uses-glutCheckLoop -DSYMBOL=glutCheckLoop
+                 "-DSENTENCE=not a freeglut 3.4 call, and lightlab's GLUT is freeglut 3.4's"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/missing/check.cmake)
 set_tests_properties(cli.missing-glut-call PROPERTIES LABELS cli)
 

@@ -93,6 +93,9 @@ const Expected kExpected[] = {
     {"teapots", "osmesa-softpipe", 419, 191,
      "the wire teapot's lines cover other pixels on softpipe (see lines-points), and edge pixels of the "
      "solid teapots' small triangles go to the neighbouring triangle"},
+    {"tea-set", "osmesa-softpipe", 332, 199,
+     "the wire cup's and spoon's lines cover other pixels on softpipe (see lines-points), and edge pixels of "
+     "the solid set's small triangles go to the neighbouring triangle (see teapots)"},
     {"polyhedra", "osmesa-softpipe", 2002, 204,
      "the wire solids' lines cover other pixels on softpipe (see lines-points), and its edge rule gives rim "
      "pixels of the small faces to the neighbouring face or the background"},

@@ -51,8 +51,8 @@ Cases Geometry::freeglut_, Geometry::lightlab_;
 std::vector<std::string> Geometry::order_;
 
 TEST_F(Geometry, EveryCaseIsTraced) {
-    // 41 cases in recorder.h: both programs must have run all of them.
-    EXPECT_EQ(order_.size(), 41u);
+    // 47 cases in recorder.h: both programs must have run all of them.
+    EXPECT_EQ(order_.size(), 47u);
     EXPECT_EQ(freeglut_.size(), lightlab_.size());
 }
 
@@ -126,6 +126,13 @@ TEST_F(Geometry, PolyhedraHaveFreeglutsShape) {
     EXPECT_EQ(count("glutSolidCylinder(1.0, 2.0, 12, 4)", "DrawElements 0x0005 26 0x1403"), 6);
     EXPECT_EQ(count("glutWireCylinder(0.7, 1.5, 8, 3)", "DrawElements 0x0001 16 0x1403"), 1);
     EXPECT_EQ(count("glutWireCylinder(0.7, 1.5, 8, 3)", "DrawElements 0x0002 8 0x1403"), 4);
+    // The tea set: 8x8 points a solid patch (49 squares, 6 indices each),
+    // 10 strips each way a wire patch; the teacup's 7 patches make 26 (6
+    // turned four ways, the handle mirrored), the teaspoon's 16 stay 16.
+    EXPECT_EQ(count("glutSolidTeacup(1.0)", "DrawElements 0x0004 7644 0x1403"), 1);    // 26 x 49 x 6
+    EXPECT_EQ(count("glutSolidTeaspoon(1.0)", "DrawElements 0x0004 4704 0x1403"), 1);  // 16 x 49 x 6
+    EXPECT_EQ(count("glutWireTeacup(1.0)", "DrawElements 0x0003 10 0x1403"), 520);       // 26 x 20
+    EXPECT_EQ(count("glutWireTeaspoon(1.5)", "DrawElements 0x0003 10 0x1403"), 320);     // 16 x 20
     // freeglut's icosahedron normals are the cross products of two edges,
     // 0.957 long: the first face's (0.7608452, 0.4702282, 0.3416408).
     EXPECT_EQ(count("glutSolidIcosahedron()",

@@ -38,7 +38,7 @@ void APIENTRY rec_Other(const char *name);
  * freeglut's generators: the lecture's sphere, odd and tiny subdivisions,
  * sizes other than 1 (the cube is scaled in a copy), and calls freeglut
  * rejects without drawing (a sphere of 1 stack, a cone of 0 stacks, a torus
- * of 1 side); teapots of several sizes in a row, since freeglut keeps the
+ * of 1 side); the tea set in several sizes in a row, since freeglut keeps the
  * first call's normals (a case name repeated is the same call again). */
 /* The sponge's offset: not at the origin, so the arithmetic on it shows. */
 static double sponge_offset[3] = {0.25, -0.5, 0.125};
@@ -66,6 +66,12 @@ static double sponge_offset[3] = {0.25, -0.5, 0.125};
     X(glutSolidTeapot(1.0))                     \
     X(glutWireTeapot(0.5))                      \
     X(glutWireTeapot(1.0))                      \
+    X(glutSolidTeacup(1.0))                     \
+    X(glutSolidTeacup(2.0))                     \
+    X(glutWireTeacup(1.0))                      \
+    X(glutSolidTeaspoon(1.0))                   \
+    X(glutSolidTeaspoon(0.75))                  \
+    X(glutWireTeaspoon(1.5))                    \
     X(glutSolidTetrahedron())                   \
     X(glutWireTetrahedron())                    \
     X(glutSolidOctahedron())                    \

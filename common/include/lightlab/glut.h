@@ -385,10 +385,7 @@ void glutSetMenuFont(int menu, void *font);
 void *glutGetMenuData(void);
 void glutSetMenuData(void *data);
 
-/* The other solids, freeglut 3.4's call for call (tests/trace compares
- * them), but the teacup and the teaspoon: those are declared, not yet in
- * lightlab's runtime (a program that uses them fails to link, with
- * lightlab-link-hint's sentence). */
+/* The solids, freeglut 3.4's call for call (tests/trace compares them). */
 void glutSolidTeapot(GLdouble size);
 void glutWireTeapot(GLdouble size);
 void glutSolidTeacup(GLdouble size);
