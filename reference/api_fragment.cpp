@@ -94,6 +94,59 @@ void APIENTRY AlphaFunc(GLenum func, GLclampf ref) {
     c.alpha_ref = std::min(1.0f, std::max(0.0f, ref));
 }
 
+// §3.10 fog: the mode, density, start, end and colour (clamped to [0, 1]).
+void APIENTRY Fogfv(GLenum pname, const GLfloat *p) {
+    Context &c = current();
+    if (!outside_begin_end(c) || !p) return;
+    switch (pname) {
+    case GL_FOG_MODE: {
+        const GLenum mode = static_cast<GLenum>(static_cast<GLint>(p[0]));
+        if (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2) return set_error(c, GL_INVALID_ENUM);
+        c.fog_mode = mode;
+        break;
+    }
+    case GL_FOG_DENSITY:
+        if (p[0] < 0.0f) return set_error(c, GL_INVALID_VALUE);
+        c.fog_density = p[0];
+        break;
+    case GL_FOG_START: c.fog_start = p[0]; break;
+    case GL_FOG_END: c.fog_end = p[0]; break;
+    case GL_FOG_INDEX: break;  // colour-index mode only
+    case GL_FOG_COLOR:
+        for (int k = 0; k < 4; k++) c.fog_color[k] = std::min(1.0f, std::max(0.0f, p[k]));
+        break;
+    default: set_error(c, GL_INVALID_ENUM);
+    }
+}
+
+void APIENTRY Fogf(GLenum pname, GLfloat v) {
+    if (scalar_pname_refused(pname, {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX},
+                             {GL_FOG_COLOR}))
+        return;
+    const GLfloat p[4] = {v, 0, 0, 0};
+    Fogfv(pname, p);
+}
+
+// The integer forms: a colour maps [−2³¹, 2³¹−1] to [−1, 1] (§2.14.2's
+// rule), the rest converts directly.
+void APIENTRY Fogiv(GLenum pname, const GLint *v) {
+    if (!v) return;
+    GLfloat p[4] = {0, 0, 0, 0};
+    if (pname == GL_FOG_COLOR)
+        for (int k = 0; k < 4; k++) p[k] = static_cast<GLfloat>((2.0 * v[k] + 1.0) / 4294967295.0);
+    else
+        p[0] = static_cast<GLfloat>(v[0]);
+    Fogfv(pname, p);
+}
+
+void APIENTRY Fogi(GLenum pname, GLint v) {
+    if (scalar_pname_refused(pname, {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX},
+                             {GL_FOG_COLOR}))
+        return;
+    const GLint p[4] = {v, 0, 0, 0};
+    Fogiv(pname, p);
+}
+
 // §4.1.5: the stencil test's function, reference and mask; its operations
 // on failing the stencil test, failing the depth test, passing both; the
 // stencil write mask (§4.2.2) and clear value (§4.2.3).

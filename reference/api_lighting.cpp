@@ -70,9 +70,10 @@ bool light_scalar(GLenum pname) {
            pname == GL_LINEAR_ATTENUATION || pname == GL_QUADRATIC_ATTENUATION;
 }
 
-// §2.14.1: the scalar calls take the scalar parameters only (quirk
-// scalar-call-vector-pname: Mesa takes a vector one as (v, 0, 0, 0)).
-// `vectors`: the vector parameters the v call takes, which Mesa accepts here.
+}  // namespace
+
+// §2.14.1, §3.10 (commands.h): `vectors` are the vector parameters the v
+// call takes, which Mesa accepts here.
 bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars, std::initializer_list<GLenum> vectors) {
     for (GLenum s : scalars)
         if (pname == s) return false;
@@ -84,8 +85,6 @@ bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars, s
     set_error(current(), GL_INVALID_ENUM);
     return true;
 }
-
-}  // namespace
 
 void APIENTRY Lightf(GLenum light, GLenum pname, GLfloat v) {
     if (scalar_pname_refused(pname,

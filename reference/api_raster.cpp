@@ -93,6 +93,7 @@ void raster_pos(float x, float y, float z, float w) {
     const WindowVertex wv = to_window(c, v);
     c.raster_pos = {wv.x, static_cast<float>(c.height) - wv.y, wv.z, v.clip[3]};
     c.raster_color = v.front;
+    c.raster_distance = v.fog_coord;
 }
 
 // GL 1.4 glWindowPos: the raster position in window coordinates as given,
@@ -105,6 +106,7 @@ void window_pos(float x, float y, float z) {
     const float zc = std::min(1.0f, std::max(0.0f, z));
     c.raster_pos = {x, y, n + zc * (f - n), 1.0f};
     c.raster_valid = true;
+    c.raster_distance = 0.0f;
     for (int k = 0; k < 4; k++) c.raster_color[k] = std::min(1.0f, std::max(0.0f, c.current_color[k]));
 }
 
@@ -169,13 +171,22 @@ void bitmap_fragments(Context &c, long long x0, long long y0, long long w, long 
     // to normalized device coordinates and back through [0, 1].
     const float z = (raster_z * 2.0f - 1.0f) * 0.5f + 0.5f;
     const uint32_t depth = depth24(z);
+    // §3.10: fogged from the raster distance; Mesa fogs at distance 0 (quirk
+    // bitmap-fog-at-eye; the cache keeps no distance, as Mesa's needs none).
+    Vec4 fogged = color;
+    if (c.fog) {
+        const Fog fog = fog_of(c);
+        fogged = fog.apply(color, quirk(QuirkId::BitmapFogAtEye) ? 0.0f : c.raster_distance);
+        if (quirk(QuirkId::BitmapFogAtEye) && fog.factor(0.0f) != fog.factor(c.raster_distance))
+            quirk_applied(QuirkId::BitmapFogAtEye);
+    }
     for (long long j = 0; j < h; j++) {
         const long long gy = y0 + j;
         if (gy < 0 || gy >= c.height) continue;
         for (long long i = 0; i < w; i++) {
             const long long gx = x0 + i;
             if (gx < 0 || gx >= c.width || !bit(i, j)) continue;
-            fragment(c, static_cast<int>(gx), static_cast<int>(c.height - 1 - gy), depth, color);
+            fragment(c, static_cast<int>(gx), static_cast<int>(c.height - 1 - gy), depth, fogged);
         }
     }
 }
@@ -261,6 +272,12 @@ void swap_fragment_state(Context &c, Context::FragmentState &s) {
     std::swap(c.stencil_ref, s.stencil_ref);
     std::swap(c.stencil_value_mask, s.stencil_value_mask);
     std::swap(c.stencil_writemask, s.stencil_writemask);
+    std::swap(c.fog, s.fog);
+    std::swap(c.fog_mode, s.fog_mode);
+    std::swap(c.fog_density, s.fog_density);
+    std::swap(c.fog_start, s.fog_start);
+    std::swap(c.fog_end, s.fog_end);
+    std::swap(c.fog_color, s.fog_color);
     for (int k = 0; k < 4; k++) {
         std::swap(c.color_writemask[k], s.color_writemask[k]);
         std::swap(c.scissor[k], s.scissor[k]);

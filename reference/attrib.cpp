@@ -1,7 +1,7 @@
 // glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib (GL 2.1
 // §6.1.14, Tables 6.2-6.45 say which state each group holds), for the state
-// the reference has. A group whose state the reference does not have (fog,
-// accumulation, textures, evaluators, pixel modes) saves nothing:
+// the reference has. A group whose state the reference does not have
+// (accumulation, textures, evaluators, pixel modes) saves nothing:
 // none of it can differ from GL's initial values, since the commands that
 // would change it stop the program.
 //
@@ -36,6 +36,7 @@ struct SavedAttribs {
     float current_normal[3];
     Vec4 raster_pos, raster_color;
     bool raster_valid;
+    float raster_distance;
     // GL_POINT_BIT, GL_LINE_BIT
     float point_size, line_width;
     // GL_POLYGON_BIT
@@ -73,8 +74,13 @@ struct SavedAttribs {
     // GL_SCISSOR_BIT
     bool scissor_test;
     GLint scissor[4];
+    // GL_FOG_BIT
+    bool fog;
+    GLenum fog_mode;
+    float fog_density, fog_start, fog_end;
+    Vec4 fog_color;
     // GL_HINT_BIT
-    GLenum hints[4];
+    GLenum hints[5];
     // GL_LIST_BIT
     GLuint list_base;
 };
@@ -109,6 +115,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.raster_pos, s.raster_pos);
         move(c.raster_color, s.raster_color);
         move(c.raster_valid, s.raster_valid);
+        move(c.raster_distance, s.raster_distance);
     }
     if (mask & GL_POINT_BIT) move(c.point_size, s.point_size);
     if (mask & GL_LINE_BIT) move(c.line_width, s.line_width);
@@ -177,6 +184,14 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.scissor_test, s.scissor_test);
         move(c.scissor, s.scissor);
     }
+    if (mask & GL_FOG_BIT) {
+        move(c.fog, s.fog);
+        move(c.fog_mode, s.fog_mode);
+        move(c.fog_density, s.fog_density);
+        move(c.fog_start, s.fog_start);
+        move(c.fog_end, s.fog_end);
+        move(c.fog_color, s.fog_color);
+    }
     if (mask & GL_HINT_BIT) move(c.hints, s.hints);
     if (mask & GL_LIST_BIT) move(c.list_base, s.list_base);
     // GL_ENABLE_BIT: every enable, whichever group it also belongs to.
@@ -187,6 +202,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.cull_face, s.cull_face);
         move(c.depth_test, s.depth_test);
         move(c.dither, s.dither);
+        move(c.fog, s.fog);
         move(c.lighting, s.lighting);
         for (int i = 0; i < kMaxLights; i++) move(c.lights[i].enabled, s.lights[i].enabled);
         move(c.normalize, s.normalize);

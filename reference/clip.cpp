@@ -62,6 +62,7 @@ ProcessedVertex interpolate(float t, const ProcessedVertex &out, const Processed
     r.back = lerp(t, out.back, in.back);
     r.front_secondary = lerp(t, out.front_secondary, in.front_secondary);
     r.back_secondary = lerp(t, out.back_secondary, in.back_secondary);
+    r.fog_coord = out.fog_coord + t * (in.fog_coord - out.fog_coord);
     return r;
 }
 

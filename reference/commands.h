@@ -35,6 +35,11 @@ std::string enum_name(GLenum e);
 // that flush only when they change the state.
 bool outside_begin_end_unflushed(Context &c);
 bool outside_begin_end(Context &c);
+// glLightf, glLightModelf, glMaterialf, glFogf and their integer forms take
+// only the scalar parameters: false for one of `scalars`; for a vector one
+// (quirk scalar-call-vector-pname) false when Mesa's quirk is on, which
+// passes (v, 0, 0, 0) on; else GL_INVALID_ENUM, and true.
+bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars, std::initializer_list<GLenum> vectors);
 
 // A setting that flushes the buffered vertices only when it changes.
 template <class T>

@@ -83,6 +83,7 @@ struct ProcessedVertex {
     Vec4 eye;           // eye coordinates
     Vec4 front, back;   // primary colours (lit or current), clamped
     Vec4 front_secondary{0, 0, 0, 0}, back_secondary{0, 0, 0, 0};  // separate specular
+    float fog_coord = 0;  // §3.10: |z_e|
     bool from_clipping = false;  // made by clip.cpp (its window position is computed without FMA)
 };
 
@@ -230,6 +231,12 @@ struct Context {
     GLenum stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
     GLint clear_stencil = 0;
 
+    // ---- fog (§3.10): applied to each fragment from its eye distance
+    bool fog = false;
+    GLenum fog_mode = GL_EXP;
+    float fog_density = 1, fog_start = 0, fog_end = 1;
+    Vec4 fog_color{0, 0, 0, 0};  // clamped to [0, 1] when set
+
     // ---- clear values (§4.2.3)
     Vec4 clear_color{0, 0, 0, 0};
     double clear_depth = 1.0;
@@ -239,6 +246,7 @@ struct Context {
     Vec4 raster_pos{0, 0, 0, 1};
     bool raster_valid = true;
     Vec4 raster_color{1, 1, 1, 1};
+    float raster_distance = 0;  // GL_CURRENT_RASTER_DISTANCE: |z_e|, 0 after glWindowPos
     // Quirk bitmap-cache (api_raster.cpp): the bitmaps Mesa has not drawn
     // yet, one bit a pixel of a 512x32 window at (x, y) (GL's window
     // coordinates), all of one colour and depth.
@@ -261,6 +269,10 @@ struct Context {
         GLenum stencil_func = GL_ALWAYS, stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
         GLint stencil_ref = 0;
         GLuint stencil_value_mask = ~0u, stencil_writemask = ~0u;
+        bool fog = false;
+        GLenum fog_mode = GL_EXP;
+        float fog_density = 1, fog_start = 0, fog_end = 1;
+        Vec4 fog_color{0, 0, 0, 0};
     } validated;
 
     // ---- pixel transfer (§4.3.2); the unpack state glBitmap reads (§3.7)
@@ -268,7 +280,10 @@ struct Context {
     bool unpack_lsb_first = false, unpack_swap_bytes = false;
     GLint unpack_row_length = 0, unpack_skip_rows = 0, unpack_skip_pixels = 0;
     GLenum read_buffer = GL_BACK;
-    GLenum hints[4] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+    // GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
+    // GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT: kept and read back (llvmpipe's
+    // pixels do not depend on them)
+    GLenum hints[5] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
 
     // ---- display lists (§5.4): each a sequence of compiled commands
     struct ListCommand {

@@ -118,6 +118,56 @@ inline uint32_t depth24(float z) { return static_cast<uint32_t>(std::lrint(clamp
 // A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
 inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }
 
+// §3.10 fog, as Mesa hands it to llvmpipe: the constants Mesa computes on
+// the CPU (prog_statevars.c, STATE_FOG_PARAMS_OPTIMIZED) and the fragment
+// program's arithmetic on them (st_nir_lower_fog.c), per fragment from the
+// interpolated fog coordinate c = |z_e|:
+//   GL_LINEAR  f = (e − c)/(e − s)  as  c·(−1/(e − s)) + e/(e − s)
+//              (with s = e Mesa takes −1/(e − s) as 1: f = c − e);
+//   GL_EXP     f = e^(−d·c)         as  2^(−(c·(d/ln 2)))
+//   GL_EXP2    f = e^(−(d·c)²)      as  2^(−(c·(d/√ln 2))²)
+// f clamped to [0, 1]; then C = C_f·(1 − f) + C_r·f for red, green and blue
+// (alpha keeps C_r's), each product and sum rounded on its own: the lerp as
+// NIR lowers it for llvmpipe (measured: C_f + f·(C_r − C_f) differs by 1 at
+// 1 pixel in 2 of 400 random programs, this form in none).
+struct Fog {
+    bool on = false;
+    GLenum mode = GL_EXP;
+    float scale = 0, bias = 0;  // GL_LINEAR: −1/(e − s) and e/(e − s); else the density over ln 2 or √ln 2
+    Vec4 color{0, 0, 0, 0};
+    float factor(float c) const {
+        float f;
+        if (mode == GL_LINEAR) {
+            f = c * scale + bias;
+        } else {
+            const float t = c * scale;
+            f = exp2_llvmpipe(-(mode == GL_EXP ? t : t * t));
+        }
+        return clamp01(f);
+    }
+    Vec4 apply(const Vec4 &col, float c) const {
+        const float f = factor(c);
+        Vec4 out = col;
+        for (int k = 0; k < 3; k++) out[k] = color[k] * (1.0f - f) + col[k] * f;
+        return out;
+    }
+};
+inline Fog fog_of(const Context &ctx) {
+    Fog fog;
+    fog.on = ctx.fog;
+    if (!fog.on) return fog;
+    fog.mode = ctx.fog_mode;
+    fog.color = ctx.fog_color;
+    if (fog.mode == GL_LINEAR) {
+        fog.scale = ctx.fog_end == ctx.fog_start ? 1.0f : -1.0f / (ctx.fog_end - ctx.fog_start);
+        fog.bias = ctx.fog_end * -fog.scale;
+    } else {
+        constexpr double kLog2E = 1.4426950408889634074, kOneOverSqrtLn2 = 1.201122408786449815;
+        fog.scale = static_cast<float>(ctx.fog_density * (fog.mode == GL_EXP ? kLog2E : kOneOverSqrtLn2));
+    }
+    return fog;
+}
+
 // §4.1.8-§4.2.2 blending, the colour mask and the write.
 void write_color_slow(Context &ctx, size_t at, const Vec4 &color);
 inline void write_color(Context &ctx, size_t at, const Vec4 &color) {

@@ -66,6 +66,7 @@ struct WindowVertex {
     float inv_w;       // 1/w_c, for perspective-correct interpolation
     Vec4 color[2];     // primary colour, [0] front, [1] back
     Vec4 secondary[2]; // secondary colour (separate specular), front and back
+    float fog;         // the fog coordinate (§3.10)
 };
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v);
 // A filled triangle: facing, culling and two-sided colour are decided here,

@@ -37,11 +37,12 @@ const std::vector<Quirk> &quirk_table() {
          "and glGet(GL_CURRENT_COLOR) apply it first, and a glColor read back with GL_CURRENT_COLOR is then "
          "lost to the material",
          "22.3 (Debian 12)"},
-        {QuirkId::ScalarCallVectorPname, "scalar-call-vector-pname", "2.14.1, 2.14.2",
-         "glLightf, glMaterialf and glLightModelf take only the scalar parameters (Table 2.10); a vector one, "
-         "such as GL_POSITION, is GL_INVALID_ENUM and changes nothing",
+        {QuirkId::ScalarCallVectorPname, "scalar-call-vector-pname", "2.14.1, 2.14.2, 3.10",
+         "glLightf, glMaterialf, glLightModelf and glFogf take only the scalar parameters (Table 2.10, §3.10); a "
+         "vector one, such as GL_POSITION or GL_FOG_COLOR, is GL_INVALID_ENUM and changes nothing",
          "takes the value v as the vector (v, 0, 0, 0): glLightf(GL_LIGHT0, GL_POSITION, 1) makes light 0 "
-         "directional from +x; glLighti and glLightModeli convert a colour as an integer colour; glMaterialf "
+         "directional from +x, glFogf(GL_FOG_COLOR, 0.5) makes the fog colour (0.5, 0, 0, 0); glLighti, "
+         "glLightModeli and glFogi convert a colour as an integer colour; glMaterialf "
          "and glMateriali read three floats past their argument (stack memory; the reference takes 0)",
          "22.3 (Debian 12)"},
         {QuirkId::LineLoopLosesVertex, "line-loop-loses-vertex", "2.6.1",
@@ -67,6 +68,13 @@ const std::vector<Quirk> &quirk_table() {
          "next draw, glClear, glReadPixels or glFlush (or bitmap of another colour, depth or place) with the "
          "state of then: text drawn with blending on and then turned off is drawn opaque, overlapping bits "
          "once",
+         "22.3 (Debian 12)"},
+        {QuirkId::BitmapFogAtEye, "bitmap-fog-at-eye", "3.10",
+         "glBitmap's fragments are fogged with the current raster distance, the raster position's distance "
+         "from the eye",
+         "fogs them as if they were at the eye (fog coordinate 0): under GL_EXP and GL_EXP2 bitmap text is never "
+         "fogged, under GL_LINEAR it takes the factor of distance 0 (the bitmap's quad feeds no fog coordinate to "
+         "the fragment program, which reads 0)",
          "22.3 (Debian 12)"},
     };
     return table;

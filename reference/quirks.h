@@ -17,6 +17,7 @@ enum class QuirkId {
     RectAsQuads,             // glRect draws GL_QUADS, not GL_POLYGON
     SignedArrayNormalization,  // signed colour/normal arrays: c / (2^(b-1) - 1), GL 4.2's rule
     BitmapCache,             // glBitmap drawn later, with the state of then
+    BitmapFogAtEye,          // glBitmap fogged as if at the eye
 };
 
 struct Quirk {

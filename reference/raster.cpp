@@ -55,10 +55,12 @@ struct Setup {
     }
 };
 
-// §3.9: the colour sum, primary + secondary, clamped.
-Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary) {
+// §3.9: the colour sum, primary + secondary, clamped. llvmpipe clamps only
+// when it writes the colour (to 8 bits), so before fog the sum is taken
+// unclamped (`clamp` false): a colour over 1 fogs from above 1.
+Vec4 color_sum(const Vec4 &primary, const Vec4 &secondary, bool clamp = true) {
     Vec4 c = primary;
-    for (int k = 0; k < 3; k++) c[k] = clamp01(primary[k] + secondary[k]);
+    for (int k = 0; k < 3; k++) c[k] = clamp ? clamp01(primary[k] + secondary[k]) : primary[k] + secondary[k];
     return c;
 }
 
@@ -82,23 +84,28 @@ long long floor_div(long long a, long long b) { return a >= 0 ? a / b : -((-a + 
 
 // The fragment colour over one primitive: GL_FLAT's constant (the
 // provoking vertex's), or planes of the primary and secondary colours
-// premultiplied by 1/w and divided back per pixel (perspective-correct).
+// premultiplied by 1/w and divided back per pixel (perspective-correct);
+// then the fog (§3.10), whose coordinate is interpolated under GL_FLAT too.
 struct ColorPlanes {
     bool flat = false, perspective = false, secondary = false;
+    Fog fog;
     Vec4 constant{}, constant_secondary{};
-    Plane w, c[4], s[3];
+    Plane w, c[4], s[3], f;
     Vec4 at(float fx, float fy) const {
-        if (flat) return secondary ? color_sum(constant, constant_secondary) : constant;
         // With every 1/w exactly 1 the divide is by exactly 1: skipped, same result.
-        const float oow = perspective ? 1.0f / w.at(fx, fy) : 1.0f;
+        const float oow = perspective && (!flat || fog.on) ? 1.0f / w.at(fx, fy) : 1.0f;
         Vec4 col;
-        for (int k = 0; k < 4; k++) col[k] = c[k].at(fx, fy) * oow;
-        if (secondary) {
-            Vec4 s2{0, 0, 0, 0};
-            for (int k = 0; k < 3; k++) s2[k] = s[k].at(fx, fy) * oow;
-            col = color_sum(col, s2);
+        if (flat) {
+            col = secondary ? color_sum(constant, constant_secondary, !fog.on) : constant;
+        } else {
+            for (int k = 0; k < 4; k++) col[k] = c[k].at(fx, fy) * oow;
+            if (secondary) {
+                Vec4 s2{0, 0, 0, 0};
+                for (int k = 0; k < 3; k++) s2[k] = s[k].at(fx, fy) * oow;
+                col = color_sum(col, s2, !fog.on);
+            }
         }
-        return col;
+        return fog.on ? fog.apply(col, f.at(fx, fy) * oow) : col;
     }
 };
 
@@ -110,10 +117,13 @@ ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int fa
     cp.flat = flat || ctx.draw_color_constant;
     cp.perspective = perspective;
     cp.secondary = uses_secondary(ctx);
+    cp.fog = fog_of(ctx);
     cp.constant = provoking.color[face];
     cp.constant_secondary = provoking.secondary[face];
-    if (flat) return cp;
+    if (flat && !cp.fog.on) return cp;
     cp.w = plane_of([](const WindowVertex &v) { return v.inv_w; });
+    if (cp.fog.on) cp.f = plane_of([](const WindowVertex &v) { return v.fog * v.inv_w; });
+    if (flat) return cp;
     for (int k = 0; k < 4; k++) cp.c[k] = plane_of([&](const WindowVertex &v) { return v.color[face][k] * v.inv_w; });
     for (int k = 0; k < 3 && cp.secondary; k++)
         cp.s[k] = plane_of([&](const WindowVertex &v) { return v.secondary[face][k] * v.inv_w; });
@@ -157,6 +167,7 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     out.color[1] = v.back;
     out.secondary[0] = v.front_secondary;
     out.secondary[1] = v.back_secondary;
+    out.fog = v.fog_coord;
     return out;
 }
 
@@ -445,7 +456,8 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     Vec4 col = p.color[face];
     if (!ctx.draw_color_constant)
         for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
-    if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face]);
+    if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face], !ctx.fog);
+    if (ctx.fog) col = fog_of(ctx).apply(col, (p.fog * p.inv_w) * (1.0f / p.inv_w));
     if (n == 1 && (X < 0 || Y1 < 1)) return;  // size 1: the pixel is off the framebuffer
     const uint32_t depth = depth24(p.z);
     for (long long py = std::max(0LL, y0); py < std::min<long long>(ctx.height, y0 + n); py++)

@@ -36,6 +36,7 @@ bool *capability(Context &c, GLenum cap) {
     case GL_STENCIL_TEST: return &c.stencil_test;
     case GL_POLYGON_OFFSET_FILL: return &c.polygon_offset_fill;
     case GL_ALPHA_TEST: return &c.alpha_test;
+    case GL_FOG: return &c.fog;
     default: return nullptr;
     }
 }
@@ -43,7 +44,6 @@ bool *capability(Context &c, GLenum cap) {
 // Capabilities GL has and the reference does not implement.
 bool known_unimplemented(GLenum cap) {
     switch (cap) {
-    case GL_FOG:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
     case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
@@ -262,6 +262,17 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
     case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
     case GL_STENCIL_BITS: return put({c.has_stencil ? 8.0 : 0.0});
+    case GL_FOG_MODE: return put({double(c.fog_mode)});
+    case GL_FOG_DENSITY: return put({c.fog_density});
+    case GL_FOG_START: return put({c.fog_start});
+    case GL_FOG_END: return put({c.fog_end});
+    case GL_FOG_COLOR: return put4(c.fog_color);
+    case GL_FOG_INDEX: return put({0});
+    case GL_PERSPECTIVE_CORRECTION_HINT: return put({double(c.hints[0])});
+    case GL_POINT_SMOOTH_HINT: return put({double(c.hints[1])});
+    case GL_LINE_SMOOTH_HINT: return put({double(c.hints[2])});
+    case GL_POLYGON_SMOOTH_HINT: return put({double(c.hints[3])});
+    case GL_FOG_HINT: return put({double(c.hints[4])});
     case GL_POLYGON_OFFSET_FACTOR: return put({c.polygon_offset_factor});
     case GL_POLYGON_OFFSET_UNITS: return put({c.polygon_offset_units});
     case GL_STENCIL_FUNC: return put({double(c.stencil_func)});
@@ -389,7 +400,7 @@ void APIENTRY Hint(GLenum target, GLenum mode) {
     case GL_POINT_SMOOTH_HINT: c.hints[1] = mode; break;
     case GL_LINE_SMOOTH_HINT: c.hints[2] = mode; break;
     case GL_POLYGON_SMOOTH_HINT: c.hints[3] = mode; break;
-    case GL_FOG_HINT: break;
+    case GL_FOG_HINT: c.hints[4] = mode; break;
     default: set_error(c, GL_INVALID_ENUM);
     }
 }

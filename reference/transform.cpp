@@ -92,6 +92,26 @@ const Derived &derive(Context &ctx) {
     return d;
 }
 
+namespace {
+
+// §3.10: the fog coordinate, the eye distance |z_e| (Mesa's default
+// GL_EYE_PLANE_ABSOLUTE_NV). Mesa's vertex program takes z_e from the eye
+// position when its lighting has computed one (a positional light or a
+// local viewer: the MUL/MAD chain of transform()), else from a DP4 of the
+// vertex with the modelview's third row, summed last component first
+// (ffvertex_prog.c get_eye_position_z, NIR's lower_fdot). The rule is
+// Mesa's source: the two sums differ so rarely in a bit that matters that
+// 1000 random programs (ci/fuzz) give the same pixels with either.
+float fog_coordinate(const Context &ctx, const Vec4 &v, const Vec4 &eye) {
+    bool eye_position = ctx.lighting && ctx.light_model_local_viewer;
+    for (const Light &l : ctx.lights) eye_position = eye_position || (ctx.lighting && l.enabled && l.position[3] != 0.0f);
+    if (eye_position) return std::fabs(eye[2]);
+    const Mat4 &m = ctx.modelview.stack.back();  // column-major: row 2 is m[2], m[6], m[10], m[14]
+    return std::fabs(((m[14] * v[3] + m[10] * v[2]) + m[6] * v[1]) + m[2] * v[0]);
+}
+
+}  // namespace
+
 ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     ProcessedVertex out;
     const Derived &d = derive(ctx);
@@ -102,6 +122,7 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     // §2.11: clip = P·M·v. Mesa: ((x·C0 + y·C1) + z·C2) + w·C3 with C = P·M.
     out.clip = transform(d.mvp, v);
     out.eye = transform(ctx.modelview.stack.back(), v);
+    out.fog_coord = fog_coordinate(ctx, v, out.eye);
 
     if (!ctx.lighting) {
         // §2.14: with lighting off the colour is the current colour, clamped.

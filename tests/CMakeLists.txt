@@ -147,7 +147,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
   integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset)
+  polygon-offset fog)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -209,9 +209,9 @@ set_tests_properties(unit.reference PROPERTIES LABELS unit)
 # the reference (test_cli's CliReference).
 add_executable(uses-glTexImage2D missing/uses-glTexImage2D.c)
 target_link_libraries(uses-glTexImage2D PRIVATE lightlab::runtime)
-add_executable(uses-fog missing/uses-fog.c)
-target_link_libraries(uses-fog PRIVATE lightlab::runtime)
-add_dependencies(test_cli uses-glTexImage2D uses-fog text-lab)
+add_executable(uses-line-stipple missing/uses-line-stipple.c)
+target_link_libraries(uses-line-stipple PRIVATE lightlab::runtime)
+add_dependencies(test_cli uses-glTexImage2D uses-line-stipple text-lab)
 add_executable(uses-glGenBuffers EXCLUDE_FROM_ALL missing/uses-glGenBuffers.c)
 target_link_libraries(uses-glGenBuffers PRIVATE lightlab::runtime)
 add_test(NAME cli.missing-gl-call

@@ -117,15 +117,15 @@ TEST(CliReference, RefusesAGlCallItLacksByName) {
 }
 
 TEST(CliReference, RefusesACapabilityByItsGlName) {
-    // glEnable(GL_FOG) draws on Mesa; the reference names the call and the
-    // capability by the name the registry gives its value, not 0x0B60.
-    const std::string dir = lltest::fresh_dir("cli/refuses-fog");
-    auto mesa = lltest::run({lltest::bin("uses-fog"), "--backend", "osmesa", "--output", dir + "/m.png"});
+    // glEnable(GL_LINE_STIPPLE) draws on Mesa; the reference names the call
+    // and the capability by the name the registry gives its value, not 0x0B24.
+    const std::string dir = lltest::fresh_dir("cli/refuses-line-stipple");
+    auto mesa = lltest::run({lltest::bin("uses-line-stipple"), "--backend", "osmesa", "--output", dir + "/m.png"});
     EXPECT_EQ(mesa.exit_code, 0) << mesa.err;
-    auto ref = lltest::run({lltest::bin("uses-fog"), "--backend", "reference", "--output", dir + "/r.png"});
+    auto ref = lltest::run({lltest::bin("uses-line-stipple"), "--backend", "reference", "--output", dir + "/r.png"});
     EXPECT_EQ(ref.exit_code, 1);
-    EXPECT_EQ(ref.err, "uses-fog: glEnable(GL_FOG): not implemented by the reference backend (use --backend osmesa "
-                       "or egl)\n");
+    EXPECT_EQ(ref.err, "uses-line-stipple: glEnable(GL_LINE_STIPPLE): not implemented by the reference backend (use "
+                       "--backend osmesa or egl)\n");
     EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{"m.png"});
 }
 

@@ -93,6 +93,9 @@ const Expected kExpected[] = {
     {"teapots", "osmesa-softpipe", 419, 191,
      "the wire teapot's lines cover other pixels on softpipe (see lines-points), and edge pixels of the "
      "solid teapots' small triangles go to the neighbouring triangle"},
+    {"fog", "osmesa-softpipe", 1432, 137,
+     "the fogged lines and points cover other pixels on softpipe (see lines-points: 439 pixels over 1 LSB), "
+     "and in 993 pixels of the exp2 panel softpipe's fog factor (its own exp2) rounds the other way by 1"},
     {"tea-set", "osmesa-softpipe", 332, 199,
      "the wire cup's and spoon's lines cover other pixels on softpipe (see lines-points), and edge pixels of "
      "the solid set's small triangles go to the neighbouring triangle (see teapots)"},

@@ -28,14 +28,17 @@
  *     the first text; Mesa keeps its bitmaps back and draws them when the
  *     second text comes, with the state validated for it: no blending
  *     (opaque yellow).
- * Panels 7 to 9 are where Mesa was said to depart and Mesa 22.3 does not
+ *   7 bitmap-fog-at-eye: text at eye distance 1.5 under linear fog from 0
+ *     to 4: §3.10 fogs it by f = 0.625 (a greyed red); Mesa fogs it as if
+ *     at the eye, f = 1 (pure red).
+ * Panels 8 to 10 are where Mesa was said to depart and Mesa 22.3 does not
  * (measured: all four modes agree there):
- *   7 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *   8 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   8 a glColor and a glMaterial new to the vertex format in the middle of
+ *   9 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
  *     the loop, and Mesa does;
- *   9 a glNormal and a glColor new to the vertex format after the second
+ *  10 a glNormal and a glColor new to the vertex format after the second
  *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
@@ -144,6 +147,21 @@ void display(void)
     glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"opaque");
 
     panel(6);
+    {
+        GLfloat mist[] = {0.6, 0.6, 0.6, 1.0};
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_LINEAR);
+        glFogf(GL_FOG_START, 0.0);
+        glFogf(GL_FOG_END, 4.0);
+        glFogfv(GL_FOG_COLOR, mist);
+        glColor3f(1.0, 0.0, 0.0);
+        glRasterPos3f(-1.0, -0.2, -1.5);
+        glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"fog");
+        glFlush(); /* Mesa draws its bitmaps now, with this fog */
+        glDisable(GL_FOG);
+    }
+
+    panel(7);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -164,7 +182,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(7);
+    panel(8);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -187,9 +205,9 @@ void display(void)
     glEnd();
     glDisable(GL_LIGHTING);
 
-    panel(8);
+    panel(9);
     glColor3f(1.0, 1.0, 0.0);
-    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 4 */
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 9 */
     glBegin(GL_LINE_LOOP);
     glVertex2f(-0.8, -0.8);
     glVertex2f(0.8, -0.8);

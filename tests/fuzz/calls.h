@@ -40,6 +40,9 @@ inline const std::vector<EnumName> &enums() {
         E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL), E(GL_SCISSOR_BOX),
         E(GL_ALPHA_TEST_FUNC), E(GL_ALPHA_TEST_REF), E(GL_POLYGON_OFFSET_FACTOR), E(GL_POLYGON_OFFSET_UNITS),
         E(GL_ATTRIB_STACK_DEPTH), E(GL_POLYGON_MODE),
+        // fog
+        E(GL_FOG), E(GL_FOG_MODE), E(GL_FOG_DENSITY), E(GL_FOG_START), E(GL_FOG_END), E(GL_FOG_COLOR),
+        E(GL_LINEAR), E(GL_EXP), E(GL_EXP2),
         // GLU's quadric settings
         E(GLU_FILL), E(GLU_LINE), E(GLU_SILHOUETTE), E(GLU_POINT), E(GLU_SMOOTH), E(GLU_FLAT), E(GLU_NONE),
         E(GLU_OUTSIDE), E(GLU_INSIDE),
@@ -110,7 +113,7 @@ inline const std::vector<StateQuery> &state_queries() {
         std::vector<StateQuery> q;
         for (const char *cap : {"GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_LIGHT2", "GL_DEPTH_TEST", "GL_NORMALIZE",
                                 "GL_RESCALE_NORMAL", "GL_BLEND", "GL_CULL_FACE", "GL_COLOR_MATERIAL", "GL_SCISSOR_TEST",
-                                "GL_ALPHA_TEST", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_POLYGON_OFFSET_FILL"})
+                                "GL_ALPHA_TEST", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_POLYGON_OFFSET_FILL", "GL_FOG"})
             q.push_back({"glIsEnabled", cap, nullptr, 1});
         for (const char *pname : {"GL_SHADE_MODEL", "GL_MATRIX_MODE", "GL_MODELVIEW_STACK_DEPTH",
                                   "GL_PROJECTION_STACK_DEPTH", "GL_BLEND_SRC", "GL_BLEND_DST", "GL_CULL_FACE_MODE",
@@ -121,10 +124,12 @@ inline const std::vector<StateQuery> &state_queries() {
         q.push_back({"glGetIntegerv", "GL_VIEWPORT", nullptr, 4});
         q.push_back({"glGetIntegerv", "GL_SCISSOR_BOX", nullptr, 4});
         q.push_back({"glGetIntegerv", "GL_POLYGON_MODE", nullptr, 2});
-        for (const char *pname : {"GL_ALPHA_TEST_FUNC", "GL_ATTRIB_STACK_DEPTH"})
+        for (const char *pname : {"GL_ALPHA_TEST_FUNC", "GL_ATTRIB_STACK_DEPTH", "GL_FOG_MODE"})
             q.push_back({"glGetIntegerv", pname, nullptr, 1});
-        for (const char *pname : {"GL_ALPHA_TEST_REF", "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS"})
+        for (const char *pname : {"GL_ALPHA_TEST_REF", "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS",
+                                  "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END"})
             q.push_back({"glGetFloatv", pname, nullptr, 1});
+        q.push_back({"glGetFloatv", "GL_FOG_COLOR", nullptr, 4});
         q.push_back({"glGetFloatv", "GL_CURRENT_COLOR", nullptr, 4});
         q.push_back({"glGetFloatv", "GL_CURRENT_NORMAL", nullptr, 3});
         q.push_back({"glGetFloatv", "GL_LIGHT_MODEL_AMBIENT", nullptr, 4});
@@ -218,7 +223,7 @@ inline std::string c_statement(const Call &c) {
     const bool vector = c.name.size() > 2 && c.name.compare(c.name.size() - 2, 2, "fv") == 0;
     if (vector) {
         // glLightfv L P x y z w -> { GLfloat v[] = {x, y, z, w}; glLightfv(L, P, v); }
-        const size_t enums_first = c.name == "glLightModelfv" ? 1 : 2;
+        const size_t enums_first = c.name == "glLightModelfv" || c.name == "glFogfv" ? 1 : 2;
         std::string head;
         for (size_t i = 0; i < enums_first && i < c.args.size(); i++) head += c.args[i] + ", ";
         return "{ GLfloat v[] = {" + list(enums_first) + "}; " + c.name + "(" + head + "v); }";

@@ -144,8 +144,27 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     return true;
 }
 
+// Fog over the whole scene, from a fourth stream of its own: a mode, its
+// parameters (linear fog's start and end around the eye distances the
+// scenes have, now and then equal), and a colour.
+void fog_state(Gen &g, std::vector<Call> &p) {
+    if (!g.chance(30)) return;
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    add("glEnable", {"GL_FOG"});
+    const std::string mode = g.one_of<std::string>({"GL_LINEAR", "GL_EXP", "GL_EXP2"});
+    add("glFogi", {"GL_FOG_MODE", mode});
+    if (mode == "GL_LINEAR") {
+        const std::string start = g.num(0, 5);
+        add("glFogf", {"GL_FOG_START", start});
+        add("glFogf", {"GL_FOG_END", g.chance(10) ? start : g.num(3, 12)});
+    } else {
+        add("glFogf", {"GL_FOG_DENSITY", g.num(0, 0.8)});
+    }
+    add("glFogfv", {"GL_FOG_COLOR", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
+}
+
 std::vector<Call> generate(unsigned seed) {
-    Gen g(seed), extra(seed * 2654435761u + 12345u), fragment(seed * 40503u + 977u);
+    Gen g(seed), extra(seed * 2654435761u + 12345u), fragment(seed * 40503u + 977u), fog(seed * 69069u + 1u);
     std::vector<Call> p;
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const std::string grey = g.num(0, 1);
@@ -201,6 +220,7 @@ std::vector<Call> generate(unsigned seed) {
             }
         }
     }
+    fog_state(fog, p);
     const unsigned objects = 1 + g.pick(4);
     for (unsigned o = 0; o < objects; o++) {
         const bool pushed = fragment_state(fragment, p);

@@ -122,6 +122,9 @@ void play(const fuzz::Call &c) {
         const GLdouble eq[4] = {F(c, 1), F(c, 2), F(c, 3), F(c, 4)};
         glClipPlane(E(c, 0), eq);
     }
+    else if (n == "glFogf") glFogf(E(c, 0), F(c, 1));
+    else if (n == "glFogi") glFogi(E(c, 0), static_cast<GLint>(E(c, 1)));
+    else if (n == "glFogfv") { vec(c, 1, v); glFogfv(E(c, 0), v); }
     else if (n == "glLineWidth") glLineWidth(F(c, 0));
     else if (n == "glPointSize") glPointSize(F(c, 0));
     else if (n == "glGetError") std::printf("glGetError = 0x%04X\n", glGetError());
