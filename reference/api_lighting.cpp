@@ -234,6 +234,7 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
         return set_error(c, GL_INVALID_ENUM);
     const Vec4 v{p[0], p[1], p[2], p[3]};
     if (!c.in_begin_end) flush_vertices(c);  // measured: it ends a GL_QUADS batch
+    c.material_in_vertex_format = true;
     for (int f = 0; f < 2; f++) {
         if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
         for (GLenum prop : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS}) {

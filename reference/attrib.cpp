@@ -7,9 +7,9 @@
 //
 // As in Mesa, the buffered vertices are drawn first. A glPushAttrib applies
 // the pending current values (the glMaterial Mesa's vbo keeps back), a
-// glPopAttrib does not: a glMaterial made after the push is still pending
-// at the pop and takes effect after it (measured with ci/fuzz --errors, seed
-// 971), and popping GL_LIGHTING_BIT or
+// glPopAttrib does not: a glMaterial made after the push can still be
+// pending at the pop and take effect after it (see PopAttrib for when), and
+// popping GL_LIGHTING_BIT or
 // GL_ENABLE_BIT with GL_COLOR_MATERIAL on makes the material follow the
 // current colour again, as glEnable(GL_COLOR_MATERIAL) does.
 #include "commands.h"
@@ -31,6 +31,7 @@ constexpr size_t kClientAttribStackDepth = 16;  // GL_MAX_CLIENT_ATTRIB_STACK_DE
 
 struct SavedAttribs {
     GLbitfield mask;
+    bool material_in_vertex_format;  // at the push (see PopAttrib)
     // GL_CURRENT_BIT
     Vec4 current_color, current_texcoord;
     float current_normal[3];
@@ -40,7 +41,7 @@ struct SavedAttribs {
     // GL_POINT_BIT, GL_LINE_BIT
     float point_size, line_width;
     // GL_POLYGON_BIT
-    bool cull_face, polygon_offset_fill;
+    bool cull_face, polygon_offset_fill, polygon_offset_line, polygon_offset_point;
     GLenum cull_face_mode, front_face, polygon_mode[2];
     float polygon_offset_factor, polygon_offset_units;
     // GL_LIGHTING_BIT
@@ -125,6 +126,8 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.front_face, s.front_face);
         move(c.polygon_mode, s.polygon_mode);
         move(c.polygon_offset_fill, s.polygon_offset_fill);
+        move(c.polygon_offset_line, s.polygon_offset_line);
+        move(c.polygon_offset_point, s.polygon_offset_point);
         move(c.polygon_offset_factor, s.polygon_offset_factor);
         move(c.polygon_offset_units, s.polygon_offset_units);
     }
@@ -210,6 +213,8 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
         move(c.scissor_test, s.scissor_test);
         move(c.stencil_test, s.stencil_test);
         move(c.polygon_offset_fill, s.polygon_offset_fill);
+        move(c.polygon_offset_line, s.polygon_offset_line);
+        move(c.polygon_offset_point, s.polygon_offset_point);
         move(c.clip_plane_enabled, s.clip_plane_enabled);
     }
 }
@@ -245,6 +250,7 @@ void APIENTRY PushAttrib(GLbitfield mask) {
     flush_current(c);
     auto s = std::make_shared<SavedAttribs>();
     s->mask = mask;
+    s->material_in_vertex_format = c.material_in_vertex_format;
     transfer(c, *s, mask, true);
     c.attrib_stack.push_back(s);
 }
@@ -256,6 +262,14 @@ void APIENTRY PopAttrib() {
     SavedAttribs s = *c.attrib_stack.back();
     c.attrib_stack.pop_back();
     transfer(c, s, s.mask, false);
+    // A glMaterial pending at the pop (made after the push) survives it only
+    // when no glMaterial had come before the push since the last such pop;
+    // else the popped material wins (measured, Mesa 22.3: ten sequences of
+    // glMaterial, draws, pushes and pops; lightlab-fuzz --errors seed 738).
+    if (s.mask & GL_LIGHTING_BIT) {
+        if (s.material_in_vertex_format) c.pending_material.clear();
+        c.material_in_vertex_format = false;
+    }
     if ((s.mask & (GL_LIGHTING_BIT | GL_ENABLE_BIT)) && c.color_material) track_color_material(c);
 }
 

@@ -160,6 +160,9 @@ struct Context {
         Vec4 value;
     };
     std::vector<PendingMaterial> pending_material;
+    // Whether a glMaterial has put the material into Mesa's vertex format
+    // since the last glPopAttrib of GL_LIGHTING_BIT (attrib.cpp).
+    bool material_in_vertex_format = false;
     // A glColor outside glBegin/glEnd while GL_COLOR_MATERIAL was on, since
     // the last draw: Mesa applies it to the material after the pending
     // glMaterial values, at the draw.
@@ -197,8 +200,15 @@ struct Context {
     GLenum cull_face_mode = GL_BACK;
     GLenum front_face = GL_CCW;
     GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
-    bool polygon_offset_fill = false;            // §3.5.5; GL_LINE and GL_POINT offset: not yet
+    // §3.5.5: polygon offset for polygons drawn filled, as lines, as points
+    bool polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
     float polygon_offset_factor = 0, polygon_offset_units = 0;
+    // Whether Mesa's draw module offsets the triangles of its draw call now
+    // (primitive.cpp draw_triangle): decided at the call's first triangle
+    // when a face is unfilled, Undecided until then and for a filled draw,
+    // which llvmpipe offsets itself (raster_triangle). A call is what Mesa
+    // draws at once: every glBegin/glEnd since its last flush (end_draw_call).
+    enum class DrawOffset { Undecided, On, Off } draw_offset = DrawOffset::Undecided;
     float line_width = 1, point_size = 1;
 
     // ---- vertex arrays (§2.8)

@@ -112,8 +112,13 @@ inline bool stencil_and_depth_test(Context &ctx, size_t at, uint32_t depth) {
     return depth_pass;
 }
 
-// A depth to 24 bits: RNE(fl(z·16777215)) after clamping to [0,1] (lp_bld_depth.c).
-inline uint32_t depth24(float z) { return static_cast<uint32_t>(std::lrint(clamp01(z) * 16777215.0f)); }
+// A depth to 24 bits: RNE(fl(z·16777215)) after clamping to [0,1], where a
+// NaN is 0 (llvmpipe clamps the fragment depth so; measured: the edges of a
+// zero-area triangle, whose polygon offset is NaN, pass GL_LESS everywhere).
+inline uint32_t depth24(float z) {
+    const float c = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+    return static_cast<uint32_t>(std::lrint(c * 16777215.0f));
+}
 
 // A colour component to 8 bits: RNE(fl(255·c)) after clamping (lp_bld_conv.c).
 inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 255.0f)); }

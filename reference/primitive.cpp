@@ -10,6 +10,7 @@
 //   polygons: like fans, but flat colour from vertex 0 (§2.14.7).
 #include "float_ops.h"
 #include "pipeline.h"
+#include "quirks.h"
 
 #include "commands.h"
 
@@ -21,19 +22,49 @@ namespace ll::ref {
 
 namespace {
 
+// §3.5.5 as Mesa's draw module applies polygon offset to a triangle
+// (draw_pipe_offset.c), after clipping and before the triangle becomes lines
+// or points: to each vertex's window z, saturated to [0, 1], the offset
+// o = units·r + m·factor, r = 2/(2^24 − 1), m = max(|a/det|, |b/det|) with
+// (a, b) the x and y of the cross product of the edges v0 − v2 and v1 − v2,
+// and det the piece's own (measured: 40 random triangles' depths, each piece
+// of a clipped one included). max and the saturation are Mesa's MAX2 and
+// SATURATE (a NaN slope takes the other one).
+void offset_vertices(const Context &ctx, WindowVertex w[3]) {
+    const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, ez = w[0].z - w[2].z;
+    const float fx = w[1].x - w[2].x, fy = w[1].y - w[2].y, fz = w[1].z - w[2].z;
+    const float a = ey * fz - ez * fy, b = ez * fx - ex * fz;
+    const float inv_det = 1.0f / (ex * fy - ey * fx);
+    const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
+    const float units = static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
+    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
+    for (int i = 0; i < 3; i++) {
+        const float z = w[i].z + zoffset;
+        w[i].z = z > 1.0f ? 1.0f : (z < 0.0f ? 0.0f : z);
+    }
+}
+
 // A filled triangle: inside the view volume it goes straight to the
 // rasterizer; otherwise it is clipped (§2.12) and the pieces are drawn as
 // triangles (v[i−1], v[i], v[0]), as Mesa's clipper emits them. Each piece
-// decides its facing, culling and colours in raster_triangle.
-void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, const ProcessedVertex &c, bool flat) {
+// decides its facing, culling and colours in raster_triangle. `draw_offset`:
+// the draw module offsets each piece first (see draw_triangle).
+void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, const ProcessedVertex &c, bool flat,
+          bool draw_offset = false) {
+    std::vector<WindowVertex> wv;
     if (point_inside(a) && point_inside(b) && point_inside(c)) {
-        raster_triangle(ctx, to_window(ctx, a), to_window(ctx, b), to_window(ctx, c), flat);
+        wv = {to_window(ctx, a), to_window(ctx, b), to_window(ctx, c)};
+        if (draw_offset) offset_vertices(ctx, wv.data());
+        raster_triangle(ctx, wv[0], wv[1], wv[2], flat);
         return;
     }
     const std::vector<ProcessedVertex> poly = clip_polygon({a, b, c});
-    std::vector<WindowVertex> wv;
     for (const auto &p : poly) wv.push_back(to_window(ctx, p));
-    for (std::size_t i = 2; i < wv.size(); i++) raster_triangle(ctx, wv[i - 1], wv[i], wv[0], flat);
+    for (std::size_t i = 2; i < wv.size(); i++) {
+        WindowVertex t[3] = {wv[i - 1], wv[i], wv[0]};
+        if (draw_offset) offset_vertices(ctx, t);
+        raster_triangle(ctx, t[0], t[1], t[2], flat);
+    }
 }
 
 // Edge flags (§2.6.2, §3.5.4): bit i set when the edge from vertex i to
@@ -58,14 +89,6 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         }
     }
     if (filled) return fill(ctx, v[0], v[1], v[2], is_flat);
-    // Polygon offset on a draw with a polygon mode other than GL_FILL goes
-    // through Mesa's draw module differently (measured: not yet the
-    // reference's pixels); a sentence rather than wrong pixels.
-    if (ctx.polygon_offset_fill) {
-        const bool front_unfilled = ctx.polygon_mode[0] != GL_FILL;
-        unsupported("glPolygonOffset with glPolygonMode(" + std::string(front_unfilled ? "GL_FRONT" : "GL_BACK") + ", " +
-                    enum_name(ctx.polygon_mode[front_unfilled ? 0 : 1]) + ")");
-    }
 
     // glPolygonMode needs the facing before the triangle becomes lines or
     // points. Mesa's draw module decides it from the float window
@@ -89,7 +112,25 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     if (ctx.cull_face && ctx.cull_face_mode == GL_FRONT) front_mode = back_mode;
     if (ctx.cull_face && ctx.cull_face_mode == GL_BACK) back_mode = front_mode;
     const GLenum mode = front ? front_mode : back_mode;
-    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat);
+    // Mesa's draw module offsets the triangles of a draw with an unfilled
+    // face by the enable of the first triangle's mode (GL_POLYGON_OFFSET_FILL,
+    // _LINE or _POINT), and every later triangle of the draw as that one,
+    // whatever its own mode (draw_pipe_offset.c offset_first_tri); llvmpipe
+    // then offsets the filled ones again, per fragment, by
+    // GL_POLYGON_OFFSET_FILL (raster_triangle).
+    // (Quirk polygon-offset-first-triangle; GL 2.1 offsets each by its own.)
+    const bool own = mode == GL_FILL   ? ctx.polygon_offset_fill
+                     : mode == GL_LINE ? ctx.polygon_offset_line
+                                       : ctx.polygon_offset_point;
+    if (ctx.draw_offset == Context::DrawOffset::Undecided)
+        ctx.draw_offset = own ? Context::DrawOffset::On : Context::DrawOffset::Off;
+    bool offset = own;
+    if (quirk(QuirkId::OffsetFirstTriangle)) {
+        offset = ctx.draw_offset == Context::DrawOffset::On;
+        if (offset != own && (ctx.polygon_offset_factor != 0.0f || ctx.polygon_offset_units != 0.0f))
+            quirk_applied(QuirkId::OffsetFirstTriangle);
+    }
+    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, offset);
     // The colours: Mesa's two-sided stage takes the back ones only where
     // det has the back face's sign, so a triangle of no area keeps its
     // front colours though its polygon mode is the back face's.
@@ -102,12 +143,15 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     const std::vector<ProcessedVertex> poly = clip_polygon({v[0], v[1], v[2]}, &flags);
     const size_t n = poly.size();
     auto emit = [&](const ProcessedVertex *t[3], const bool f[3]) {
+        WindowVertex tw[3];
+        for (int i = 0; i < 3; i++) tw[i] = to_window(ctx, *t[i]);
+        if (offset) offset_vertices(ctx, tw);
         for (int e = 0; e < 3; e++) {
             if (!f[e]) continue;
             if (mode == GL_LINE)
-                raster_line(ctx, to_window(ctx, *t[e]), to_window(ctx, *t[(e + 1) % 3]), is_flat, face);
+                raster_line(ctx, tw[e], tw[(e + 1) % 3], is_flat, face);
             else
-                raster_point(ctx, to_window(ctx, *t[e]), face);
+                raster_point(ctx, tw[e], face);
         }
     };
     if (n == 3 && !poly[0].from_clipping && !poly[1].from_clipping && !poly[2].from_clipping &&

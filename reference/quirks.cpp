@@ -76,6 +76,19 @@ const std::vector<Quirk> &quirk_table() {
          "fogged, under GL_LINEAR it takes the factor of distance 0 (the bitmap's quad feeds no fog coordinate to "
          "the fragment program, which reads 0)",
          "22.3 (Debian 12)"},
+        {QuirkId::OffsetAnyEnable, "polygon-offset-any-enable", "3.5.5",
+         "a filled polygon is offset when GL_POLYGON_OFFSET_FILL is enabled; GL_POLYGON_OFFSET_LINE and "
+         "GL_POLYGON_OFFSET_POINT offset only polygons drawn as lines or points",
+         "offsets filled polygons when any of the three is enabled (llvmpipe's setup takes the offset without its "
+         "enable): a solid drawn while GL_POLYGON_OFFSET_LINE is on for its wireframe moves too",
+         "22.3 (Debian 12), llvmpipe (softpipe follows GL 2.1 here)"},
+        {QuirkId::OffsetFirstTriangle, "polygon-offset-first-triangle", "3.5.5",
+         "each polygon is offset by the enable of the mode it is drawn in (GL_FILL, GL_LINE or GL_POINT, by its "
+         "facing)",
+         "in a draw with a face not filled, the first triangle's mode decides for every triangle of the draw "
+         "(everything drawn at once since the last flush): front faces filled with GL_POLYGON_OFFSET_FILL after a "
+         "back face as lines without GL_POLYGON_OFFSET_LINE are not offset, and the other way round the lines are",
+         "22.3 (Debian 12)"},
     };
     return table;
 }

@@ -18,6 +18,8 @@ enum class QuirkId {
     SignedArrayNormalization,  // signed colour/normal arrays: c / (2^(b-1) - 1), GL 4.2's rule
     BitmapCache,             // glBitmap drawn later, with the state of then
     BitmapFogAtEye,          // glBitmap fogged as if at the eye
+    OffsetAnyEnable,         // filled polygons offset under any of the three offset enables
+    OffsetFirstTriangle,     // a draw with an unfilled face offset as its first triangle says
 };
 
 struct Quirk {

@@ -15,6 +15,7 @@
 #include "float_ops.h"
 #include "fragment.h"
 #include "pipeline.h"
+#include "quirks.h"
 
 #include <algorithm>
 #include <climits>
@@ -237,19 +238,27 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         const float values[3] = {value(*v[0]), value(*v[1]), value(*v[2])};
         return s.plane(values);
     };
-    Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
-    // §3.5.5 polygon offset (GL_POLYGON_OFFSET_FILL): the depth moves by
-    // o = m·factor + r·units, m = max(|∂z/∂x|, |∂z/∂y|) from the setup's
-    // cross product, r = 2/(2^24 − 1) as llvmpipe takes it (lp_state_setup.c
-    // lp_do_offset_tri, a multiply-add); o is added to the z plane's start
-    // value, and each fragment's depth clamped as any (measured: the same
-    // 24-bit depths at 240 slopes, factors and units).
-    if (ctx.polygon_offset_fill) {
+    const Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
+    // §3.5.5 polygon offset in llvmpipe's setup (lp_state_setup.c
+    // lp_do_offset_tri): o = r·units + m·factor, r = 2/(2^24 − 1),
+    // m = max(|∂z/∂x|, |∂z/∂y|) from the setup's cross product, a multiply
+    // then an add; o is added to each fragment's depth, which is then clamped
+    // (measured: 40 random triangles, 31224 of 31224 24-bit depths equal).
+    // Mesa's state tracker hands llvmpipe the offset when any of the three
+    // enables is on, and llvmpipe's setup offsets every filled triangle by it
+    // (GL 2.1 would offset them under GL_POLYGON_OFFSET_FILL only); a draw
+    // with an unfilled face is offset in the draw module instead
+    // (primitive.cpp offset_vertices).
+    float z_offset = 0.0f;
+    const bool any_enable = ctx.polygon_offset_line || ctx.polygon_offset_point;
+    if ((ctx.polygon_offset_fill || (any_enable && quirk(QuirkId::OffsetAnyEnable))) &&
+        ctx.draw_offset == Context::DrawOffset::Undecided) {
         const float dz01 = v[0]->z - v[1]->z, dz20 = v[2]->z - v[0]->z;
         const float dzdx = std::fabs((dy01 * dz20 - dz01 * dy20) * ooa);
         const float dzdy = std::fabs((dz01 * dx20 - dx01 * dz20) * ooa);
         const float units = static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
-        z_plane.a0 += LL_FMA(dzdx > dzdy ? dzdx : dzdy, ctx.polygon_offset_factor, units);
+        z_offset = units + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
+        if (!ctx.polygon_offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
     }
     const ColorPlanes colors = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
 
@@ -270,7 +279,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         if (lo > hi) continue;  // an empty span: nothing to cast into px
         for (int px = static_cast<int>(lo); px <= hi; px++) {
             const float fx = static_cast<float>(px);
-            const uint32_t depth = depth24(z_plane.at(fx, fy));
+            const uint32_t depth = depth24(z_plane.at(fx, fy) + z_offset);
             if (px == g_trace_x && py == g_trace_y) {
                 fragment(ctx, px, py, depth, colors.at(fx, fy));  // the traced, slow path
                 continue;

@@ -35,6 +35,8 @@ bool *capability(Context &c, GLenum cap) {
     case GL_SCISSOR_TEST: return &c.scissor_test;
     case GL_STENCIL_TEST: return &c.stencil_test;
     case GL_POLYGON_OFFSET_FILL: return &c.polygon_offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &c.polygon_offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &c.polygon_offset_point;
     case GL_ALPHA_TEST: return &c.alpha_test;
     case GL_FOG: return &c.fog;
     default: return nullptr;
@@ -46,7 +48,6 @@ bool known_unimplemented(GLenum cap) {
     switch (cap) {
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE:
-    case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL:
     case GL_MULTISAMPLE: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
         return true;

@@ -146,7 +146,9 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
     }
     ctx.begin_vertices.clear();
     ctx.draw_color_constant = unlit_constant_color(ctx, ctx.color_array.enabled);
+    end_draw_call(ctx);  // an array draw is a call of its own
     assemble(ctx, mode, verts);
+    end_draw_call(ctx);
 }
 
 void attribute_in_begin_end(Context &ctx, unsigned attribute) {
@@ -201,6 +203,7 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
         draw_quad_batch(ctx);
         ctx.draw_color_constant = was_constant;
         assemble(ctx, mode, now);
+        end_draw_call(ctx);
         return;
     }
     case GL_TRIANGLE_STRIP:
@@ -226,17 +229,22 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
         ctx.quad_batch.insert(ctx.quad_batch.end(), now.begin(), now.end());
         ctx.quad_batch_color_constant = was_constant;
         draw_quad_batch(ctx);
+        end_draw_call(ctx);
         return;
     }
     draw_quad_batch(ctx);
     ctx.draw_color_constant = was_constant;
     assemble(ctx, mode, now);
+    end_draw_call(ctx);
 }
 
 void flush_vertices(Context &ctx) {
     ctx.vertex_format = 0;
     draw_quad_batch(ctx);
+    end_draw_call(ctx);
 }
+
+void end_draw_call(Context &ctx) { ctx.draw_offset = Context::DrawOffset::Undecided; }
 
 void draw_quad_batch(Context &ctx) {
     if (ctx.quad_batch.empty()) return;

@@ -28,6 +28,10 @@ bool unlit_constant_color(const Context &ctx, bool color_per_vertex);
 // Mesa's FLUSH_VERTICES: draws what glBegin/glEnd left waiting (a GL_QUADS
 // batch) and starts a new vertex format (no colour in it).
 void flush_vertices(Context &ctx);
+// The end of one of Mesa's draw calls (a flush of its vertex buffer, an
+// array draw, a vertex format change inside glBegin/glEnd): what the draw
+// module keeps for one call (Context::draw_offset) starts again.
+void end_draw_call(Context &ctx);
 // A glColor (kFormatColor) or glNormal (kFormatNormal) between glBegin and
 // glEnd: the attribute joins Mesa's vertex format, which splits the draw.
 constexpr unsigned kFormatColor = 1, kFormatNormal = 2, kFormatTexCoord = 4;

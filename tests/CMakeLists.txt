@@ -147,7 +147,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
   integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset fog)
+  polygon-offset fog polygon-offset-modes polygon-offset-depths)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -180,6 +180,13 @@ endforeach()
 foreach(backend osmesa egl)
   add_test(NAME conformance.quirks-spec.${backend}-llvmpipe COMMAND $<TARGET_FILE:test_conformance> quirks-spec ${backend})
   set_tests_properties(conformance.quirks-spec.${backend}-llvmpipe PROPERTIES LABELS conformance)
+endforeach()
+# polygon-offset-depths prints a hash of the depths each case leaves: Mesa's
+# lines, and --reference spec's other than Mesa's on the quirks' lines.
+foreach(backend osmesa egl)
+  add_test(NAME conformance.polygon-offset-depths-output.${backend}-llvmpipe
+           COMMAND $<TARGET_FILE:test_conformance> quirk-output polygon-offset-depths ${backend})
+  set_tests_properties(conformance.polygon-offset-depths-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 foreach(backend osmesa egl)
   add_test(NAME conformance.state-queries-output.${backend}-llvmpipe

@@ -123,14 +123,21 @@ const Expected kExpected[] = {
      "softpipe's points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"wide-lines", "osmesa-softpipe", 5421, 255,
      "softpipe draws wide lines its own way (other pixels at the sides and ends: line against background)"},
+    {"polygon-offset-modes", "osmesa-softpipe", 1838, 232,
+     "the wires and the torus's back faces are lines, and softpipe's cover other pixels (see lines-points); "
+     "the points are softpipe's squares"},
+    {"polygon-offset-depths", "osmesa-softpipe", 16, 230,
+     "the last case's lines of a triangle of no area: softpipe covers other pixels with them (see lines-points)"},
     {"polygon-offset", "osmesa-softpipe", 2319, 216,
      "the wire outlines are lines, and softpipe's cover other pixels (see lines-points); the offset solids agree "
      "but for rim pixels of its edge rule"},
     {"robot-arm", "osmesa-softpipe", 3, 57,
      "3 edge pixels that softpipe's edge rule gives to the neighbouring face of a cube (up to 57 LSB)"},
-    {"quirks", "osmesa-softpipe", 7437, 255,
+    {"quirks", "osmesa-softpipe", 17435, 255,
      "softpipe blends in float (the blended triangle: 1 LSB), its edge rule moves a few sphere rim pixels, "
-     "and its lines cover other pixels (the inner loop's vertical sides against the background: 255 LSB)"},
+     "and its lines cover other pixels (the inner loop's vertical sides against the background: 255 LSB); and "
+     "softpipe does not offset panel 8's filled square under GL_POLYGON_OFFSET_LINE (10000 pixels): it follows "
+     "GL 2.1 where llvmpipe's setup does not (quirk polygon-offset-any-enable)"},
     {"color-material", "osmesa-softpipe", 25600, 253,
      "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): its interior differs"},
     {"separate-specular", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},

@@ -31,14 +31,23 @@
  *   7 bitmap-fog-at-eye: text at eye distance 1.5 under linear fog from 0
  *     to 4: §3.10 fogs it by f = 0.625 (a greyed red); Mesa fogs it as if
  *     at the eye, f = 1 (pure red).
- * Panels 8 to 10 are where Mesa was said to depart and Mesa 22.3 does not
+ *   8 polygon-offset-any-enable: a green square in the plane of a grey
+ *     one drawn before it, with glPolygonOffset(0, -40) and only
+ *     GL_POLYGON_OFFSET_LINE on: §3.5.5 does not offset a filled polygon
+ *     then, so it loses the depth test (grey); Mesa pulls it forward (green).
+ *   9 polygon-offset-first-triangle: one draw, front faces filled and back
+ *     faces as lines, GL_POLYGON_OFFSET_FILL on and GL_POLYGON_OFFSET_LINE
+ *     off: a back face first, then a front face in the grey square's plane:
+ *     §3.5.5 offsets the front face (yellow); Mesa does as the first
+ *     triangle says and does not (grey).
+ * Panels 10 to 12 are where Mesa was said to depart and Mesa 22.3 does not
  * (measured: all four modes agree there):
- *   8 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
+ *  10 a glColor3f after a glColor4f with alpha 0.25 between glBegin and
  *     glEnd, blended: §2.7 sets alpha to 1, and Mesa does;
- *   9 a glColor and a glMaterial new to the vertex format in the middle of
+ *  11 a glColor and a glMaterial new to the vertex format in the middle of
  *     a GL_LINE_LOOP (each splits Mesa's draw there): §2.6.1 still closes
  *     the loop, and Mesa does;
- *  10 a glNormal and a glColor new to the vertex format after the second
+ *  12 a glNormal and a glColor new to the vertex format after the second
  *     vertex of a GL_LINE_LOOP: Mesa keeps every side.
  */
 #include <lightlab/glut.h>
@@ -162,6 +171,34 @@ void display(void)
     }
 
     panel(7);
+    glColor3f(0.5, 0.5, 0.5);
+    glRectf(-1.0, -1.0, 1.0, 1.0);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(0.0, -40.0);
+    glColor3f(0.2, 0.8, 0.3);
+    glRectf(-0.6, -0.6, 0.6, 0.6);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+
+    panel(8);
+    glColor3f(0.5, 0.5, 0.5);
+    glRectf(-1.0, -1.0, 1.0, 1.0);
+    glPolygonMode(GL_FRONT, GL_FILL);
+    glPolygonMode(GL_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0.0, -40.0);
+    glColor3f(0.9, 0.8, 0.1);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(-0.9, 0.9); /* clockwise: a back face, drawn as lines */
+    glVertex2f(-0.5, 0.9);
+    glVertex2f(-0.7, 0.5);
+    glVertex2f(-0.6, -0.6); /* counter-clockwise: a front face, filled */
+    glVertex2f(0.6, -0.6);
+    glVertex2f(0.0, 0.6);
+    glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+    panel(9);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -182,7 +219,7 @@ void display(void)
     glEnd();
     glDisable(GL_BLEND);
 
-    panel(8);
+    panel(10);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
     glBegin(GL_LINE_LOOP);
@@ -205,9 +242,9 @@ void display(void)
     glEnd();
     glDisable(GL_LIGHTING);
 
-    panel(9);
+    panel(11);
     glColor3f(1.0, 1.0, 0.0);
-    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 9 */
+    glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 11 */
     glBegin(GL_LINE_LOOP);
     glVertex2f(-0.8, -0.8);
     glVertex2f(0.8, -0.8);

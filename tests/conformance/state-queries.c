@@ -4,6 +4,7 @@
  * and state dumps with Mesa's). Cases 1-6: glGetMaterialfv after glMaterial,
  * glEnable(GL_COLOR_MATERIAL) and glColor, and what a query in between does
  * to the next draw. Cases 7-11: a vector parameter through a scalar call.
+ * Cases 12-14: a glMaterial inside glPushAttrib/glPopAttrib.
  * Prints one line a case:
  *   case 3: GL_FRONT GL_DIFFUSE = 0.25 0.5 0.75 1 [quirk material-at-next-draw]
  * A line marked [quirk NAME] is one where Mesa departs from GL 2.1 and the
@@ -82,6 +83,32 @@ static void scalar_calls(void)
            glGetError());
 }
 
+/* Cases 12-14: a glMaterial between glPushAttrib(GL_LIGHTING_BIT) and its
+ * pop. Mesa keeps it pending over the pop only when no glMaterial came
+ * before the push since the last such pop (found by lightlab-fuzz --errors,
+ * seed 738); GL 2.1 applies it at once, and the pop undoes it. */
+static void attrib_stack(void)
+{
+    GLfloat grey[] = {0.5, 0.5, 0.5, 1.0};
+    glPushAttrib(GL_LIGHTING_BIT);
+    glPopAttrib();
+    glPushAttrib(GL_LIGHTING_BIT);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
+    glPopAttrib();
+    query(12, "material-at-next-draw");
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, grey);
+    glPushAttrib(GL_LIGHTING_BIT);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
+    glPopAttrib();
+    query(13, NULL);
+    glBegin(GL_POINTS); /* a draw; case 13's pop has ended its glMaterial's hold */
+    glEnd();
+    glPushAttrib(GL_LIGHTING_BIT);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
+    glPopAttrib();
+    query(14, "material-at-next-draw");
+}
+
 static void tile(int i)
 {
     glViewport((i % 3) * 100, (1 - i / 3) * 100, 100, 100);
@@ -153,6 +180,7 @@ void display(void)
     reset();
 
     scalar_calls();
+    attrib_stack();
     glutSwapBuffers();
 }
 

@@ -37,7 +37,7 @@ inline const std::vector<EnumName> &enums() {
         E(GL_LINE_STRIP), E(GL_LINE_LOOP), E(GL_POINTS), E(GL_GREATER),
         // per-fragment state (glPushAttrib around an object)
         E(GL_SCISSOR_TEST), E(GL_ALPHA_TEST), E(GL_GEQUAL), E(GL_NOTEQUAL), E(GL_LINE), E(GL_POINT), E(GL_FILL),
-        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL), E(GL_SCISSOR_BOX),
+        E(GL_CLIP_PLANE0), E(GL_CLIP_PLANE1), E(GL_POLYGON_OFFSET_FILL), E(GL_POLYGON_OFFSET_LINE), E(GL_POLYGON_OFFSET_POINT), E(GL_SCISSOR_BOX),
         E(GL_ALPHA_TEST_FUNC), E(GL_ALPHA_TEST_REF), E(GL_POLYGON_OFFSET_FACTOR), E(GL_POLYGON_OFFSET_UNITS),
         E(GL_ATTRIB_STACK_DEPTH), E(GL_POLYGON_MODE),
         // fog
@@ -113,7 +113,8 @@ inline const std::vector<StateQuery> &state_queries() {
         std::vector<StateQuery> q;
         for (const char *cap : {"GL_LIGHTING", "GL_LIGHT0", "GL_LIGHT1", "GL_LIGHT2", "GL_DEPTH_TEST", "GL_NORMALIZE",
                                 "GL_RESCALE_NORMAL", "GL_BLEND", "GL_CULL_FACE", "GL_COLOR_MATERIAL", "GL_SCISSOR_TEST",
-                                "GL_ALPHA_TEST", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_POLYGON_OFFSET_FILL", "GL_FOG"})
+                                "GL_ALPHA_TEST", "GL_CLIP_PLANE0", "GL_CLIP_PLANE1", "GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+                                "GL_POLYGON_OFFSET_POINT", "GL_FOG"})
             q.push_back({"glIsEnabled", cap, nullptr, 1});
         for (const char *pname : {"GL_SHADE_MODEL", "GL_MATRIX_MODE", "GL_MODELVIEW_STACK_DEPTH",
                                   "GL_PROJECTION_STACK_DEPTH", "GL_BLEND_SRC", "GL_BLEND_DST", "GL_CULL_FACE_MODE",

@@ -119,8 +119,8 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     // shared pixel still takes the other edge's colour than on llvmpipe in
     // 5 of seeds 1-1000 (141, 205, 219, 519, 890; 2 to 78 LSB, up to 13
     // pixels). README, Limits.
-    // A polygon mode is always popped with the rest (GL_POLYGON_BIT), and
-    // never meets a polygon offset: the reference refuses the two together.
+    // A polygon mode is always popped with the rest (GL_POLYGON_BIT); an
+    // offset then applies to filled polygons, lines or points.
     const bool mode = g.chance(30);
     if (mode) {
         add("glPolygonMode", {g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK"}),
@@ -132,8 +132,9 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
     if (g.chance(20)) add("glDisable", {"GL_LIGHTING"});
     if (g.chance(25)) add("glPointSize", {g.num(1, 9)});
     if (g.chance(25)) add("glLineWidth", {g.num(1, 6)});
-    if (g.chance(25) && !mode) {
-        add("glEnable", {"GL_POLYGON_OFFSET_FILL"});
+    if (g.chance(25)) {
+        add("glEnable", {g.one_of<std::string>({"GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE",
+                                                "GL_POLYGON_OFFSET_POINT"})});
         add("glPolygonOffset", {g.num(-4, 4), g.num(-8, 8)});
     }
     if (g.chance(30)) {
