@@ -4,16 +4,15 @@
 // and the X Consortium, their permission notice in each file).
 //
 // A .src character is "INDEX c STROKE n CENTER x RIGHT r" followed by n
-// "OPEN k (x y) ..." line strips. GLUT keeps every number as the decimal
-// printf("%g") gives (six significant digits: 104.7619 becomes 104.762)
-// read back as a float; so does this generator. The monospaced font is
-// freeglut's exactly. The proportional one is not: GLUT moved each of its
-// characters right by a space of its own and widened its advance by another
-// (8.62 and 17.1 units for '!', 11.82 and 42.72 for '1'), a table published
-// only inside GLUT and freeglut. Here every character gets the same space on
-// both sides, kSideBearing units (the middle of GLUT's spaces is about 6):
-// the strokes are freeglut's shapes, each moved by its own constant, and the
-// advances differ (tests/trace/stroke_trace.c checks both).
+// "OPEN k (x y) ..." line strips; the proportional font ends with its
+// spacing, "BEARING c L_SPACE l WIDTH w R_SPACE r" (the NCGA standard
+// spacing, one line a character). GLUT's generator (strokegen) read each
+// number into a float, moved a character's points and centre right by l
+// and widened its advance (RIGHT) by l + r, in float, and printed every
+// number with printf("%g") (six significant digits: 104.7619 becomes
+// 104.762), which its table and freeglut's hold read back as floats. This
+// generator does the same, so both fonts are freeglut's exactly: every
+// vertex and advance (tests/trace/stroke_trace.c checks both).
 //
 // OUT defines, for each font, its height (TOP − BOTTOM), its points, its
 // strips and its 128 characters (those it has no glyph for are absent, as
@@ -27,15 +26,13 @@
 
 namespace {
 
-constexpr double kSideBearing = 6.0;
-
 [[noreturn]] void fail(const std::string &why) {
     std::fprintf(stderr, "gen-stroke-fonts: %s\n", why.c_str());
     std::exit(1);
 }
 
-// GLUT's rounding: "%g", then read back as a float.
-float glut_value(double v) {
+// GLUT's rounding: "%g" of its float, then read back as a float.
+float glut_value(float v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%g", v);
     return static_cast<float>(std::strtod(buf, nullptr));
@@ -43,7 +40,8 @@ float glut_value(double v) {
 
 struct Glyph {
     bool present = false;
-    double right = 0;
+    float right = 0;
+    float left_space = 0, right_space = 0;  // BEARING's L_SPACE and R_SPACE
     std::vector<std::vector<std::pair<double, double>>> strips;
 };
 
@@ -72,12 +70,26 @@ Font parse(const std::string &path) {
         }
         if (word == "INDEX") {
             int c = -1, n = 0;
-            std::string stroke, center, right;
-            double cx = 0;
-            if (!(s >> c >> stroke >> n >> center >> cx >> right) || c < 0 || c > 127) fail(path + ": bad line: " + line);
+            std::string stroke, center, right_word;
+            double cx = 0, right = 0;
+            if (!(s >> c >> stroke >> n >> center >> cx >> right_word) || c < 0 || c > 127)
+                fail(path + ": bad line: " + line);
             g = &f.glyphs[c];
             g->present = true;
-            if (!(s >> g->right)) fail(path + ": no RIGHT in: " + line);
+            if (!(s >> right)) fail(path + ": no RIGHT in: " + line);
+            g->right = static_cast<float>(right);
+            continue;
+        }
+        if (word == "BEARING") {
+            int c = -1;
+            std::string l_space, width, r_space;
+            double l = 0, w = 0, r = 0;
+            if (!(s >> c >> l_space >> l >> width >> w >> r_space >> r) || c < 0 || c > 127 || l_space != "L_SPACE" ||
+                r_space != "R_SPACE")
+                fail(path + ": bad line: " + line);
+            f.glyphs[c].left_space = static_cast<float>(l);
+            f.glyphs[c].right_space = static_cast<float>(r);
+            g = nullptr;  // the characters are over
             continue;
         }
         if (word == "OPEN") {
@@ -97,10 +109,11 @@ Font parse(const std::string &path) {
     return f;
 }
 
-void emit(std::ostringstream &out, const std::string &name, const Font &f, double left, double right_space) {
+void emit(std::ostringstream &out, const std::string &name, const Font &f) {
     std::vector<float> points;
     std::vector<std::pair<int, int>> strips;  // first point, count
-    out << "inline constexpr float " << name << "_height = " << std::hexfloat << glut_value(f.top - f.bottom)
+    out << "inline constexpr float " << name << "_height = " << std::hexfloat
+        << glut_value(static_cast<float>(f.top - f.bottom))
         << std::defaultfloat << "f;\n";
     std::ostringstream chars;
     int glyphs = 0;
@@ -110,13 +123,14 @@ void emit(std::ostringstream &out, const std::string &name, const Font &f, doubl
         for (const auto &strip : g.strips) {
             strips.emplace_back(static_cast<int>(points.size() / 2), static_cast<int>(strip.size()));
             for (const auto &[x, y] : strip) {
-                points.push_back(glut_value(x + left));
-                points.push_back(glut_value(y));
+                points.push_back(glut_value(static_cast<float>(x) + g.left_space));
+                points.push_back(glut_value(static_cast<float>(y)));
             }
         }
         glyphs += g.present;
         chars << "    {" << (g.present ? "true" : "false") << ", " << std::hexfloat
-              << (g.present ? glut_value(g.right + left + right_space) : 0.0f) << std::defaultfloat << "f, " << first
+              << (g.present ? glut_value(g.right + (g.left_space + g.right_space)) : 0.0f) << std::defaultfloat << "f, "
+              << first
               << ", " << (static_cast<int>(strips.size()) - first) << "},  // " << c << "\n";
     }
     if (glyphs < 90) fail(name + ": only " + std::to_string(glyphs) + " characters: not a PEX font source");
@@ -140,8 +154,8 @@ int main(int argc, char **argv) {
         << "\n// (do not edit: common/gen_stroke_fonts.cpp says how).\n#pragma once\n\nnamespace ll::stroke {\n\n"
         << "struct StrokeStrip {\n    int first, count;  // points\n};\n"
         << "struct StrokeGlyph {\n    bool present;\n    float advance;\n    int first, count;  // strips\n};\n\n";
-    emit(out, "roman", roman, kSideBearing, kSideBearing);
-    emit(out, "mono_roman", mono, 0.0, 0.0);
+    emit(out, "roman", roman);
+    emit(out, "mono_roman", mono);
     out << "}  // namespace ll::stroke\n";
     const std::string tmp = std::string(argv[3]) + ".tmp";
     {

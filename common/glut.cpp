@@ -47,6 +47,7 @@ struct Glut {
     bool in_main_loop = false;
     Image frame;
     int close_action = GLUT_ACTION_EXIT;  // glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE)
+    bool stroke_join_dots = false;        // glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)
     int cursor = GLUT_CURSOR_INHERIT;
 };
 
@@ -177,6 +178,8 @@ void require_window(const char *function) {
         throw Error(kRuntimeFailure,
                     std::string(function) + ": called before glutCreateWindow");
 }
+
+bool stroke_join_dots() { return g.stroke_join_dots; }
 
 }  // namespace ll
 
@@ -317,6 +320,7 @@ void glutDestroyWindow(int) {
 }
 void glutSetOption(GLenum what, int value) {
     if (what == GLUT_ACTION_ON_WINDOW_CLOSE) g.close_action = value;
+    if (what == GLUT_STROKE_FONT_DRAW_JOIN_DOTS) g.stroke_join_dots = value != 0;
     // Other freeglut options (GLUT_RENDERING_CONTEXT, multisampling, ...)
     // have no effect on lightlab's one context.
 }
@@ -477,6 +481,7 @@ int glutGet(GLenum what) {
     case GLUT_RENDERING_CONTEXT: return GLUT_CREATE_NEW_CONTEXT;
     case GLUT_DIRECT_RENDERING: return GLUT_TRY_DIRECT_CONTEXT;
     case GLUT_ALLOW_NEGATIVE_WINDOW_POSITION: return 0;
+    case GLUT_STROKE_FONT_DRAW_JOIN_DOTS: return g.stroke_join_dots ? 1 : 0;
     default:
         std::fprintf(stderr, "%s: glutGet(0x%04X): not supported by lightlab, returning -1\n",
                      program_name().c_str(), what);

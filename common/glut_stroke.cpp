@@ -1,9 +1,11 @@
 // GLUT's stroke fonts (glutStrokeCharacter and friends), drawn as freeglut
 // 3.4 draws them: each strip of a character one glBegin(GL_LINE_STRIP) with
-// a glVertex2f a point, then glTranslatef(advance, 0, 0). A newline in
+// a glVertex2f a point (and, for glutStrokeCharacter with
+// GLUT_STROKE_FONT_DRAW_JOIN_DOTS set, the same points as one
+// glBegin(GL_POINTS)), then glTranslatef(advance, 0, 0). A newline in
 // glutStrokeString goes back by the line's length and down by the font's
 // height. The glyphs are generated at build time from the X11 PEX fonts
-// GLUT's were made from (gen_stroke_fonts.cpp says what differs).
+// GLUT's were made from, as GLUT's generator made them (gen_stroke_fonts.cpp).
 #include "runtime.h"
 
 #include "stroke_fonts.h"
@@ -48,10 +50,16 @@ const stroke::StrokeGlyph *glyph(const StrokeFont &f, int c) {
     return &f.glyphs[c];
 }
 
-void draw_glyph(const StrokeFont &f, const stroke::StrokeGlyph &g) {
+// `join_dots`: glutStrokeCharacter's GLUT_STROKE_FONT_DRAW_JOIN_DOTS
+// (freeglut 3.4's glutStrokeString draws no dots, whatever the option).
+void draw_glyph(const StrokeFont &f, const stroke::StrokeGlyph &g, bool join_dots) {
     for (int s = g.first; s < g.first + g.count; s++) {
         gl.Begin(GL_LINE_STRIP);
         const stroke::StrokeStrip &strip = f.strips[s];
+        for (int p = strip.first; p < strip.first + strip.count; p++) gl.Vertex2f(f.points[2 * p], f.points[2 * p + 1]);
+        gl.End();
+        if (!join_dots) continue;
+        gl.Begin(GL_POINTS);  // freeglut's round joins for wide lines
         for (int p = strip.first; p < strip.first + strip.count; p++) gl.Vertex2f(f.points[2 * p], f.points[2 * p + 1]);
         gl.End();
     }
@@ -86,7 +94,7 @@ void glutStrokeCharacter(void *font, int character) {
         require_window("glutStrokeCharacter");
         const StrokeFont *f = font_for(font, "glutStrokeCharacter");
         if (!f) return;
-        if (const stroke::StrokeGlyph *g = glyph(*f, character)) draw_glyph(*f, *g);
+        if (const stroke::StrokeGlyph *g = glyph(*f, character)) draw_glyph(*f, *g, stroke_join_dots());
     });
 }
 
@@ -101,7 +109,7 @@ void glutStrokeString(void *font, const unsigned char *string) {
                 gl.Translatef(-line, -f->height, 0.0f);
                 line = 0;
             } else if (const stroke::StrokeGlyph *g = glyph(*f, *p)) {
-                draw_glyph(*f, *g);
+                draw_glyph(*f, *g, false);
                 line += g->advance;
             }
         }

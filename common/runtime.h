@@ -28,6 +28,9 @@ struct Error : std::runtime_error {
 
 // The program's name as the user typed it, without directories.
 const std::string &program_name();
+// glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS): the stroke fonts draw each
+// strip's points again as GL_POINTS (glut_stroke.cpp).
+bool stroke_join_dots();
 void set_program_name(const char *argv0);
 
 // Prints "<program>: <message>" on stderr and exits with `code`.

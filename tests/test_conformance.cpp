@@ -115,7 +115,7 @@ const Expected kExpected[] = {
      "softpipe's lines and points cover other pixels than llvmpipe's (see lines-points: against the background)"},
     {"text-lab", "osmesa-softpipe", 4, 143,
      "4 rim pixels of the sphere that softpipe's edge rule gives to the background; the text is identical"},
-    {"stroke-text", "osmesa-softpipe", 323, 229,
+    {"stroke-text", "osmesa-softpipe", 330, 229,
      "the stroke letters are lines, and softpipe's lines cover other pixels (see lines-points)"},
     {"stencil", "osmesa-softpipe", 721, 1,
      "the blended floor: softpipe blends in float and rounds once (see transparency); the stencil values agree"},

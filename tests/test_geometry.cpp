@@ -140,17 +140,13 @@ TEST_F(Geometry, PolyhedraHaveFreeglutsShape) {
               1);
 }
 
-TEST(StrokeFonts, MonoRomanIsFreeglutsAndRomanHasItsShapes) {
+TEST(StrokeFonts, BothAreFreeglutsCallForCall) {
     // freeglut-stroke-trace and lightlab-stroke-trace print every call the
-    // stroke fonts make (tests/trace/stroke_cases.h). GLUT_STROKE_MONO_ROMAN
-    // comes from X11's PEX Roman_M.src and must equal freeglut's line for
-    // line: heights, widths, every vertex and advance, the lengths and
-    // glutStrokeString's newline. GLUT_STROKE_ROMAN comes from Roman.src
-    // with an even spacing where GLUT has a table of its own per letter
-    // (gen_stroke_fonts.cpp), so there the calls must be the same calls,
-    // every y the same, and each character's x freeglut's moved by one
-    // constant (to within the %g rounding both sides apply: six significant
-    // digits, 0.0005 units each side for coordinates up to 1000).
+    // stroke fonts make (tests/trace/stroke_cases.h). GLUT_STROKE_ROMAN comes
+    // from X11's PEX Roman.src with its NCGA spacing table, GLUT_STROKE_MONO_ROMAN
+    // from Roman_M.src (gen_stroke_fonts.cpp): both must equal freeglut's
+    // line for line, heights, widths, every vertex and advance, the lengths
+    // and glutStrokeString's newline.
     auto fg = lltest::run({lltest::bin("freeglut-stroke-trace")});
     ASSERT_EQ(fg.exit_code, 0) << "freeglut-stroke-trace failed (needs an X display): " << fg.err;
     auto ll = lltest::run({lltest::bin("lightlab-stroke-trace"), "--backend", "osmesa", "--output",
@@ -161,36 +157,18 @@ TEST(StrokeFonts, MonoRomanIsFreeglutsAndRomanHasItsShapes) {
     size_t mono = 0;
     while (mono < a.size() && a[mono] != "font 1 height 0x1.30c312p+7") mono++;
     ASSERT_LT(mono, a.size()) << "no mono roman section (or another height)";
-    ASSERT_EQ(a[0], b[0]) << "GLUT_STROKE_ROMAN's height";
-    for (size_t i = mono; i < a.size(); i++) ASSERT_EQ(a[i], b[i]) << "GLUT_STROKE_MONO_ROMAN, line " << i + 1;
-    int vertices = 0, chars = 0;
-    double offset = 0;
-    for (size_t i = 1; i < mono; i++) {
-        const std::string &x = a[i], &y = b[i];
-        if (x.rfind("char ", 0) == 0) {
-            chars++;
-            offset = 1e30;  // the next vertex sets it
-            ASSERT_EQ(x.substr(0, x.find(" width")), y.substr(0, y.find(" width")));
-            continue;
-        }
-        if (x.rfind("Vertex2f ", 0) != 0) {
-            // Begin, End, Translatef, length, string: the same calls (the
-            // advances and lengths are the spacing's, so only the names).
-            ASSERT_EQ(x.substr(0, x.find(' ')), y.substr(0, y.find(' '))) << "line " << i + 1;
-            if (x.rfind("Translatef ", 0) == 0) offset = 1e30;  // the next glyph has its own
-            continue;
-        }
-        float fx, fy, lx, ly;
-        ASSERT_EQ(std::sscanf(x.c_str(), "Vertex2f %a %a", &fx, &fy), 2);
-        ASSERT_EQ(std::sscanf(y.c_str(), "Vertex2f %a %a", &lx, &ly), 2);
-        EXPECT_EQ(fy, ly) << "line " << i + 1;
-        if (offset == 1e30) offset = static_cast<double>(fx) - lx;
-        EXPECT_NEAR(static_cast<double>(fx) - lx, offset, 1e-3) << "line " << i + 1 << " (its character moved "
-                                                                 << offset << " units)";
-        vertices++;
+    int vertices[2] = {0, 0}, chars[2] = {0, 0};
+    for (size_t i = 0; i < a.size(); i++) {
+        const int font = i < mono ? 0 : 1;
+        ASSERT_EQ(a[i], b[i]) << (font ? "GLUT_STROKE_MONO_ROMAN" : "GLUT_STROKE_ROMAN") << ", line " << i + 1;
+        chars[font] += a[i].rfind("char ", 0) == 0;
+        vertices[font] += a[i].rfind("Vertex2f ", 0) == 0;
     }
-    EXPECT_EQ(chars, 256);
-    EXPECT_GT(vertices, 1000);  // the Roman Simplex letters have 1,1xx points
+    // Both traces hold every character of both fonts, and their strokes.
+    EXPECT_EQ(chars[0], 256);
+    EXPECT_EQ(chars[1], 256);
+    EXPECT_GT(vertices[0], 1000);  // the Roman Simplex letters have 1,1xx points
+    EXPECT_GT(vertices[1], 1000);
 }
 
 }  // namespace

@@ -1,21 +1,20 @@
 /*
  * Stroke text, as labs label a scene in world space: a lit sphere with a
- * title in GLUT_STROKE_MONO_ROMAN scaled into the scene, a tilted caption,
- * two lines drawn by glutStrokeString, and a line width of 1. Only the
- * monospaced font: lightlab's GLUT_STROKE_ROMAN has the letters' shapes
- * with an even spacing, not GLUT's own per letter (README), so its pixels
- * are not freeglut's. It includes <GL/glut.h> and builds unchanged against
- * freeglut and against lightlab.
+ * title in the proportional GLUT_STROKE_ROMAN scaled into the scene, a
+ * tilted caption of two lines drawn by glutStrokeString in
+ * GLUT_STROKE_MONO_ROMAN, single characters, and a line width of 1. It
+ * includes <GL/freeglut.h> (glutStrokeString is freeglut's, not GLUT 3.7's)
+ * and builds unchanged against freeglut and against lightlab.
  */
-#include <GL/glut.h>
+#include <GL/freeglut.h>
 
-static void label(float x, float y, float size, float angle, const char *text)
+static void label(void *font, float x, float y, float size, float angle, const char *text)
 {
     glPushMatrix();
     glTranslatef(x, y, 0.0f);
     glRotatef(angle, 0.0f, 0.0f, 1.0f);
     glScalef(size, size, size);
-    glutStrokeString(GLUT_STROKE_MONO_ROMAN, (const unsigned char *)text);
+    glutStrokeString(font, (const unsigned char *)text);
     glPopMatrix();
 }
 
@@ -30,15 +29,15 @@ static void display(void)
     glutSolidSphere(0.9, 32, 32);
     glDisable(GL_LIGHTING);
     glColor3f(1.0f, 0.9f, 0.4f);
-    label(-2.3f, 1.4f, 0.0029f, 0.0f, "Phong & Gouraud");
+    label(GLUT_STROKE_ROMAN, -2.3f, 1.4f, 0.0029f, 0.0f, "Phong & Gouraud");
     glColor3f(0.6f, 0.9f, 1.0f);
-    label(-2.3f, -1.3f, 0.0022f, 12.0f, "n_s = 65\nk_d = 0.8");
+    label(GLUT_STROKE_MONO_ROMAN, -2.3f, -1.3f, 0.0022f, 12.0f, "n_s = 65\nk_d = 0.8");
     glColor3f(0.9f, 0.5f, 0.9f);
     glPushMatrix();
     glTranslatef(1.0f, -0.2f, 1.0f);
     glScalef(0.004f, 0.004f, 0.004f);
-    glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, 'N');
-    glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, '.');
+    glutStrokeCharacter(GLUT_STROKE_ROMAN, 'N');
+    glutStrokeCharacter(GLUT_STROKE_ROMAN, '.');
     glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, 'L');
     glPopMatrix();
     glutSwapBuffers();

@@ -1,8 +1,9 @@
 /*
  * The stroke-font calls freeglut-stroke-trace and lightlab-stroke-trace make,
  * one program each side: every character 0-255 of both fonts with its
- * width, the lengths of a two-line string, and glutStrokeString with a
- * newline. What they send to GL (glBegin, glVertex2f, glEnd, glTranslatef)
+ * width, the lengths of a two-line string, glutStrokeString with a
+ * newline, and a string and characters with GLUT_STROKE_FONT_DRAW_JOIN_DOTS
+ * on. What they send to GL (glBegin, glVertex2f, glEnd, glTranslatef)
  * is printed by the program's own GL functions, one line a call, floats as
  * exact hex; test_geometry compares the two.
  */
@@ -22,6 +23,15 @@ static void stroke_cases(void)
         printf("string\n");
         glutStrokeString(fonts[f], drawn);
     }
+    /* freeglut's join dots: each strip's points again, as points */
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 1);
+    printf("join dots %d\n", glutGet(GLUT_STROKE_FONT_DRAW_JOIN_DOTS));
+    glutStrokeString(GLUT_STROKE_ROMAN, drawn); /* freeglut 3.4: no dots here */
+    glutStrokeCharacter(GLUT_STROKE_ROMAN, 'A');
+    glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, 'B');
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 0);
+    printf("join dots %d\n", glutGet(GLUT_STROKE_FONT_DRAW_JOIN_DOTS));
+    glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, 'x');
 }
 
 static void APIENTRY rec_stroke_Begin(GLenum m) { printf("Begin %d\n", m); }
