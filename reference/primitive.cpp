@@ -30,14 +30,25 @@ namespace {
 // and det the piece's own (measured: 40 random triangles' depths, each piece
 // of a clipped one included). max and the saturation are Mesa's MAX2 and
 // SATURATE (a NaN slope takes the other one).
-void offset_vertices(const Context &ctx, WindowVertex w[3]) {
+//
+// The stage offsets every triangle of a draw once any of the three enables
+// is on: by the offset (`Real`), or, where the draw's first triangle says no,
+// by units and factor 0 (`Zero`): z + (0 + m·0), which is z unless the
+// triangle has no area, whose m is infinite or not a number and whose z then
+// becomes NaN (a depth of 0: measured, lightlab-fuzz seeds 476 and 796).
+enum class StageOffset { None, Zero, Real };
+
+void offset_vertices(const Context &ctx, WindowVertex w[3], StageOffset how) {
+    if (how == StageOffset::None) return;
     const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, ez = w[0].z - w[2].z;
     const float fx = w[1].x - w[2].x, fy = w[1].y - w[2].y, fz = w[1].z - w[2].z;
     const float a = ey * fz - ez * fy, b = ez * fx - ex * fz;
     const float inv_det = 1.0f / (ex * fy - ey * fx);
     const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
-    const float units = static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
-    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
+    const bool real = how == StageOffset::Real;
+    const float units =
+        real ? static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0)) : 0.0f;
+    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * (real ? ctx.polygon_offset_factor : 0.0f);
     for (int i = 0; i < 3; i++) {
         const float z = w[i].z + zoffset;
         w[i].z = z > 1.0f ? 1.0f : (z < 0.0f ? 0.0f : z);
@@ -48,13 +59,13 @@ void offset_vertices(const Context &ctx, WindowVertex w[3]) {
 // rasterizer; otherwise it is clipped (§2.12) and the pieces are drawn as
 // triangles (v[i−1], v[i], v[0]), as Mesa's clipper emits them. Each piece
 // decides its facing, culling and colours in raster_triangle. `draw_offset`:
-// the draw module offsets each piece first (see draw_triangle).
+// how the draw module offsets each piece first (see draw_triangle).
 void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, const ProcessedVertex &c, bool flat,
-          bool draw_offset = false) {
+          StageOffset draw_offset = StageOffset::None) {
     std::vector<WindowVertex> wv;
     if (point_inside(a) && point_inside(b) && point_inside(c)) {
         wv = {to_window(ctx, a), to_window(ctx, b), to_window(ctx, c)};
-        if (draw_offset) offset_vertices(ctx, wv.data());
+        offset_vertices(ctx, wv.data(), draw_offset);
         raster_triangle(ctx, wv[0], wv[1], wv[2], flat);
         return;
     }
@@ -62,7 +73,7 @@ void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, cons
     for (const auto &p : poly) wv.push_back(to_window(ctx, p));
     for (std::size_t i = 2; i < wv.size(); i++) {
         WindowVertex t[3] = {wv[i - 1], wv[i], wv[0]};
-        if (draw_offset) offset_vertices(ctx, t);
+        offset_vertices(ctx, t, draw_offset);
         raster_triangle(ctx, t[0], t[1], t[2], flat);
     }
 }
@@ -130,7 +141,10 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         if (offset != own && (ctx.polygon_offset_factor != 0.0f || ctx.polygon_offset_units != 0.0f))
             quirk_applied(QuirkId::OffsetFirstTriangle);
     }
-    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, offset);
+    const StageOffset stage = !(ctx.polygon_offset_fill || ctx.polygon_offset_line || ctx.polygon_offset_point)
+                                  ? StageOffset::None
+                                  : offset ? StageOffset::Real : StageOffset::Zero;
+    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, stage);
     // The colours: Mesa's two-sided stage takes the back ones only where
     // det has the back face's sign, so a triangle of no area keeps its
     // front colours though its polygon mode is the back face's.
@@ -145,8 +159,11 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     auto emit = [&](const ProcessedVertex *t[3], const bool f[3]) {
         WindowVertex tw[3];
         for (int i = 0; i < 3; i++) tw[i] = to_window(ctx, *t[i]);
-        if (offset) offset_vertices(ctx, tw);
-        for (int e = 0; e < 3; e++) {
+        offset_vertices(ctx, tw, stage);
+        // Mesa's unfilled stage (draw_pipe_unfilled.c): the edges in the
+        // order 2→0, 0→1, 1→2; the points in the order 0, 1, 2.
+        for (int k = 0; k < 3; k++) {
+            const int e = mode == GL_LINE ? (k + 2) % 3 : k;
             if (!f[e]) continue;
             if (mode == GL_LINE)
                 raster_line(ctx, tw[e], tw[(e + 1) % 3], is_flat, face);

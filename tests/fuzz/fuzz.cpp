@@ -115,16 +115,12 @@ bool fragment_state(Gen &g, std::vector<Call> &p) {
         add("glEnable", {"GL_ALPHA_TEST"});
         add("glAlphaFunc", {g.one_of<std::string>({"GL_GREATER", "GL_LESS", "GL_GEQUAL", "GL_NOTEQUAL"}), g.num(0, 1)});
     }
-    // GL_LINE is left out: where two edges of unfilled triangles meet, the
-    // shared pixel still takes the other edge's colour than on llvmpipe in
-    // 5 of seeds 1-1000 (141, 205, 219, 519, 890; 2 to 78 LSB, up to 13
-    // pixels). README, Limits.
     // A polygon mode is always popped with the rest (GL_POLYGON_BIT); an
     // offset then applies to filled polygons, lines or points.
     const bool mode = g.chance(30);
     if (mode) {
         add("glPolygonMode", {g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK"}),
-                              g.one_of<std::string>({"GL_POINT", "GL_FILL"})});
+                              g.one_of<std::string>({"GL_POINT", "GL_FILL", "GL_LINE"})});
         mask |= GL_POLYGON_BIT;
         p[push].args[0] = std::to_string(mask);
     }
