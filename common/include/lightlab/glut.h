@@ -348,9 +348,8 @@ void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLin
 #define GLUT_BITMAP_HELVETICA_10 ((void *)0x0006)
 #define GLUT_BITMAP_HELVETICA_12 ((void *)0x0007)
 #define GLUT_BITMAP_HELVETICA_18 ((void *)0x0008)
-/* The stroke fonts are X11's PEX Roman fonts (common/fonts/): the
- * monospaced one is freeglut's exactly; the proportional one has its
- * letters' shapes with an even spacing, not GLUT's own per letter. */
+/* The stroke fonts are X11's PEX Roman fonts (common/fonts/), built as
+ * GLUT built them: both are freeglut's exactly. */
 void glutBitmapCharacter(void *font, int character);
 void glutBitmapString(void *font, const unsigned char *string);
 int glutBitmapWidth(void *font, int character);
