@@ -61,6 +61,7 @@ add_library(lightlab_runtime STATIC
   ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
   glut_stroke.cpp
   dispatch.cpp
+  gl_errors.cpp
   options.cpp
   glut.cpp
   glut_devices.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 
 namespace ll {
 
@@ -77,9 +78,11 @@ void set_gl_table(const GlTable &table) { gl = table; }
 // ---- what the exported functions note before they call the table
 namespace {
 bool g_inside_begin_end = false;
+bool g_end_closed_begin = false;  // the last glEnd came after an accepted glBegin
 }
 
 bool inside_begin_end() { return g_inside_begin_end; }
+bool last_end_closed_begin() { return g_end_closed_begin; }
 
 // Nothing, for every entry but the two specialised below.
 template <int Entry, typename... Args>
@@ -93,7 +96,47 @@ inline void before<k_Begin, GLenum>(GLenum mode) {
 
 template <>
 inline void before<k_End>() {
+    g_end_closed_begin = g_inside_begin_end;
     g_inside_begin_end = false;
+}
+
+// One argument, as gl_errors.cpp formats it.
+template <typename T> GlArg arg_of(T v) {
+    if constexpr (std::is_pointer_v<T>) return {GlArg::Pointer, 0, 0.0};
+    else if constexpr (std::is_floating_point_v<T>) return {GlArg::Float, 0, static_cast<double>(v)};
+    else return {GlArg::Integer, static_cast<long long>(v), 0.0};
+}
+
+// Calls the table's entry, then (outside glBegin/glEnd) asks the backend for
+// an error and hands it to gl_errors.cpp; glGetError itself answers with the
+// error kept there first.
+template <int Entry, typename R, typename... P>
+struct Checked {
+    const char *name, *params;
+    R(APIENTRY *entry)(P...);
+    template <typename... A>
+    R operator()(A... a) const {
+        if constexpr (Entry == k_GetError) {
+            return g_inside_begin_end ? entry(a...) : take_gl_error();
+        } else if constexpr (std::is_void_v<R>) {
+            entry(a...);
+            check(a...);
+        } else {
+            R r = entry(a...);
+            check(a...);
+            return r;
+        }
+    }
+    template <typename... A>
+    void check(A... a) const {
+        if (g_inside_begin_end) return;
+        const GLenum e = gl.GetError();
+        if (e != GL_NO_ERROR) gl_error_after(name, params, e, {arg_of(a)...});
+    }
+};
+template <int Entry, typename R, typename... P>
+Checked<Entry, R, P...> checked(const char *name, const char *params, R(APIENTRY *entry)(P...)) {
+    return {name, params, entry};
 }
 
 }  // namespace ll
@@ -101,10 +144,10 @@ inline void before<k_End>() {
 // The functions a demo links against: each forwards to the table. Their
 // prototypes are the ones in <GL/gl.h>.
 extern "C" {
-#define LL_GL(ret, name, params, args) \
-    ret APIENTRY gl##name params {          \
-        ll::before<ll::k_##name> args;      \
-        return ll::gl.name args;            \
+#define LL_GL(ret, name, params, args)                                    \
+    ret APIENTRY gl##name params {                                        \
+        ll::before<ll::k_##name> args;                                    \
+        return ll::checked<ll::k_##name>("gl" #name, #params, ll::gl.name) args; \
     }
 #include "gl_entry_points.h"
 #undef LL_GL

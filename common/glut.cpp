@@ -521,6 +521,7 @@ int glutGetModifiers(void) { return g.backend ? g.backend->modifiers() : 0; }
         } catch (const Error &e) {                                            \
             throw Error(e.code, std::string(fn) + ": " + e.what());           \
         }                                                                     \
+        gl_error_from(fn);                                                    \
     })
 
 void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) {

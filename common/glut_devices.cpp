@@ -154,7 +154,7 @@ int glutExtensionSupported(const char *extension) {
 // Every pending GL error, one line each, named as gluErrorString names it.
 void glutReportErrors(void) {
     if (!gl.GetError) return;
-    for (GLenum e; (e = gl.GetError()) != GL_NO_ERROR;)
+    for (GLenum e; (e = take_gl_error()) != GL_NO_ERROR;)
         std::fprintf(stderr, "%s: GL error: %s\n", program_name().c_str(),
                      reinterpret_cast<const char *>(gluErrorString(e)));
 }

@@ -47,6 +47,26 @@ bool exiting_by_lightlab();
 // both): the frame cannot be read back then (glReadPixels is
 // GL_INVALID_OPERATION inside glBegin/glEnd, GL 2.1 §2.6.3).
 bool inside_begin_end();
+// Whether the last glEnd closed a glBegin GL had accepted (gl_errors.cpp
+// tells an error made between the two from a glEnd without its glBegin).
+bool last_end_closed_begin();
+
+// GL errors by name, as they happen (gl_errors.cpp). One argument of a GL
+// call, as the exported function saw it.
+struct GlArg {
+    enum Kind { Integer, Float, Pointer } kind;
+    long long i;
+    double f;
+};
+// After a call that left `error`: keep it for the program's next glGetError,
+// and the first time this function gives this error, one line on stderr.
+void gl_error_after(const char *function, const char *params_text, GLenum error, const std::vector<GlArg> &args);
+// The same for GL work lightlab's GLUT did for `call` ("glutSolidSphere").
+void gl_error_from(const char *call);
+// What the program's glGetError returns: the error kept, else the backend's.
+GLenum take_gl_error();
+// GL's name for an enum ("GL_SHININESS"), from the registry; else hex.
+std::string gl_enum_name(GLenum e);
 
 // Runs `body`; an Error or any other exception becomes die(). Every extern "C"
 // entry point wraps its work in this, so no exception crosses into C code.

@@ -254,10 +254,15 @@ TEST(Conformance, MatchesTheReference) {
 int main(int argc, char **argv) {
     ::testing::InitGoogleTest(&argc, argv);
     if (argc == 2 && std::string(argv[1]) == "gl-errors") {
-        // The errors program: the same lines from every backend, and GL's.
+        // The errors program: the same lines from every backend, and GL's;
+        // and lightlab's report of each error as it happens, on stderr, the
+        // same lines on every backend (gl-errors.reports).
         std::ifstream in(LIGHTLAB_SOURCE_DIR "/tests/conformance/gl-errors.expected");
         std::stringstream expected;
         expected << in.rdbuf();
+        std::ifstream rin(LIGHTLAB_SOURCE_DIR "/tests/conformance/gl-errors.reports");
+        std::stringstream expected_reports;
+        expected_reports << rin.rdbuf();
         int failures = 0;
         const std::string dir = lltest::fresh_dir("conformance/gl-errors");
         for (const char *backend : {"reference", "osmesa", "egl"}) {
@@ -269,6 +274,14 @@ int main(int argc, char **argv) {
             } else if (r.out != expected.str()) {
                 std::printf("FAIL: gl-errors --backend %s printed, where gl-errors.expected has:\n%s\n---\n%s\n", backend,
                             r.out.c_str(), expected.str().c_str());
+                failures++;
+            } else if (std::string reports; [&] {
+                           for (const std::string &l : lltest::lines(r.err))
+                               if (l.find(" from gl") != std::string::npos) reports += l + "\n";
+                           return reports != expected_reports.str();
+                       }()) {
+                std::printf("FAIL: gl-errors --backend %s reported on stderr, where gl-errors.reports has:\n%s\n---\n%s\n",
+                            backend, r.err.c_str(), expected_reports.str().c_str());
                 failures++;
             } else {
                 std::printf("ok: gl-errors --backend %s: %zu lines as expected\n", backend, lltest::lines(r.out).size());
