@@ -65,7 +65,8 @@ void gl_error_after(const char *function, const char *params_text, GLenum error,
 void gl_error_from(const char *call);
 // What the program's glGetError returns: the error kept, else the backend's.
 GLenum take_gl_error();
-// GL's name for an enum ("GL_SHININESS"), from the registry; else hex.
+// GL's name for an enum ("GL_SHININESS"), from the registry (its first
+// name for the value); else 0x and four hex digits.
 std::string gl_enum_name(GLenum e);
 
 // Runs `body`; an Error or any other exception becomes die(). Every extern "C"

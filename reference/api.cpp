@@ -32,15 +32,7 @@ std::string hex(GLenum e) {
     return buf;
 }
 
-std::string enum_name(GLenum e) {
-    switch (e) {
-#define LL_GL_ENUM(value, name) \
-    case value: return name;
-#include "gl_enum_names.h"
-#undef LL_GL_ENUM
-    default: return hex(e);
-    }
-}
+std::string enum_name(GLenum e) { return gl_enum_name(e); }  // the runtime's (common/gl_errors.cpp)
 
 // §2.6.3: most commands are errors between glBegin and glEnd. Without
 // flushing: for the commands Mesa draws buffered vertices for only when
