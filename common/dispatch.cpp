@@ -79,10 +79,16 @@ void set_gl_table(const GlTable &table) { gl = table; }
 namespace {
 bool g_inside_begin_end = false;
 bool g_end_closed_begin = false;  // the last glEnd came after an accepted glBegin
+bool g_flushed = false;           // the program called glFlush or glFinish
 }
 
 bool inside_begin_end() { return g_inside_begin_end; }
 bool last_end_closed_begin() { return g_end_closed_begin; }
+bool take_program_flushed() {
+    const bool f = g_flushed;
+    g_flushed = false;
+    return f;
+}
 
 // Nothing, for every entry but the two specialised below.
 template <int Entry, typename... Args>
@@ -92,6 +98,16 @@ template <>
 inline void before<k_Begin, GLenum>(GLenum mode) {
     // GL accepts GL_POINTS (0) to GL_POLYGON (9), once, outside a pair.
     if (mode <= GL_POLYGON) g_inside_begin_end = true;
+}
+
+template <>
+inline void before<k_Flush>() {
+    g_flushed = true;
+}
+
+template <>
+inline void before<k_Finish>() {
+    g_flushed = true;
 }
 
 template <>

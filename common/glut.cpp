@@ -48,6 +48,7 @@ struct Glut {
     Image frame;
     int close_action = GLUT_ACTION_EXIT;  // glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE)
     bool stroke_join_dots = false;        // glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)
+    int swaps = 0;                        // glutSwapBuffers calls so far
     int cursor = GLUT_CURSOR_INHERIT;
 };
 
@@ -180,6 +181,30 @@ void require_window(const char *function) {
 }
 
 bool stroke_join_dots() { return g.stroke_join_dots; }
+
+void warning(const std::string &what) {
+    if (g.options.quiet) return;
+    std::fprintf(stderr, "%s: warning: %s\n", program_name().c_str(), what.c_str());
+}
+
+// After the display callback drew a frame offscreen: a frame freeglut would
+// not show, said once. Under GLUT_DOUBLE it shows what glutSwapBuffers
+// swaps; under GLUT_SINGLE what glFlush or glFinish (or glutSwapBuffers,
+// which flushes there) sends.
+void check_frame_shown(int swaps_before) {
+    static bool said = false;
+    if (said || g.swaps != swaps_before) return;
+    const bool flushed = take_program_flushed();
+    if (g.request.mode & GLUT_DOUBLE) {
+        said = true;
+        warning("the display callback returned without glutSwapBuffers: under GLUT_DOUBLE freeglut's window "
+                "shows none of this frame (lightlab wrote the back buffer it drew into)");
+    } else if (!flushed) {
+        said = true;
+        warning("the display callback returned without glFlush or glFinish: under GLUT_SINGLE a window may "
+                "show none of this frame (lightlab wrote what was drawn)");
+    }
+}
 
 }  // namespace ll
 
@@ -335,6 +360,7 @@ void glutPostRedisplay(void) { g.redisplay = true; }
 void glutSwapBuffers(void) {
     guarded([] {
         require_window("glutSwapBuffers");
+        g.swaps++;
         capture_frame("glutSwapBuffers");
         g.backend->swap_buffers();
     });
@@ -371,7 +397,10 @@ void glutMainLoop(void) {
             for (int f = 0; f < g.options.frames; f++) {
                 const auto t0 = std::chrono::steady_clock::now();
                 g.captured = f + 1 < g.options.frames;  // read back the last frame only
+                const int swaps_before = g.swaps;
+                take_program_flushed();
                 g.callbacks.display();
+                check_frame_shown(swaps_before);
                 gl.Finish();
                 const auto t1 = std::chrono::steady_clock::now();
                 ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());

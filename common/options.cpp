@@ -78,7 +78,7 @@ void guarded(const std::function<void()> &body) {
 std::string usage_text() {
     std::string backends = join(built_backends(), "|");
     return "usage: " + g_program +
-           " [--backend " + backends + "] [--size WxH] [--output FILE] [--info] [--help]\n"
+           " [--backend " + backends + "] [--size WxH] [--output FILE] [--info] [--quiet] [--help]\n"
            "\n"
            "A lecture program on lightlab's GLUT runtime.\n"
            "\n"
@@ -94,6 +94,7 @@ std::string usage_text() {
            "                  ./<program>.png, in a window the frame is saved and the\n"
            "                  program exits\n"
            "  --info          print the backend, GL vendor, renderer and version to stderr\n"
+           "  --quiet         no warnings on stderr (GL errors are still reported)\n"
            "  --compare BACKEND  also render on BACKEND (in a second process) and compare:\n"
            "                  identical pixels, pixels off > 1 LSB, largest error and where,\n"
            "                  mean, RMS, PSNR; exit 1 beyond the thresholds below\n"
@@ -159,6 +160,8 @@ Options parse_options(int *argcp, char **argv) {
             leave(0);
         } else if (key == "--info") {
             o.info = true;
+        } else if (key == "--quiet") {
+            o.quiet = true;
         } else if (key == "--backend") {
             take_value();
             bool known = false;

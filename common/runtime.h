@@ -50,6 +50,11 @@ bool inside_begin_end();
 // Whether the last glEnd closed a glBegin GL had accepted (gl_errors.cpp
 // tells an error made between the two from a glEnd without its glBegin).
 bool last_end_closed_begin();
+// Whether the program called glFlush or glFinish since the last time this
+// was asked (glut.cpp: a display callback that neither swaps nor flushes).
+bool take_program_flushed();
+// "<program>: warning: <what>" on stderr, unless --quiet.
+void warning(const std::string &what);
 
 // GL errors by name, as they happen (gl_errors.cpp). One argument of a GL
 // call, as the exported function saw it.
@@ -132,6 +137,7 @@ struct Options {
     int width = 0, height = 0;  // 0 = the program's glutInitWindowSize
     std::string output;       // "" = <program>.png offscreen, none in a window
     bool info = false;
+    bool quiet = false;       // --quiet: no warnings (GL errors are still reported)
     // --compare BACKEND: render here and on BACKEND, compare the two images.
     std::string compare_backend;
     std::string diff_path;     // --diff FILE: the error image of --compare

@@ -83,6 +83,37 @@ TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
     }
 }
 
+TEST(Robust, AFrameNotShownIsAWarning) {
+    // A display callback that returns without glutSwapBuffers (GLUT_DOUBLE)
+    // or without glFlush (GLUT_SINGLE): freeglut's window would show none of
+    // it. Every backend writes the frame, exits 0 and says so in one warning
+    // line; --quiet silences it.
+    const std::string dir = lltest::fresh_dir("robust/never-swaps");
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        for (const std::string mode : {"double", "single"}) {
+            SCOPED_TRACE(mode);
+            const std::string out = dir + "/" + backend + "-" + mode + ".png";
+            auto r = lltest::run({lltest::bin("never-swaps"), mode, "--backend", backend, "--output", out}, dir, {}, 30);
+            EXPECT_EQ(r.exit_code, 0) << r.err;
+            expect_one_line(r, "never-swaps",
+                            mode == "double" ? "warning: the display callback returned without glutSwapBuffers: "
+                                               "under GLUT_DOUBLE freeglut's window shows none of this frame"
+                                             : "warning: the display callback returned without glFlush or glFinish: "
+                                               "under GLUT_SINGLE a window may show none of this frame");
+            const ll::Image img = lltest::load(out);
+            int rgb[3];
+            lltest::pixel(img, 32, 32, rgb);  // the yellow square the callback drew
+            EXPECT_EQ(rgb[0], 255);
+            EXPECT_EQ(rgb[2], 51);
+            auto q = lltest::run({lltest::bin("never-swaps"), mode, "--backend", backend, "--quiet", "--output", out},
+                                 dir, {}, 30);
+            EXPECT_EQ(q.exit_code, 0) << q.err;
+            EXPECT_EQ(q.err, "") << "--quiet leaves warnings out";
+        }
+    }
+}
+
 TEST(Robust, FreeglutCallsOffscreen) {
     // freeglut's other callbacks and window calls are accepted offscreen:
     // nothing fires, the frame is written, and the program ends (its own
