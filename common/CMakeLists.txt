@@ -62,6 +62,7 @@ add_library(lightlab_runtime STATIC
   glut_stroke.cpp
   dispatch.cpp
   gl_errors.cpp
+  gl_warnings.cpp
   options.cpp
   glut.cpp
   glut_devices.cpp

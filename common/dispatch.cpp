@@ -116,6 +116,51 @@ inline void before<k_End>() {
     g_inside_begin_end = false;
 }
 
+// What the teaching assistant's warnings watch (gl_warnings.cpp), by entry.
+template <typename T, typename... R> T first_of(T v, R...) { return v; }
+template <typename... A> double arg_f(int i, A... a) {
+    const double v[] = {static_cast<double>(a)...};
+    return v[i];
+}
+template <int Entry, typename... A>
+inline void observe(A... a) {
+    if constexpr (Entry == k_Enable || Entry == k_Disable) {
+        ta_enable(static_cast<GLenum>(first_of(a...)), Entry == k_Enable);
+    } else if constexpr (Entry == k_Normal3b || Entry == k_Normal3bv || Entry == k_Normal3d || Entry == k_Normal3dv ||
+                         Entry == k_Normal3f || Entry == k_Normal3fv || Entry == k_Normal3i || Entry == k_Normal3iv ||
+                         Entry == k_Normal3s || Entry == k_Normal3sv || Entry == k_NormalPointer) {
+        ta_normal_given();
+    } else if constexpr (Entry == k_EnableClientState) {
+        if (static_cast<GLenum>(first_of(a...)) == GL_NORMAL_ARRAY) ta_normal_given();
+    } else if constexpr (Entry == k_MatrixMode) {
+        ta_matrix_mode(static_cast<GLenum>(first_of(a...)));
+    } else if constexpr (Entry == k_LoadIdentity || Entry == k_LoadMatrixf || Entry == k_LoadMatrixd) {
+        ta_load(true);
+    } else if constexpr (Entry == k_Scalef || Entry == k_Scaled) {
+        ta_scale(arg_f(0, a...), arg_f(1, a...), arg_f(2, a...));
+    } else if constexpr (Entry == k_PushMatrix) {
+        ta_push_matrix();
+    } else if constexpr (Entry == k_PopMatrix) {
+        ta_pop_matrix();
+    } else if constexpr (Entry == k_PushAttrib) {
+        ta_push_attrib(static_cast<GLbitfield>(first_of(a...)));
+    } else if constexpr (Entry == k_PopAttrib) {
+        ta_pop_attrib();
+    } else if constexpr (Entry == k_NewList) {
+        ta_new_list(static_cast<GLenum>(arg_f(1, a...)));
+    } else if constexpr (Entry == k_EndList) {
+        ta_end_list();
+    } else if constexpr (Entry == k_CallList || Entry == k_CallLists) {
+        ta_call_list();
+    } else if constexpr (Entry == k_Begin) {
+        if (!g_inside_begin_end && static_cast<GLenum>(first_of(a...)) <= GL_POLYGON) ta_draw(false);
+    } else if constexpr (Entry == k_DrawArrays || Entry == k_DrawElements || Entry == k_Rectd || Entry == k_Rectdv ||
+                         Entry == k_Rectf || Entry == k_Rectfv || Entry == k_Recti || Entry == k_Rectiv ||
+                         Entry == k_Rects || Entry == k_Rectsv) {
+        if (!g_inside_begin_end) ta_draw(false);
+    }
+}
+
 // One argument, as gl_errors.cpp formats it.
 template <typename T> GlArg arg_of(T v) {
     if constexpr (std::is_pointer_v<T>) return {GlArg::Pointer, 0, 0.0};
@@ -162,6 +207,7 @@ Checked<Entry, R, P...> checked(const char *name, const char *params, R(APIENTRY
 extern "C" {
 #define LL_GL(ret, name, params, args)                                    \
     ret APIENTRY gl##name params {                                        \
+        ll::observe<ll::k_##name> args;                                   \
         ll::before<ll::k_##name> args;                                    \
         return ll::checked<ll::k_##name>("gl" #name, #params, ll::gl.name) args; \
     }

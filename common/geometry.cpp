@@ -366,6 +366,7 @@ Mesh wire_torus(GLfloat inner, GLfloat outer, GLint sides, GLint rings) {
 
 void draw(const Mesh &m) {
     if (m.draws.empty()) return;
+    ta_draw(true);  // a solid gives every vertex its normal
     gl.EnableClientState(GL_VERTEX_ARRAY);
     gl.EnableClientState(GL_NORMAL_ARRAY);
     gl.VertexPointer(3, GL_FLOAT, 0, m.vertices.data());

@@ -102,6 +102,7 @@ void gluQuadricTexture(GLUquadric *q, GLboolean texture) {
 // the +z pole (j = 0) to the -z pole (j = stacks).
 void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
     if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
     stacks = std::min(stacks, kMaxSubdivisions);
     if (slices < 2 || stacks < 1 || radius < 0.0) return quadric_error(q, GLU_INVALID_VALUE);
@@ -280,6 +281,7 @@ void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
 // as the sphere's. A cone is a cylinder with a zero radius.
 void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks) {
     if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
     if (slices < 2 || stacks < 1 || base < 0.0 || top < 0.0 || height < 0.0)
         return quadric_error(q, GLU_INVALID_VALUE);
@@ -388,6 +390,7 @@ void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GL
 void gluPartialDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start,
                     GLdouble sweep) {
     if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
     if (slices < 2 || loops < 1 || outer <= 0.0 || inner < 0.0 || inner > outer)
         return quadric_error(q, GLU_INVALID_VALUE);

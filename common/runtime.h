@@ -55,6 +55,22 @@ bool last_end_closed_begin();
 bool take_program_flushed();
 // "<program>: warning: <what>" on stderr, unless --quiet.
 void warning(const std::string &what);
+// The teaching assistant's warnings (gl_warnings.cpp): what the program's
+// calls do to the state they watch, and each draw (`gives_normals`: a GLUT
+// or GLU solid, which gives every vertex a normal).
+void ta_enable(GLenum cap, bool on);
+void ta_normal_given();
+void ta_matrix_mode(GLenum mode);
+void ta_load(bool identity_or_matrix);
+void ta_scale(double x, double y, double z);
+void ta_push_matrix();
+void ta_pop_matrix();
+void ta_push_attrib(GLbitfield mask);
+void ta_pop_attrib();
+void ta_new_list(GLenum mode);
+void ta_end_list();
+void ta_call_list();
+void ta_draw(bool gives_normals);
 
 // GL errors by name, as they happen (gl_errors.cpp). One argument of a GL
 // call, as the exported function saw it.

@@ -235,7 +235,7 @@ add_test(NAME cli.missing-glut-call
 set_tests_properties(cli.missing-glut-call PROPERTIES LABELS cli)
 
 # --- hostile programs: what a program may do to the runtime -------------------
-set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events menu-calls never-swaps)
+set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events menu-calls never-swaps ta-warnings)
 foreach(p ${LIGHTLAB_HOSTILE_PROGRAMS})
   add_executable(${p} hostile/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)

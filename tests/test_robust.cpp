@@ -114,6 +114,37 @@ TEST(Robust, AFrameNotShownIsAWarning) {
     }
 }
 
+TEST(Robust, TeachingAssistantsWarnings) {
+    // Three warnings a teaching assistant would give, each once and alone,
+    // on every backend; none for the scene done right (state in a display
+    // list, glPushAttrib/glPopAttrib) or for a glScalef only compiled; and
+    // --quiet silences them.
+    const std::string dir = lltest::fresh_dir("robust/ta-warnings");
+    const std::pair<const char *, const char *> cases[] = {
+        {"no-light", "warning: GL_LIGHTING is enabled with no light enabled"},
+        {"no-normal", "warning: a lit draw with no normal ever given"},
+        {"scale", "warning: a lit draw under a modelview glScale changed, with neither GL_NORMALIZE nor "
+                  "GL_RESCALE_NORMAL enabled"},
+        {"clean", nullptr},
+        {"compiled", nullptr},
+    };
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        for (const auto &[which, message] : cases) {
+            SCOPED_TRACE(which);
+            auto r = lltest::run({lltest::bin("ta-warnings"), which, "--backend", backend, "--output", dir + "/t.png"},
+                                 dir, {}, 30);
+            EXPECT_EQ(r.exit_code, 0) << r.err;
+            if (message) expect_one_line(r, "ta-warnings", message);
+            else EXPECT_EQ(r.err, "");
+            auto q = lltest::run(
+                {lltest::bin("ta-warnings"), which, "--backend", backend, "--quiet", "--output", dir + "/t.png"}, dir,
+                {}, 30);
+            EXPECT_EQ(q.err, "");
+        }
+    }
+}
+
 TEST(Robust, FreeglutCallsOffscreen) {
     // freeglut's other callbacks and window calls are accepted offscreen:
     // nothing fires, the frame is written, and the program ends (its own

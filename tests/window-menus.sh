@@ -14,7 +14,9 @@
 set -euo pipefail
 bin=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
-"$bin/menu-lab" --backend glfw >"$work/menus.txt" 2>"$work/stderr.txt" &
+# --quiet: the menu's "light off" leaves GL_LIGHTING on with no light, which
+# lightlab warns of; this test is about the menus, whose own lines must be alone.
+"$bin/menu-lab" --backend glfw --quiet >"$work/menus.txt" 2>"$work/stderr.txt" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 win=$(timeout 20 xdotool search --sync --name "^menu lab" | head -1)
