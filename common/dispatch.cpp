@@ -135,7 +135,7 @@ inline void observe(A... a) {
     } else if constexpr (Entry == k_MatrixMode) {
         ta_matrix_mode(static_cast<GLenum>(first_of(a...)));
     } else if constexpr (Entry == k_LoadIdentity || Entry == k_LoadMatrixf || Entry == k_LoadMatrixd) {
-        ta_load(true);
+        ta_load();
     } else if constexpr (Entry == k_Scalef || Entry == k_Scaled) {
         ta_scale(arg_f(0, a...), arg_f(1, a...), arg_f(2, a...));
     } else if constexpr (Entry == k_PushMatrix) {

@@ -22,6 +22,13 @@ namespace {
 GLenum g_pending = GL_NO_ERROR;
 std::set<std::pair<std::string, GLenum>> g_reported;
 
+// Keeps `error` for the program's glGetError (GL keeps the first); true the
+// first time `what` gives it, when it is to be reported.
+bool keep_and_first(const std::string &what, GLenum error) {
+    if (g_pending == GL_NO_ERROR) g_pending = error;
+    return g_reported.insert({what, error}).second;
+}
+
 const char *error_name(GLenum e) {
     switch (e) {
     case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
@@ -153,11 +160,10 @@ std::string why(const std::string &fn, GLenum error, const std::vector<Param> &p
 }  // namespace
 
 void gl_error_after(const char *function, const char *params_text, GLenum error, const std::vector<GlArg> &args) {
-    if (g_pending == GL_NO_ERROR) g_pending = error;
     const std::vector<Param> params = parse_params(params_text);
     const std::string reason = why(function, error, params, args);
     // Once per function, error and reason: the same mistake in a loop is one line.
-    if (!g_reported.insert({std::string(function) + ": " + reason, error}).second) return;
+    if (!keep_and_first(std::string(function) + ": " + reason, error)) return;
     std::string call = std::string(function) + "(";
     for (size_t i = 0; i < args.size(); i++) {
         if (i) call += ", ";
@@ -172,9 +178,7 @@ void gl_error_after(const char *function, const char *params_text, GLenum error,
 void gl_error_from(const char *call) {
     if (!gl.GetError || inside_begin_end()) return;
     const GLenum e = gl.GetError();
-    if (e == GL_NO_ERROR) return;
-    if (g_pending == GL_NO_ERROR) g_pending = e;
-    if (!g_reported.insert({call, e}).second) return;
+    if (e == GL_NO_ERROR || !keep_and_first(call, e)) return;
     const char *name = error_name(e);
     std::fprintf(stderr, "%s: %s from %s (lightlab's GLUT called GL for it)\n", program_name().c_str(),
                  name ? name : gl_enum_name(e).c_str(), call);

@@ -61,10 +61,9 @@ void ta_matrix_mode(GLenum mode) {
     if (!ta().compiling) ta().matrix_mode = mode;
 }
 
-void ta_load(bool identity_or_matrix) {
+void ta_load() {
     TaState &s = ta();
     if (s.compiling || s.matrix_mode != GL_MODELVIEW) return;
-    (void)identity_or_matrix;
     s.scaled = false;  // glLoadIdentity, or a matrix of the program's own: assume no scale
 }
 

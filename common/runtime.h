@@ -61,7 +61,7 @@ void warning(const std::string &what);
 void ta_enable(GLenum cap, bool on);
 void ta_normal_given();
 void ta_matrix_mode(GLenum mode);
-void ta_load(bool identity_or_matrix);
+void ta_load();  // glLoadIdentity or glLoadMatrix
 void ta_scale(double x, double y, double z);
 void ta_push_matrix();
 void ta_pop_matrix();

@@ -127,13 +127,12 @@ void APIENTRY Fogf(GLenum pname, GLfloat v) {
     Fogfv(pname, p);
 }
 
-// The integer forms: a colour maps [−2³¹, 2³¹−1] to [−1, 1] (§2.14.2's
-// rule), the rest converts directly.
+// The integer forms: a colour as int_color converts it, the rest directly.
 void APIENTRY Fogiv(GLenum pname, const GLint *v) {
     if (!v) return;
     GLfloat p[4] = {0, 0, 0, 0};
     if (pname == GL_FOG_COLOR)
-        for (int k = 0; k < 4; k++) p[k] = static_cast<GLfloat>((2.0 * v[k] + 1.0) / 4294967295.0);
+        for (int k = 0; k < 4; k++) p[k] = int_color(v[k]);
     else
         p[0] = static_cast<GLfloat>(v[0]);
     Fogfv(pname, p);

@@ -118,7 +118,7 @@ void APIENTRY Lightiv(GLenum light, GLenum pname, const GLint *v) {
     const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
     const int n = (pname == GL_SPOT_DIRECTION) ? 3 : light_scalar(pname) ? 1 : 4;
     for (int i = 0; i < 4; i++)
-        p[i] = i < n ? (color ? static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0) : static_cast<GLfloat>(v[i])) : 0;
+        p[i] = i < n ? (color ? int_color(v[i]) : static_cast<GLfloat>(v[i])) : 0;
     Lightfv(light, pname, p);
 }
 
@@ -158,7 +158,7 @@ void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
     if (!v) return;
     GLfloat p[4];
     for (int i = 0; i < 4; i++)
-        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0)
+        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? int_color(v[i])
                                                : static_cast<GLfloat>(v[i]);
     LightModelfv(pname, p);
 }
@@ -269,7 +269,7 @@ void APIENTRY Materialiv(GLenum face, GLenum pname, const GLint *v) {
     if (!v) return;
     GLfloat p[4];
     for (int i = 0; i < 4; i++)
-        p[i] = pname == GL_SHININESS ? static_cast<GLfloat>(v[i]) : static_cast<GLfloat>((2.0 * v[i] + 1.0) / 4294967295.0);
+        p[i] = pname == GL_SHININESS ? static_cast<GLfloat>(v[i]) : int_color(v[i]);
     Materialfv(face, pname, p);
 }
 

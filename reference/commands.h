@@ -40,6 +40,10 @@ bool outside_begin_end(Context &c);
 // (quirk scalar-call-vector-pname) false when Mesa's quirk is on, which
 // passes (v, 0, 0, 0) on; else GL_INVALID_ENUM, and true.
 bool scalar_pname_refused(GLenum pname, std::initializer_list<GLenum> scalars, std::initializer_list<GLenum> vectors);
+// §2.14.2: an integer colour parameter (glLightiv, glLightModeliv,
+// glMaterialiv, glFogiv) maps [−2³¹, 2³¹−1] to [−1, 1]: (2c + 1)/(2³² − 1),
+// divided in double.
+inline GLfloat int_color(GLint c) { return static_cast<GLfloat>((2.0 * c + 1.0) / 4294967295.0); }
 
 // A setting that flushes the buffered vertices only when it changes.
 template <class T>

@@ -46,8 +46,7 @@ void offset_vertices(const Context &ctx, WindowVertex w[3], StageOffset how) {
     const float inv_det = 1.0f / (ex * fy - ey * fx);
     const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
     const bool real = how == StageOffset::Real;
-    const float units =
-        real ? static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0)) : 0.0f;
+    const float units = real ? polygon_offset_units(ctx) : 0.0f;
     const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * (real ? ctx.polygon_offset_factor : 0.0f);
     for (int i = 0; i < 3; i++) {
         const float z = w[i].z + zoffset;
@@ -141,8 +140,7 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         if (offset != own && (ctx.polygon_offset_factor != 0.0f || ctx.polygon_offset_units != 0.0f))
             quirk_applied(QuirkId::OffsetFirstTriangle);
     }
-    const StageOffset stage = !(ctx.polygon_offset_fill || ctx.polygon_offset_line || ctx.polygon_offset_point)
-                                  ? StageOffset::None
+    const StageOffset stage = !any_polygon_offset(ctx) ? StageOffset::None
                                   : offset ? StageOffset::Real : StageOffset::Zero;
     if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, stage);
     // The colours: Mesa's two-sided stage takes the back ones only where

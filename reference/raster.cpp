@@ -250,14 +250,12 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     // with an unfilled face is offset in the draw module instead
     // (primitive.cpp offset_vertices).
     float z_offset = 0.0f;
-    const bool any_enable = ctx.polygon_offset_line || ctx.polygon_offset_point;
-    if ((ctx.polygon_offset_fill || (any_enable && quirk(QuirkId::OffsetAnyEnable))) &&
+    if ((ctx.polygon_offset_fill || (any_polygon_offset(ctx) && quirk(QuirkId::OffsetAnyEnable))) &&
         ctx.draw_offset == Context::DrawOffset::Undecided) {
         const float dz01 = v[0]->z - v[1]->z, dz20 = v[2]->z - v[0]->z;
         const float dzdx = std::fabs((dy01 * dz20 - dz01 * dy20) * ooa);
         const float dzdy = std::fabs((dz01 * dx20 - dx01 * dz20) * ooa);
-        const float units = static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
-        z_offset = units + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
+        z_offset = polygon_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
         if (!ctx.polygon_offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
     }
     const ColorPlanes colors = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
