@@ -64,6 +64,8 @@ add_library(lightlab_runtime STATIC
   gl_errors.cpp
   gl_warnings.cpp
   options.cpp
+  parameters.cpp
+  parameter_panel.cpp
   glut.cpp
   glut_devices.cpp
   glut_menu.cpp

@@ -1,8 +1,10 @@
 // The dispatch table and the exported gl* functions, both expanded from the
 // one list in gl_entry_points.h.
+#include "parameters.h"
 #include "runtime.h"
 
 #include <cstdio>
+#include <tuple>
 #include <cstdlib>
 #include <string>
 #include <type_traits>
@@ -161,6 +163,37 @@ inline void observe(A... a) {
     }
 }
 
+// parameters.cpp: after a program's call that set state of the table, the
+// state is noted as used, and an override of it is set again.
+template <size_t I, typename... A> GLenum enum_arg(A... a) {
+    return static_cast<GLenum>(std::get<I>(std::tuple<A...>(a...)));
+}
+template <int Entry, typename... A>
+inline void override_after(A... a) {
+    if constexpr (Entry == k_Lightf || Entry == k_Lighti) {
+        override_after_light(enum_arg<0>(a...), enum_arg<1>(a...), nullptr);
+    } else if constexpr (Entry == k_Lightfv) {
+        override_after_light(enum_arg<0>(a...), enum_arg<1>(a...), std::get<2>(std::tuple<A...>(a...)));
+    } else if constexpr (Entry == k_Lightiv) {
+        const GLint *iv = std::get<2>(std::tuple<A...>(a...));
+        float v[4] = {0, 0, 0, 0};
+        const GLenum pname = enum_arg<1>(a...);
+        if (iv && (pname == GL_POSITION || pname == GL_SPOT_DIRECTION))
+            for (int k = 0; k < (pname == GL_POSITION ? 4 : 3); k++) v[k] = static_cast<float>(iv[k]);
+        override_after_light(enum_arg<0>(a...), pname, iv ? v : nullptr);
+    } else if constexpr (Entry == k_Materialf || Entry == k_Materiali || Entry == k_Materialfv ||
+                         Entry == k_Materialiv) {
+        override_after_material(enum_arg<0>(a...), enum_arg<1>(a...));
+    } else if constexpr (Entry == k_LightModelf || Entry == k_LightModeli || Entry == k_LightModelfv ||
+                         Entry == k_LightModeliv) {
+        override_after_light_model(enum_arg<0>(a...));
+    } else if constexpr (Entry == k_ShadeModel) {
+        override_after_shade_model();
+    } else if constexpr (Entry == k_Enable || Entry == k_Disable) {
+        override_after_capability(enum_arg<0>(a...));
+    }
+}
+
 // One argument, as gl_errors.cpp formats it.
 template <typename T> GlArg arg_of(T v) {
     if constexpr (std::is_pointer_v<T>) return {GlArg::Pointer, 0, 0.0};
@@ -182,6 +215,7 @@ struct Checked {
         } else if constexpr (std::is_void_v<R>) {
             entry(a...);
             check(a...);
+            override_after<Entry>(a...);
         } else {
             R r = entry(a...);
             check(a...);

@@ -6,11 +6,13 @@
 // saved and the program exits.
 #include "compare.h"
 #include "geometry.h"
+#include "parameters.h"
 #include "runtime.h"
 #include "../reference/quirks.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <spawn.h>
@@ -23,7 +25,8 @@ namespace ll {
 namespace {
 
 struct Timer {
-    std::chrono::steady_clock::time_point due;
+    std::chrono::steady_clock::time_point due;  // in a window
+    long long due_ms;                           // offscreen, in virtual milliseconds
     void (*func)(int);
     int value;
 };
@@ -49,6 +52,10 @@ struct Glut {
     int close_action = GLUT_ACTION_EXIT;  // glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE)
     bool stroke_join_dots = false;        // glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)
     int swaps = 0;                        // glutSwapBuffers calls so far
+    // Offscreen the clock is virtual: GLUT_ELAPSED_TIME is this, which
+    // advances only by frames (--frames, --fps) and timers.
+    long long virtual_ms = 0;
+    int frame_index = 0;  // the frame --output's frame number names
     int cursor = GLUT_CURSOR_INHERIT;
 };
 
@@ -90,13 +97,13 @@ void capture_frame(const char *where) {
     if (inside_begin_end())
         throw Error(kRuntimeFailure, std::string(where) +
                                          ": reached between glBegin and glEnd (a glEnd is missing?): GL cannot "
-                                         "read the frame back there, so --output " + g.options.output +
-                                         " is not written");
+                                         "read the frame back there, so --output " +
+                                         frame_file(g.options.output, g.frame_index) + " is not written");
     int w = 0, h = 0;
     g.backend->size(&w, &h);
     g.frame = read_framebuffer(w, h);
     g.captured = true;
-    write_image(g.frame, g.options.output);
+    write_image(g.frame, frame_file(g.options.output, g.frame_index));
     g.written = true;
 }
 
@@ -137,6 +144,7 @@ int run_compare() {
                           other.c_str(), "--size"})
         args.push_back(a);
     args.push_back(std::to_string(w) + "x" + std::to_string(h));
+    for (const std::string &set : o.sets) args.push_back("--set=" + set);
     std::vector<char *> argv;
     for (auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
     argv.push_back(nullptr);
@@ -206,6 +214,76 @@ void check_frame_shown(int swaps_before) {
     }
 }
 
+// The window's parameter panel, over the frame about to be shown.
+void draw_panel_if_open() {
+    if (!g.backend || g.backend->offscreen() || !panel_open()) return;
+    int w = 0, h = 0;
+    g.backend->size(&w, &h);
+    panel_draw(w, h);
+}
+
+// Offscreen timers: each due by virtual time `until`, earliest first (in the
+// order they were set when due together), with the clock at its due time.
+void fire_timers(long long until) {
+    for (long long fired = 0;; fired++) {
+        auto next = g.timers.end();
+        for (auto it = g.timers.begin(); it != g.timers.end(); ++it)
+            if (it->due_ms <= until && (next == g.timers.end() || it->due_ms < next->due_ms)) next = it;
+        if (next == g.timers.end()) return;
+        if (fired == 1000000) {
+            warning("more than a million timer callbacks were due in one frame; the rest wait for the next frame");
+            return;
+        }
+        const Timer t = *next;
+        g.timers.erase(next);
+        g.virtual_ms = std::max(g.virtual_ms, t.due_ms);
+        t.func(t.value);
+    }
+}
+
+// glutMainLoop offscreen: --frames N frames of virtual time, frame k at
+// k/F seconds (--fps F), in freeglut's order within a pass of its loop: the
+// timers that are due, the display callback if a redisplay is pending (the
+// first frame always), then the idle callback. A frame without a display
+// keeps the last image, as a window would. --time displays every frame and
+// reads back only the last.
+void run_offscreen() {
+    reshape_to_window();
+    const Options &o = g.options;
+    std::vector<double> ms;
+    for (int k = 0; k < o.frames && !g.leave; k++) {
+        g.frame_index = k;
+        if (k > 0) {
+            const long long tick = std::llround(k * 1000.0 / o.fps);
+            fire_timers(tick);
+            g.virtual_ms = std::max(g.virtual_ms, tick);
+        }
+        if (g.redisplay || o.time) {
+            g.redisplay = false;
+            const auto t0 = std::chrono::steady_clock::now();
+            g.captured = o.time && k + 1 < o.frames;
+            const int swaps_before = g.swaps;
+            take_program_flushed();
+            g.callbacks.display();
+            check_frame_shown(swaps_before);
+            capture_frame("the end of the display callback");
+            gl.Finish();
+            ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        } else if (g.want_capture && has_frame_number(o.output)) {
+            write_image(g.frame, frame_file(o.output, k));  // no redisplay: the window still shows the last
+        }
+        if (g.callbacks.idle && k + 1 < o.frames) g.callbacks.idle();
+    }
+    if (o.time && ms.size() > 1) {
+        std::vector<double> rest(ms.begin() + 1, ms.end());
+        std::sort(rest.begin(), rest.end());
+        int w = 0, h = 0;
+        g.backend->size(&w, &h);
+        std::fprintf(stderr, "%s: %s %dx%d: median frame %.3f ms over %zu frames (first %.3f ms)\n",
+                     program_name().c_str(), g.backend->name(), w, h, rest[rest.size() / 2], rest.size(), ms[0]);
+    }
+}
+
 }  // namespace ll
 
 using namespace ll;
@@ -215,8 +293,12 @@ extern "C" {
 void glutInit(int *argcp, char **argv) {
     guarded([&] {
         g.options = parse_options(argcp, argv);
+        std::vector<Setting> settings;
+        for (const std::string &text : g.options.sets)
+            for (const Setting &s : parse_setting(text)) settings.push_back(s);
+        set_overrides(settings);
         ref::set_follow_mesa(g.options.reference == "mesa");
-        if (!g.options.output.empty()) check_output_path(g.options.output);
+        if (!g.options.output.empty()) check_output_path(frame_file(g.options.output, 0));
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
         if (!g.initialised) std::atexit(at_exit);
         g.initialised = true;
@@ -258,6 +340,8 @@ int glutCreateWindow(const char *title) {
         g.want_capture = !g.options.output.empty();
         backend->create(r);
         g.backend = std::move(backend);
+        record_given_values(!g.backend->offscreen());  // for the window's parameter panel
+        apply_overrides();
         if (g.options.info) {
             auto str = [](GLenum e) {
                 const GLubyte *s = gl.GetString(e);
@@ -352,7 +436,10 @@ void glutSetOption(GLenum what, int value) {
 
 void glutTimerFunc(unsigned int millis, void (*func)(int), int value) {
     if (!func) return;
-    g.timers.push_back({std::chrono::steady_clock::now() + std::chrono::milliseconds(millis), func, value});
+    // Offscreen a timer of 0 ms is due a millisecond later: in virtual time
+    // one that sets itself again would otherwise never let the clock move.
+    g.timers.push_back({std::chrono::steady_clock::now() + std::chrono::milliseconds(millis),
+                        g.virtual_ms + std::max<long long>(millis, 1), func, value});
 }
 
 void glutPostRedisplay(void) { g.redisplay = true; }
@@ -362,6 +449,7 @@ void glutSwapBuffers(void) {
         require_window("glutSwapBuffers");
         g.swaps++;
         capture_frame("glutSwapBuffers");
+        draw_panel_if_open();
         g.backend->swap_buffers();
     });
 }
@@ -390,31 +478,7 @@ void glutMainLoop(void) {
                         "glutMainLoop: no display callback registered (call glutDisplayFunc first)");
         g.in_main_loop = true;
         if (g.backend->offscreen()) {
-            reshape_to_window();
-            // --frames N: N frames in this process; the first is a warm-up
-            // (shader compilation on Mesa), the median of the rest is printed.
-            std::vector<double> ms;
-            for (int f = 0; f < g.options.frames; f++) {
-                const auto t0 = std::chrono::steady_clock::now();
-                g.captured = f + 1 < g.options.frames;  // read back the last frame only
-                const int swaps_before = g.swaps;
-                take_program_flushed();
-                g.callbacks.display();
-                check_frame_shown(swaps_before);
-                gl.Finish();
-                const auto t1 = std::chrono::steady_clock::now();
-                ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-            }
-            if (g.options.frames > 1) {
-                std::vector<double> rest(ms.begin() + 1, ms.end());
-                std::sort(rest.begin(), rest.end());
-                int w = 0, h = 0;
-                g.backend->size(&w, &h);
-                std::fprintf(stderr, "%s: %s %dx%d: median frame %.3f ms over %zu frames (first %.3f ms)\n",
-                             program_name().c_str(), g.backend->name(), w, h, rest[rest.size() / 2],
-                             rest.size(), ms[0]);
-            }
-            finish_frame();
+            run_offscreen();
             int status = 0;
             if (!g.options.compare_backend.empty()) status = run_compare();
             leave(status);
@@ -423,6 +487,10 @@ void glutMainLoop(void) {
         Callbacks cb = g.callbacks;
         g.backend->run_loop(cb, g.redisplay, g.leave, [](bool displayed) {
             if (g.want_capture) return displayed && finish_frame();
+            if (displayed && !(g.request.mode & GLUT_DOUBLE) && panel_open()) {
+                draw_panel_if_open();  // a single-buffered window shows what is flushed
+                gl.Flush();
+            }
             {
                 // Fire due timers between frames.
                 auto now = std::chrono::steady_clock::now();
@@ -478,7 +546,7 @@ int glutGet(GLenum what) {
         // Offscreen the clock is virtual and stands at 0: a frame that
         // depends on the time is the same image on every run (a window has
         // the real milliseconds since glutInit).
-        if (g.backend && g.backend->offscreen()) return 0;
+        if (g.backend && g.backend->offscreen()) return static_cast<int>(g.virtual_ms);
         return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(
                                     std::chrono::steady_clock::now() - g.start)
                                     .count());

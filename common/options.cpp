@@ -78,7 +78,7 @@ void guarded(const std::function<void()> &body) {
 std::string usage_text() {
     std::string backends = join(built_backends(), "|");
     return "usage: " + g_program +
-           " [--backend " + backends + "] [--size WxH] [--output FILE] [--info] [--quiet] [--help]\n"
+           " [--backend " + backends + "] [--size WxH] [--output FILE] [--set NAME=VALUE] [--info] [--quiet] [--help]\n"
            "\n"
            "A lecture program on lightlab's GLUT runtime.\n"
            "\n"
@@ -102,11 +102,21 @@ std::string usage_text() {
            "                  1 LSB, red more)\n"
            "  --fail LSB, --fail-percent P   with --compare: allow P% of the pixels to be\n"
            "                  off by more than LSB (defaults 0 and 0: identical)\n"
-           "  --frames N      offscreen: render N frames in this process and print the\n"
-           "                  median time per frame (the first is a warm-up)\n"
+           "  --frames N      offscreen: run N frames of virtual time (GLUT_ELAPSED_TIME\n"
+           "                  starts at 0), with the program's timers, idle callback\n"
+           "                  and glutPostRedisplay; --output writes the last frame, or\n"
+           "                  every frame when its name has a frame number (frame-%03d.png)\n"
+           "  --fps F         the virtual frame rate of --frames (default 30)\n"
+           "  --time          display every frame and print the median time of a frame\n"
+           "                  (the first is a warm-up)\n"
            "  --reference mesa|spec  the reference backend copies where Mesa departs from\n"
            "                  GL 2.1 (mesa, the default: the quirk table in the README)\n"
            "                  or follows the specification there (spec)\n"
+           "  --set NAME=VALUE  override GL state the program sets (repeatable), e.g.\n"
+           "                  GL_LIGHT1.GL_SPOT_CUTOFF=30, GL_FRONT.GL_SHININESS=10,\n"
+           "                  GL_LIGHT0.GL_DIFFUSE=1,0,0,1, GL_LIGHT_MODEL_AMBIENT=0.5,0.5,0.5,1,\n"
+           "                  GL_SHADE_MODEL=GL_SMOOTH, GL_LIGHT2=off; case-insensitive,\n"
+           "                  GL_ optional (light1.spot_cutoff=30); every name in the README\n"
            "  --help          print this and exit\n"
            "\n"
            "Mesa's driver: GALLIUM_DRIVER=llvmpipe (default) or GALLIUM_DRIVER=softpipe.\n"
@@ -210,15 +220,27 @@ Options parse_options(int *argcp, char **argv) {
                 throw Error(kUsageError, "--reference " + value +
                                              ": mesa (copy Mesa's departures from GL 2.1) or spec (follow GL 2.1)");
             o.reference = value;
+        } else if (key == "--set") {
+            take_value();
+            o.sets.push_back(value);
         } else if (key == "--frames") {
             take_value();
             const double f = parse_number(key, value, 1, 100000);
             if (f != static_cast<int>(f)) throw Error(kUsageError, "--frames " + value + ": not a whole number");
             o.frames = static_cast<int>(f);
+        } else if (key == "--fps") {
+            take_value();
+            o.fps = parse_number(key, value, 1, 1000);
+        } else if (key == "--time") {
+            o.time = true;
         } else {
             throw Error(kUsageError, arg + ": unknown option (see --help)");
         }
     }
+    if (!o.output.empty()) frame_file(o.output, 0);  // a malformed frame number is a usage error
+    if (!o.compare_backend.empty() && (o.frames > 1 || has_frame_number(o.output)))
+        throw Error(kUsageError, "--compare " + o.compare_backend + ": compares one frame (leave out --frames and "
+                                 "the frame number of --output)");
     if (!o.diff_path.empty() && o.compare_backend.empty())
         throw Error(kUsageError, "--diff " + o.diff_path + ": only with --compare BACKEND");
     for (char *a : rest) o.program_args.push_back(a);
@@ -226,6 +248,63 @@ Options parse_options(int *argcp, char **argv) {
     if (static_cast<int>(rest.size()) < *argcp) argv[rest.size()] = nullptr;
     *argcp = static_cast<int>(rest.size());
     return o;
+}
+
+namespace {
+// Where `path` has its frame number: a printf conversion %d or %0Nd (N at
+// most 9), found by scanning; "%%" is a percent sign. Throws for any other
+// conversion, and for two. npos when there is none.
+size_t frame_number_at(const std::string &path, size_t *length, int *width) {
+    size_t at = std::string::npos;
+    for (size_t i = 0; i < path.size(); i++) {
+        if (path[i] != '%') continue;
+        if (i + 1 < path.size() && path[i + 1] == '%') {
+            i++;
+            continue;
+        }
+        size_t j = i + 1;  // %d, or %0Nd with N from 1 to 9
+        int w = 0;
+        if (j + 2 < path.size() && path[j] == '0' && path[j + 1] >= '1' && path[j + 1] <= '9') {
+            w = path[j + 1] - '0';
+            j += 2;
+        }
+        if (j >= path.size() || path[j] != 'd')
+            throw Error(kUsageError, "--output " + path + ": a '%' starts the frame number, which is %d or %03d "
+                                     "(write %% for a percent sign)");
+        if (at != std::string::npos)
+            throw Error(kUsageError, "--output " + path + ": two frame numbers; give one (%d or %03d)");
+        at = i;
+        *length = j + 1 - i;
+        *width = w;
+        i = j;
+    }
+    return at;
+}
+
+std::string percent_signs(const std::string &s) {
+    std::string out;
+    for (size_t i = 0; i < s.size(); i++) {
+        out += s[i];
+        if (s[i] == '%' && i + 1 < s.size() && s[i + 1] == '%') i++;
+    }
+    return out;
+}
+}  // namespace
+
+bool has_frame_number(const std::string &path) {
+    size_t length = 0;
+    int width = 0;
+    return frame_number_at(path, &length, &width) != std::string::npos;
+}
+
+std::string frame_file(const std::string &path, int k) {
+    size_t length = 0;
+    int width = 0;
+    const size_t at = frame_number_at(path, &length, &width);
+    if (at == std::string::npos) return percent_signs(path);
+    std::string n = std::to_string(k);
+    if (static_cast<int>(n.size()) < width) n.insert(0, width - n.size(), '0');
+    return percent_signs(path.substr(0, at)) + n + percent_signs(path.substr(at + length));
 }
 
 void check_output_path(const std::string &path, const std::string &option) {

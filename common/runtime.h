@@ -121,6 +121,16 @@ void menu_in_use(bool in_use, int x, int y);
 // with `id` the current menu.
 void menu_choose(int id, int value);
 
+// ---------------------------------------------------------------- the parameter panel
+// A window's panel of the program's GL parameters (parameter_panel.cpp):
+// F1 toggles it; while it is open the window backend gives it the keys
+// below and no key to the program.
+enum class PanelKey { Toggle, Up, Down, Left, Right, Reset, Print, Close };
+bool panel_open();
+void panel_key(PanelKey key);
+// Drawn over the frame just before it is shown, in state of its own.
+void panel_draw(int width, int height);
+
 // How far a GLUT bitmap font reaches below its baseline, in pixels.
 int bitmap_font_descent(void *font);
 
@@ -159,8 +169,11 @@ struct Options {
     std::string diff_path;     // --diff FILE: the error image of --compare
     int fail_lsb = 0;          // --fail LSB
     double fail_percent = 0;   // --fail-percent P
-    int frames = 1;            // --frames N: render N frames, print their times
+    int frames = 1;            // --frames N: offscreen, N frames of virtual time
+    double fps = 30;           // --fps F: the virtual frame rate of --frames
+    bool time = false;         // --time: display every frame and print the median frame time
     std::string reference = "mesa";  // --reference mesa|spec: the reference's quirks on or off
+    std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 
@@ -172,6 +185,11 @@ std::string usage_text();
 // The number `text` given to option `opt`, which must lie in [lo, hi];
 // throws Error(kUsageError) with a sentence otherwise.
 double parse_number(const std::string &opt, const std::string &text, double lo, double hi);
+
+// --output with a frame number ("frame-%03d.png"): every frame to its own
+// file. frame_file() puts frame k's number in; a path without one is itself.
+bool has_frame_number(const std::string &path);
+std::string frame_file(const std::string &path, int k);
 
 // Checks that `path` can be written as an image: a known extension and a
 // directory that exists and is writable. Throws Error otherwise, its

@@ -153,6 +153,56 @@ foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
 endforeach()
 
+# --- --set against the same change made in the source -------------------------
+# tests/set/cases.txt: each case's changed program is built from its
+# program's source (make-case.cmake), set-<case>: a demo, a textbook
+# program or a conformance program.
+set(LIGHTLAB_SET_CASES_FILE ${CMAKE_CURRENT_SOURCE_DIR}/set/cases.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${LIGHTLAB_SET_CASES_FILE})
+file(READ ${LIGHTLAB_SET_CASES_FILE} set_cases)
+string(REPLACE ";" "<semicolon>" set_cases "${set_cases}")
+string(REGEX MATCHALL "[^\n]+" set_cases "${set_cases}")
+get_property(set_demo_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
+get_property(set_demo_sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
+set(LIGHTLAB_SET_TARGETS "")
+foreach(line IN LISTS set_cases)
+  if(line MATCHES "^#")
+    continue()
+  endif()
+  if(NOT line MATCHES "^([a-z0-9-]+) \\| ([a-z0-9-]+) \\| ")
+    message(FATAL_ERROR "${LIGHTLAB_SET_CASES_FILE}: not 'name | program | --set | from | to': ${line}")
+  endif()
+  set(case ${CMAKE_MATCH_1})
+  set(program ${CMAKE_MATCH_2})
+  list(FIND set_demo_names ${program} at)
+  if(at GREATER_EQUAL 0)
+    list(GET set_demo_sources ${at} source)
+  elseif(program IN_LIST LIGHTLAB_TEXTBOOK_PROGRAMS)
+    set(source ${CMAKE_CURRENT_SOURCE_DIR}/textbook/${program}.c)
+  elseif(program IN_LIST LIGHTLAB_CONFORMANCE_PROGRAMS)
+    set(source ${CMAKE_CURRENT_SOURCE_DIR}/conformance/${program}.c)
+  else()
+    message(FATAL_ERROR "${LIGHTLAB_SET_CASES_FILE}: case ${case}: ${program} is neither a registered demo nor a "
+                        "textbook or conformance program")
+  endif()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/set/${case}.c)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DCASES=${LIGHTLAB_SET_CASES_FILE} -DNAME=${case} -DSOURCE=${source} -DOUT=${out}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake
+    DEPENDS ${LIGHTLAB_SET_CASES_FILE} ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake ${source}
+    COMMENT "The ${case} case of --set: its program's source, changed")
+  add_executable(set-${case} ${out})
+  target_link_libraries(set-${case} PRIVATE lightlab::runtime m)
+  list(APPEND LIGHTLAB_SET_TARGETS set-${case})
+endforeach()
+add_executable(test_set test_set.cpp)
+target_link_libraries(test_set PRIVATE lltest_support GTest::gtest_main)
+target_compile_definitions(test_set PRIVATE LIGHTLAB_SET_CASES="${LIGHTLAB_SET_CASES_FILE}")
+add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_TEXTBOOK_PROGRAMS}
+                 ${LIGHTLAB_CONFORMANCE_PROGRAMS})
+add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
+set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
+
 # --- conformance: every program on Mesa against the reference ----------------
 add_executable(test_conformance test_conformance.cpp)
 target_link_libraries(test_conformance PRIVATE lltest_support)
@@ -236,7 +286,7 @@ add_test(NAME cli.missing-glut-call
 set_tests_properties(cli.missing-glut-call PROPERTIES LABELS cli)
 
 # --- hostile programs: what a program may do to the runtime -------------------
-set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour freeglut-events menu-calls never-swaps ta-warnings)
+set(LIGHTLAB_HOSTILE_PROGRAMS exit-in-display exit-after-swap missing-glend clock-colour animated freeglut-events menu-calls never-swaps ta-warnings)
 foreach(p ${LIGHTLAB_HOSTILE_PROGRAMS})
   add_executable(${p} hostile/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -261,6 +311,13 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
            COMMAND ${XVFB_MENUS} ${CMAKE_CURRENT_SOURCE_DIR}/window-menus.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-menus)
   set_tests_properties(window.menus PROPERTIES LABELS demo)
+  # The parameter panel (F1): keys sent, the window read back, compared with
+  # the headless render of the --set line it prints.
+  lightlab_xvfb(XVFB_PANEL)
+  add_test(NAME window.panel
+           COMMAND ${XVFB_PANEL} ${CMAKE_CURRENT_SOURCE_DIR}/window-panel.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_BINARY_DIR}/test-output/window-panel)
+  set_tests_properties(window.panel PROPERTIES LABELS demo)
 endif()
 add_executable(test_robust test_robust.cpp)
 target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_main)

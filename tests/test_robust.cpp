@@ -23,6 +23,7 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -181,6 +182,83 @@ TEST(Robust, OffscreenTimeIsVirtual) {
             for (unsigned char v : img.rgb) lit += v != 0;
             EXPECT_EQ(lit, 0) << out << ": the clock was not at 0";
         }
+    }
+}
+
+// Virtual time offscreen (issue 8, item 4): frame k of --frames N is at
+// k/F seconds; in each frame freeglut's order: the timers due (each at its
+// due time), the display callback when a redisplay is pending, then idle.
+// animated's timer (every 50 ms) moves a square and posts a redisplay.
+TEST(VirtualTime, TimersIdleAndFramesInGlutsOrder) {
+    const std::string dir = lltest::fresh_dir("robust/animated");
+    const std::string expected =
+        "display at 0\nidle 1 at 0\n"
+        "timer 1 at 50\ntimer 2 at 100\ndisplay at 100\nidle 2 at 100\n"
+        "timer 3 at 150\ntimer 4 at 200\ndisplay at 200\nidle 3 at 200\n"
+        "timer 5 at 250\ntimer 6 at 300\ndisplay at 300\nidle 4 at 300\n"
+        "timer 7 at 350\ntimer 8 at 400\ndisplay at 400\n";
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        std::vector<std::string> first;
+        for (int run = 0; run < 2; run++) {
+            const std::string sub = dir + "/" + backend + std::to_string(run);
+            mkdir(sub.c_str(), 0755);
+            auto r = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "5", "--fps", "10",
+                                  "--output", sub + "/frame-%03d.png"});
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+            EXPECT_EQ(r.out, expected);
+            EXPECT_EQ(r.err, "");
+            std::vector<std::string> files = lltest::list_dir(sub);
+            std::sort(files.begin(), files.end());
+            ASSERT_EQ(files, (std::vector<std::string>{"frame-000.png", "frame-001.png", "frame-002.png",
+                                                       "frame-003.png", "frame-004.png"}));
+            std::vector<std::string> bytes;
+            for (int k = 0; k < 5; k++) {
+                const std::string f = sub + "/" + files[k];
+                bytes.push_back(lltest::slurp(f));
+                // The square, 8 pixels wide, starts at x = 0 in frame 0 and
+                // moves 4 pixels a timer: 2 timers a frame.
+                const ll::Image img = lltest::load(f);
+                int rgb[3];
+                lltest::pixel(img, 8 * k + 4, 16, rgb);
+                EXPECT_EQ(rgb[0], 255) << f << ": no square at x = " << 8 * k + 4;
+                lltest::pixel(img, 8 * k + 12, 16, rgb);
+                EXPECT_EQ(rgb[0], 0) << f << ": the square is wider than it is";
+                if (k > 0) {
+                    lltest::pixel(img, 8 * k - 4, 16, rgb);
+                    EXPECT_EQ(rgb[0], 0) << f << ": the square did not move";
+                }
+            }
+            if (run == 0) first = bytes;
+            else EXPECT_EQ(bytes, first) << "a second run gave other bytes";
+        }
+    }
+}
+
+// Without a frame number --output holds the last frame; a program that
+// posts no redisplay keeps its first image in every frame, as a window
+// keeps showing it; the clock still runs for its timers.
+TEST(VirtualTime, TheLastFrameAndNoRedisplay) {
+    const std::string dir = lltest::fresh_dir("robust/animated-last");
+    for (const std::string backend : {"osmesa", "reference"}) {
+        SCOPED_TRACE(backend);
+        auto last = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "5", "--fps", "10",
+                                 "--output", dir + "/last.png"});
+        ASSERT_EQ(last.exit_code, 0) << last.err;
+        auto fourth = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "5", "--fps", "10",
+                                   "--output", dir + "/f%d.png"});
+        ASSERT_EQ(fourth.exit_code, 0) << fourth.err;
+        EXPECT_EQ(lltest::slurp(dir + "/last.png"), lltest::slurp(dir + "/f4.png"));
+        auto still = lltest::run({lltest::bin("animated"), "still", "--backend", backend, "--frames", "3", "--fps",
+                                  "10", "--output", dir + "/still%d.png"});
+        ASSERT_EQ(still.exit_code, 0) << still.err;
+        EXPECT_EQ(still.out, "display at 0\nidle 1 at 0\ntimer 1 at 50\ntimer 2 at 100\nidle 2 at 100\n"
+                             "timer 3 at 150\ntimer 4 at 200\n");
+        EXPECT_EQ(lltest::slurp(dir + "/still0.png"), lltest::slurp(dir + "/still2.png"));
+        EXPECT_EQ(lltest::slurp(dir + "/still0.png"), lltest::slurp(dir + "/f0.png"));
+        for (const char *f : {"/last.png", "/f0.png", "/f1.png", "/f2.png", "/f3.png", "/f4.png", "/still0.png",
+                              "/still1.png", "/still2.png"})
+            unlink((dir + f).c_str());
     }
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 namespace ll {
 namespace {
@@ -241,6 +242,27 @@ private:
         GlfwBackend *b = self(w);
         if (!b->cb_) return;
         b->set_modifiers(mods);
+        // F1 opens and closes the parameter panel; while it is open its
+        // keys are the panel's, and no key (nor its release) reaches the program.
+        if (key == GLFW_KEY_F1 || panel_open() || b->panel_keys_.count(key)) {
+            if (action == GLFW_RELEASE) {
+                b->panel_keys_.erase(key);
+                return;
+            }
+            b->panel_keys_.insert(key);
+            switch (key) {
+            case GLFW_KEY_F1: if (action == GLFW_PRESS) panel_key(PanelKey::Toggle); break;
+            case GLFW_KEY_ESCAPE: panel_key(PanelKey::Close); break;
+            case GLFW_KEY_UP: panel_key(PanelKey::Up); break;
+            case GLFW_KEY_DOWN: panel_key(PanelKey::Down); break;
+            case GLFW_KEY_LEFT: panel_key(PanelKey::Left); break;
+            case GLFW_KEY_RIGHT: panel_key(PanelKey::Right); break;
+            case GLFW_KEY_R: if (action == GLFW_PRESS) panel_key(PanelKey::Reset); break;
+            case GLFW_KEY_P: if (action == GLFW_PRESS) panel_key(PanelKey::Print); break;
+            default: break;
+            }
+            return;
+        }
         b->repeat_ = action == GLFW_REPEAT;
         if (b->repeat_ && b->cb_->ignore_key_repeat) return;
         int x, y;
@@ -271,6 +293,7 @@ private:
     static void on_char(GLFWwindow *w, unsigned int codepoint) {
         GlfwBackend *b = self(w);
         if (codepoint >= 256) return;
+        if (panel_open() || !b->panel_keys_.empty()) return;  // the panel's key typed it
         if (b->repeat_ && b->cb_ && b->cb_->ignore_key_repeat) return;
         if (b->menus_->open()) return;
         b->typed_[b->last_key_] = static_cast<int>(codepoint);  // for its release
@@ -350,6 +373,7 @@ private:
     bool shown_ = false, closed_ = false, repeat_ = false;
     int last_key_ = 0;
     std::map<int, int> typed_;  // GLFW key -> the character its press typed
+    std::set<int> panel_keys_;  // keys pressed for the parameter panel, not yet released
     GLFWcursor *cursor_ = nullptr;
     int saved_x_ = 0, saved_y_ = 0, saved_w_ = 0, saved_h_ = 0;  // before full screen
 };

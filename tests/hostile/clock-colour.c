@@ -1,7 +1,7 @@
 /*
  * clock-colour: a program whose frame depends on the clock, as animations
  * do: it waits 50 ms, then clears to a grey of glutGet(GLUT_ELAPSED_TIME).
- * Offscreen the clock is virtual and stands at 0, so every run writes the
+ * Offscreen the clock is virtual and the one frame is at 0, so every run writes the
  * same black image (tests/test_robust.cpp, OffscreenTimeIsVirtual).
  */
 #include <lightlab/glut.h>

@@ -1,8 +1,9 @@
 /*
- * xshot OUT.png [X Y]...: the whole screen of $DISPLAY as a PNG, for tests
- * that drive a window (a menu has windows of its own, so reading the
- * program's framebuffer would not show it), and the colour of each screen
- * pixel (X, Y) asked for, one "X Y R G B" line each on stdout.
+ * xshot [--crop X Y W H] OUT.png [X Y]...: the whole screen of $DISPLAY
+ * (or the W x H rectangle at X, Y: a window) as a PNG, for tests that drive
+ * a window (a menu has windows of its own, so reading the program's
+ * framebuffer would not show it), and the colour of each screen pixel
+ * (X, Y) asked for, one "X Y R G B" line each on stdout.
  */
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -10,11 +11,18 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int main(int argc, char **argv)
 {
+    int cx = 0, cy = 0, cw = -1, ch = -1;
+    if (argc >= 6 && strcmp(argv[1], "--crop") == 0) {
+        cx = atoi(argv[2]), cy = atoi(argv[3]), cw = atoi(argv[4]), ch = atoi(argv[5]);
+        argv += 5;
+        argc -= 5;
+    }
     if (argc < 2 || argc % 2 != 0) {
-        fprintf(stderr, "usage: xshot OUT.png [X Y]...\n");
+        fprintf(stderr, "usage: xshot [--crop X Y W H] OUT.png [X Y]...\n");
         return 2;
     }
     Display *d = XOpenDisplay(NULL);
@@ -30,6 +38,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "xshot: cannot read the screen\n");
         return 1;
     }
+    if (cw < 0) cw = a.width, ch = a.height;
+    if (cx < 0 || cy < 0 || cw < 1 || ch < 1 || cx + cw > a.width || cy + ch > a.height) {
+        fprintf(stderr, "xshot: --crop %d %d %d %d: not inside the %dx%d screen\n", cx, cy, cw, ch, a.width, a.height);
+        return 2;
+    }
     FILE *f = fopen(argv[1], "wb");
     if (!f) {
         fprintf(stderr, "xshot: %s: cannot write it\n", argv[1]);
@@ -38,13 +51,13 @@ int main(int argc, char **argv)
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     png_infop info = png_create_info_struct(png);
     png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)a.width, (png_uint_32)a.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+    png_set_IHDR(png, info, (png_uint_32)cw, (png_uint_32)ch, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
-    unsigned char *row = malloc((size_t)a.width * 3);
-    for (int y = 0; y < a.height; y++) {
-        for (int x = 0; x < a.width; x++) {
-            unsigned long p = XGetPixel(img, x, y);
+    unsigned char *row = malloc((size_t)cw * 3);
+    for (int y = 0; y < ch; y++) {
+        for (int x = 0; x < cw; x++) {
+            unsigned long p = XGetPixel(img, cx + x, cy + y);
             row[3 * x] = (unsigned char)((p & img->red_mask) >> 16);
             row[3 * x + 1] = (unsigned char)((p & img->green_mask) >> 8);
             row[3 * x + 2] = (unsigned char)(p & img->blue_mask);
