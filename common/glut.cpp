@@ -56,6 +56,9 @@ struct Glut {
     // advances only by frames (--frames, --fps) and timers.
     long long virtual_ms = 0;
     int frame_index = 0;  // the frame --output's frame number names
+    // --frames N with a .gif --output: the frames, kept for one animation.
+    bool animation = false;
+    std::vector<Image> frames;
     int cursor = GLUT_CURSOR_INHERIT;
 };
 
@@ -103,6 +106,7 @@ void capture_frame(const char *where) {
     g.backend->size(&w, &h);
     g.frame = read_framebuffer(w, h);
     g.captured = true;
+    if (g.animation) return;  // run_offscreen keeps it, and writes them all at the end
     write_image(g.frame, frame_file(g.options.output, g.frame_index));
     g.written = true;
 }
@@ -121,6 +125,13 @@ bool finish_frame() {
 void at_exit() {
     if (exiting_by_lightlab() || !g.in_main_loop || !g.want_capture || g.written) return;
     std::fflush(stdout);
+    if (g.animation) {
+        std::fprintf(stderr, "%s: --output %s: not written: the program called exit() at frame %d of the %d "
+                             "the animation has\n",
+                     program_name().c_str(), g.options.output.c_str(), g.frame_index, g.options.frames);
+        std::fflush(stderr);
+        _exit(kRuntimeFailure);
+    }
     std::fprintf(stderr,
                  "%s: --output %s: not written: the program called exit() before its first frame was "
                  "complete (at glutSwapBuffers, or at the end of the display callback when GLUT_SINGLE)\n",
@@ -269,10 +280,15 @@ void run_offscreen() {
             capture_frame("the end of the display callback");
             gl.Finish();
             ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        } else if (g.want_capture && has_frame_number(o.output)) {
+        } else if (g.want_capture && has_frame_number(o.output) && !g.animation) {
             write_image(g.frame, frame_file(o.output, k));  // no redisplay: the window still shows the last
         }
+        if (g.animation) g.frames.push_back(g.frame);  // displayed now, or the last one again
         if (g.callbacks.idle && k + 1 < o.frames) g.callbacks.idle();
+    }
+    if (g.animation && !g.frames.empty()) {
+        write_animation(g.frames, o.output, o.fps);
+        g.written = true;
     }
     if (o.time && ms.size() > 1) {
         std::vector<double> rest(ms.begin() + 1, ms.end());
@@ -338,6 +354,9 @@ int glutCreateWindow(const char *title) {
             check_output_path(g.options.output);
         }
         g.want_capture = !g.options.output.empty();
+        // An animated GIF: every frame into one file (offscreen, more than one frame).
+        g.animation = g.want_capture && backend->offscreen() && g.options.frames > 1 && !g.options.time &&
+                      !has_frame_number(g.options.output) && image_extension(g.options.output) == "gif";
         backend->create(r);
         g.backend = std::move(backend);
         record_given_values(!g.backend->offscreen());  // for the window's parameter panel

@@ -361,6 +361,31 @@ void write_image(const Image &image, const std::string &path, const std::string 
     tmp.commit(target);
 }
 
+void write_animation(const std::vector<Image> &frames, const std::string &path, double fps,
+                     const std::string &option) {
+    const std::string what = option + " " + path;
+    const std::string target = resolve_output_path(path);
+    const LightlabOiioApi &api = oiio(what);
+    const int w = frames.at(0).width, h = frames.at(0).height;
+    std::vector<unsigned char> all;
+    all.reserve(frames.size() * frames[0].rgb.size());
+    for (const Image &f : frames) all.insert(all.end(), f.rgb.begin(), f.rgb.end());
+    TempFile tmp(target, what);
+    char why[1024] = "";
+    if (!api.write_frames_rgb8(tmp.path().c_str(), path.c_str(), w, h, static_cast<int>(frames.size()), all.data(),
+                               fps, why, sizeof why))
+        tmp.fail(why[0] ? why : std::strerror(errno));
+    // OpenImageIO's writers write files unchecked: read the first frame back.
+    int rw = 0, rh = 0;
+    unsigned char *back = nullptr;
+    if (!api.read_rgb8(tmp.path().c_str(), &rw, &rh, &back, why, sizeof why))
+        tmp.fail(std::string("the file written does not read back: ") + why);
+    std::free(back);
+    if (rw != w || rh != h) tmp.fail("the file written does not read back at its size");
+    tmp.finish(nullptr, 0);
+    tmp.commit(target);
+}
+
 Image read_image(const std::string &path) {
     Image img;
     std::string why;

@@ -19,6 +19,12 @@ struct Image {
     std::vector<unsigned char> rgb;
 };
 
+// Writes `frames` (all of one size) as one animation at `fps` frames a
+// second to `path`, whose format must hold several images (.gif), as
+// write_image writes: a temporary name, then renamed. Throws Error.
+void write_animation(const std::vector<Image> &frames, const std::string &path, double fps,
+                     const std::string &option = "--output");
+
 // Reads the current read buffer (w x h at the origin) as an Image, turning
 // GL's bottom-up rows into top-row-first.
 Image read_framebuffer(int width, int height);

@@ -153,6 +153,45 @@ int write_rgb8(const char *path, const char *format_path, int w, int h, const un
     }
 }
 
+int write_frames_rgb8(const char *path, const char *format_path, int w, int h, int frames, const unsigned char *rgb,
+                      double fps, char *why, size_t why_size) {
+    try {
+        auto out = OIIO::ImageOutput::create(format_path);
+        if (!out) {
+            set_why(why, why_size, "OpenImageIO has no writer for it (" + OIIO::geterror() + ")");
+            return 0;
+        }
+        if (!out->supports("multiimage") || !out->supports("appendsubimage")) {
+            set_why(why, why_size, std::string(out->format_name()) + " holds one image, not an animation");
+            return 0;
+        }
+        OIIO::ImageSpec spec = rgb8_spec(w, h, nullptr);
+        // GIF keeps a frame's delay in hundredths of a second: 30 fps is 3/100.
+        const int fps_num = static_cast<int>(std::lround(fps * 1000));
+        spec.attribute("FramesPerSecond", OIIO::TypeRational, std::vector<int>{fps_num, 1000}.data());
+        spec.attribute("oiio:LoopCount", 0);  // for ever
+        const size_t frame_bytes = static_cast<size_t>(w) * h * 3;
+        for (int k = 0; k < frames; k++) {
+            const bool ok = out->open(path, spec, k == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendSubimage) &&
+                            out->write_image(OIIO::TypeDesc::UINT8, rgb + k * frame_bytes);
+            if (!ok) {
+                const std::string message = out->geterror();
+                set_why(why, why_size, message.empty() ? std::string(std::strerror(errno)) : message);
+                return 0;
+            }
+        }
+        if (!out->close()) {
+            const std::string message = out->geterror();
+            set_why(why, why_size, message.empty() ? std::string(std::strerror(errno)) : message);
+            return 0;
+        }
+        return 1;
+    } catch (const std::exception &e) {
+        set_why(why, why_size, e.what());
+        return 0;
+    }
+}
+
 int read_rgb8(const char *path, int *w, int *h, unsigned char **rgb, char *why, size_t why_size) {
     try {
         // Colours as stored: OpenImageIO would otherwise multiply them by alpha.
@@ -226,7 +265,8 @@ int compare_rgb8(const unsigned char *a, const unsigned char *b, int w, int h, i
 }
 
 const LightlabOiioApi kApi = {LIGHTLAB_OIIO_ABI, sizeof(LightlabOiioApi), sizeof(ll::CompareReport),
-                              writable_extensions, encode_rgb8, write_rgb8, read_rgb8, compare_rgb8};
+                              writable_extensions, encode_rgb8, write_rgb8, write_frames_rgb8, read_rgb8,
+                              compare_rgb8};
 
 }  // namespace
 

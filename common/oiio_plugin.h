@@ -13,7 +13,7 @@
 
 extern "C" {
 
-#define LIGHTLAB_OIIO_ABI 2
+#define LIGHTLAB_OIIO_ABI 3
 
 struct LightlabOiioApi {
     int abi;  // LIGHTLAB_OIIO_ABI of the plugin's build
@@ -33,6 +33,12 @@ struct LightlabOiioApi {
     // The same, written by OpenImageIO itself to the file `path`.
     int (*write_rgb8)(const char *path, const char *format_path, int w, int h, const unsigned char *rgb,
                       const char *datetime, char *why, size_t why_size);
+    // An animation: `frames` w x h RGB images one after another in `rgb`,
+    // written by OpenImageIO to the file `path` as the format of
+    // `format_path` (one that holds several images: GIF), shown at `fps`
+    // frames a second, looping.
+    int (*write_frames_rgb8)(const char *path, const char *format_path, int w, int h, int frames,
+                             const unsigned char *rgb, double fps, char *why, size_t why_size);
     // Reads `path` as 8-bit RGB: *rgb is malloc'd (the caller frees it).
     int (*read_rgb8)(const char *path, int *w, int *h, unsigned char **rgb, char *why, size_t why_size);
     // ImageBufAlgo::compare on two w x h RGB images: fills *report.

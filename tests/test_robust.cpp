@@ -262,6 +262,38 @@ TEST(VirtualTime, TheLastFrameAndNoRedisplay) {
     }
 }
 
+// --output ending .gif with --frames N: one animated GIF of the N frames at
+// --fps, the same bytes every run. OpenImageIO's GIF reader composes a
+// later frame wrongly when asked for it alone (measured: frame 2 of this
+// file on OpenImageIO 2.4, which an independent decoder reads right), so
+// the test reads frame 0 through it and counts the frames' graphic control
+// blocks (one a frame, holding its delay: 10 hundredths at 10 fps).
+TEST(VirtualTime, AnAnimatedGif) {
+    const std::string dir = lltest::fresh_dir("robust/animated-gif");
+    for (const std::string backend : {"osmesa", "reference"}) {
+        SCOPED_TRACE(backend);
+        for (const char *name : {"/a.gif", "/b.gif"}) {
+            auto r = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "10", "--fps", "10",
+                                  "--output", dir + name});
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+        }
+        auto first = lltest::run({lltest::bin("animated"), "--backend", backend, "--output", dir + "/first.png"});
+        ASSERT_EQ(first.exit_code, 0) << first.err;
+        const std::string gif = lltest::slurp(dir + "/a.gif");
+        EXPECT_EQ(gif, lltest::slurp(dir + "/b.gif")) << "two runs, other bytes";
+        EXPECT_EQ(gif.substr(0, 6), "GIF89a");
+        int frames = 0;
+        for (size_t at = gif.find("\x21\xF9\x04"); at != std::string::npos; at = gif.find("\x21\xF9\x04", at + 1)) {
+            frames++;
+            EXPECT_EQ(static_cast<unsigned char>(gif[at + 4]), 10) << "a frame's delay, in hundredths";
+        }
+        EXPECT_EQ(frames, 10);
+        const ll::Image a = lltest::load(dir + "/a.gif"), f = lltest::load(dir + "/first.png");
+        EXPECT_EQ(a.rgb, f.rgb) << "frame 0 of the GIF is not the program's first frame";
+        for (const char *n : {"/a.gif", "/b.gif", "/first.png"}) unlink((dir + n).c_str());
+    }
+}
+
 TEST(Robust, OutOfMemoryIsASentence) {
     const std::string dir = lltest::fresh_dir("robust/memory");
     // 16384x16384 needs 1 GiB for the colour buffer alone; 1.5 GiB of address
