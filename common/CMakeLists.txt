@@ -64,6 +64,7 @@ add_library(lightlab_runtime STATIC
   gl_errors.cpp
   gl_warnings.cpp
   options.cpp
+  explain.cpp
   parameters.cpp
   parameter_panel.cpp
   glut.cpp
@@ -89,6 +90,7 @@ add_library(lightlab_runtime STATIC
   ../reference/api_raster.cpp
   ../reference/api_fragment.cpp
   ../reference/quirks.cpp
+  ../reference/explain.cpp
   ../reference/display_list.cpp
   ../reference/matrix.cpp
   ../reference/vertex.cpp

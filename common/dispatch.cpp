@@ -1,6 +1,7 @@
 // The dispatch table and the exported gl* functions, both expanded from the
 // one list in gl_entry_points.h.
 #include "parameters.h"
+#include "../reference/explain.h"
 #include "runtime.h"
 
 #include <cstdio>
@@ -201,6 +202,31 @@ template <typename T> GlArg arg_of(T v) {
     else return {GlArg::Integer, static_cast<long long>(v), 0.0};
 }
 
+// --explain: the program's draw calls name the vertices they make
+// ("glBegin(GL_QUADS) #3": the program's third glBegin of the frame).
+template <int Entry, typename... A>
+inline void explain_label(A... a) {
+    if constexpr (Entry == k_Begin || Entry == k_DrawArrays || Entry == k_DrawElements || Entry == k_CallList ||
+                  Entry == k_CallLists || Entry == k_Rectf || Entry == k_Rectd || Entry == k_Recti ||
+                  Entry == k_Rects || Entry == k_Rectfv || Entry == k_Rectdv || Entry == k_Rectiv ||
+                  Entry == k_Rectsv || Entry == k_Bitmap || Entry == k_DrawPixels) {
+        if (!ref::explaining() || g_inside_begin_end) return;
+        static const char *const names[] = {
+#define LL_GL(ret, name, params, args) "gl" #name,
+#include "gl_entry_points.h"
+#undef LL_GL
+        };
+        static const char *const params[] = {
+#define LL_GL(ret, name, params, args) #params,
+#include "gl_entry_points.h"
+#undef LL_GL
+        };
+        std::string call = call_text(names[Entry], params[Entry], {arg_of(a)...});
+        if constexpr (Entry == k_Begin) call += " #" + std::to_string(explain_begin_count());
+        ref::explain_call(call);
+    }
+}
+
 // Calls the table's entry, then (outside glBegin/glEnd) asks the backend for
 // an error and hands it to gl_errors.cpp; glGetError itself answers with the
 // error kept there first.
@@ -242,6 +268,7 @@ extern "C" {
 #define LL_GL(ret, name, params, args)                                    \
     ret APIENTRY gl##name params {                                        \
         ll::observe<ll::k_##name> args;                                   \
+        ll::explain_label<ll::k_##name> args;                             \
         ll::before<ll::k_##name> args;                                    \
         return ll::checked<ll::k_##name>("gl" #name, #params, ll::gl.name) args; \
     }

@@ -159,17 +159,22 @@ std::string why(const std::string &fn, GLenum error, const std::vector<Param> &p
 
 }  // namespace
 
-void gl_error_after(const char *function, const char *params_text, GLenum error, const std::vector<GlArg> &args) {
+std::string call_text(const char *function, const char *params_text, const std::vector<GlArg> &args) {
     const std::vector<Param> params = parse_params(params_text);
-    const std::string reason = why(function, error, params, args);
-    // Once per function, error and reason: the same mistake in a loop is one line.
-    if (!keep_and_first(std::string(function) + ": " + reason, error)) return;
     std::string call = std::string(function) + "(";
     for (size_t i = 0; i < args.size(); i++) {
         if (i) call += ", ";
         call += arg_text(function, i < params.size() ? params[i] : Param{}, args[i]);
     }
-    call += ")";
+    return call + ")";
+}
+
+void gl_error_after(const char *function, const char *params_text, GLenum error, const std::vector<GlArg> &args) {
+    const std::vector<Param> params = parse_params(params_text);
+    const std::string reason = why(function, error, params, args);
+    // Once per function, error and reason: the same mistake in a loop is one line.
+    if (!keep_and_first(std::string(function) + ": " + reason, error)) return;
+    const std::string call = call_text(function, params_text, args);
     const char *name = error_name(error);
     std::fprintf(stderr, "%s: %s from %s: %s\n", program_name().c_str(),
                  name ? name : gl_enum_name(error).c_str(), call.c_str(), reason.c_str());

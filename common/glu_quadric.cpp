@@ -101,6 +101,8 @@ void gluQuadricTexture(GLUquadric *q, GLboolean texture) {
 // Slices go round the z axis (angle 0 on +y, x = sin, y = cos), stacks from
 // the +z pole (j = 0) to the -z pole (j = stacks).
 void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
+    ll::explain_draw("gluSphere",
+                 {static_cast<double>(radius), static_cast<double>(slices), static_cast<double>(stacks)});
     if (!q) return;
     ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
@@ -280,6 +282,8 @@ void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
 // Along +z from z = 0 (radius `base`) to z = height (radius `top`); slices
 // as the sphere's. A cone is a cylinder with a zero radius.
 void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks) {
+    ll::explain_draw("gluCylinder",
+                 {static_cast<double>(base), static_cast<double>(top), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
     if (!q) return;
     ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
@@ -389,6 +393,8 @@ void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GL
 // x = sin, y = cos) over sweepAngle. gluDisk is the whole 360 degrees.
 void gluPartialDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start,
                     GLdouble sweep) {
+    ll::explain_draw("gluPartialDisk",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(slices), static_cast<double>(loops), static_cast<double>(start), static_cast<double>(sweep)});
     if (!q) return;
     ll::ta_draw(q->normals != GLU_NONE);
     slices = std::min(slices, kMaxSubdivisions);
@@ -511,6 +517,8 @@ void gluPartialDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices,
 }
 
 void gluDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices, GLint loops) {
+    ll::explain_draw("gluDisk",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(slices), static_cast<double>(loops)});
     gluPartialDisk(q, inner, outer, slices, loops, 0.0, 360.0);
 }
 

@@ -8,6 +8,7 @@
 #include "geometry.h"
 #include "parameters.h"
 #include "runtime.h"
+#include "../reference/explain.h"
 #include "../reference/quirks.h"
 
 #include <algorithm>
@@ -56,6 +57,7 @@ struct Glut {
     // advances only by frames (--frames, --fps) and timers.
     long long virtual_ms = 0;
     int frame_index = 0;  // the frame --output's frame number names
+    std::string explain_temp_output;  // --explain in a window: where its first frame went
     // --frames N with a .gif --output: the frames, kept for one animation.
     bool animation = false;
     std::vector<Image> frames;
@@ -225,6 +227,17 @@ void check_frame_shown(int swaps_before) {
     }
 }
 
+// --explain X,Y: the explanation of the last frame (a window's first).
+void explain_if_asked() {
+    const Options &o = g.options;
+    if (o.explain_x < 0 || !g.written) return;
+    if (std::string(g.backend->name()) == "reference")
+        explain_report_reference(o, g.frame);
+    else
+        explain_report_mesa(o, g.backend->name(), g.frame);
+    if (!g.explain_temp_output.empty()) std::remove(g.explain_temp_output.c_str());
+}
+
 // The window's parameter panel, over the frame about to be shown.
 void draw_panel_if_open() {
     if (!g.backend || g.backend->offscreen() || !panel_open()) return;
@@ -271,6 +284,7 @@ void run_offscreen() {
         }
         if (g.redisplay || o.time) {
             g.redisplay = false;
+            explain_frame_start();
             const auto t0 = std::chrono::steady_clock::now();
             g.captured = o.time && k + 1 < o.frames;
             const int swaps_before = g.swaps;
@@ -357,8 +371,29 @@ int glutCreateWindow(const char *title) {
         // An animated GIF: every frame into one file (offscreen, more than one frame).
         g.animation = g.want_capture && backend->offscreen() && g.options.frames > 1 && !g.options.time &&
                       !has_frame_number(g.options.output) && image_extension(g.options.output) == "gif";
+        if (g.options.explain_x >= 0) {
+            if (name == "reference") ref::set_explain_pixel(g.options.explain_x, g.options.explain_y);
+            if (g.options.output.empty()) {  // a window: its first frame, in a file of lightlab's own
+                char path[] = "/tmp/lightlab-explain-window-XXXXXX.png";
+                const int fd = mkstemps(path, 4);
+                if (fd < 0) throw Error(kRuntimeFailure, "--explain: cannot make a temporary file");
+                close(fd);
+                g.options.output = path;
+                g.explain_temp_output = path;
+            }
+        }
         backend->create(r);
         g.backend = std::move(backend);
+        if (g.options.explain_x >= 0) {
+            int w = 0, h = 0;
+            g.backend->size(&w, &h);
+            if (g.options.explain_x >= w || g.options.explain_y >= h)
+                throw Error(kUsageError, "--explain " + std::to_string(g.options.explain_x) + "," +
+                                             std::to_string(g.options.explain_y) + ": outside the " +
+                                             std::to_string(w) + "x" + std::to_string(h) + " image (x from 0 to " +
+                                             std::to_string(w - 1) + ", y from 0 to " + std::to_string(h - 1) +
+                                             ", the top row 0)");
+        }
         record_given_values(!g.backend->offscreen());  // for the window's parameter panel
         apply_overrides();
         if (g.options.info) {
@@ -498,6 +533,7 @@ void glutMainLoop(void) {
         g.in_main_loop = true;
         if (g.backend->offscreen()) {
             run_offscreen();
+            explain_if_asked();
             int status = 0;
             if (!g.options.compare_backend.empty()) status = run_compare();
             leave(status);
@@ -527,6 +563,7 @@ void glutMainLoop(void) {
             g.captured = false;
             return false;
         });
+        if (g.want_capture && g.written) explain_if_asked();  // --output or --explain: the first frame
         // The window closed, or glutLeaveMainLoop: freeglut's close action.
         g.in_main_loop = false;
         if (g.close_action == GLUT_ACTION_EXIT) leave(0);
@@ -641,55 +678,127 @@ int glutGetModifiers(void) { return g.backend ? g.backend->modifiers() : 0; }
     })
 
 void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks) {
+    explain_draw("glutSolidSphere",
+                 {static_cast<double>(radius), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutSolidSphere", solid_sphere(static_cast<GLfloat>(radius), slices, stacks));
 }
 void glutWireSphere(GLdouble radius, GLint slices, GLint stacks) {
+    explain_draw("glutWireSphere",
+                 {static_cast<double>(radius), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutWireSphere", wire_sphere(static_cast<GLfloat>(radius), slices, stacks));
 }
-void glutSolidCube(GLdouble size) { LL_SOLID("glutSolidCube", solid_cube(static_cast<GLfloat>(size))); }
-void glutWireCube(GLdouble size) { LL_SOLID("glutWireCube", wire_cube(static_cast<GLfloat>(size))); }
+void glutSolidCube(GLdouble size) {
+    explain_draw("glutSolidCube", {static_cast<double>(size)});
+    LL_SOLID("glutSolidCube", solid_cube(static_cast<GLfloat>(size)));
+}
+void glutWireCube(GLdouble size) {
+    explain_draw("glutWireCube", {static_cast<double>(size)});
+    LL_SOLID("glutWireCube", wire_cube(static_cast<GLfloat>(size)));
+}
 void glutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+    explain_draw("glutSolidCone",
+                 {static_cast<double>(base), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutSolidCone", solid_cone(static_cast<GLfloat>(base), static_cast<GLfloat>(height), slices, stacks));
 }
 void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks) {
+    explain_draw("glutWireCone",
+                 {static_cast<double>(base), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutWireCone", wire_cone(static_cast<GLfloat>(base), static_cast<GLfloat>(height), slices, stacks));
 }
 void glutSolidTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+    explain_draw("glutSolidTorus",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(sides), static_cast<double>(rings)});
     LL_SOLID("glutSolidTorus", solid_torus(static_cast<GLfloat>(inner), static_cast<GLfloat>(outer), sides, rings));
 }
 void glutWireTorus(GLdouble inner, GLdouble outer, GLint sides, GLint rings) {
+    explain_draw("glutWireTorus",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(sides), static_cast<double>(rings)});
     LL_SOLID("glutWireTorus", wire_torus(static_cast<GLfloat>(inner), static_cast<GLfloat>(outer), sides, rings));
 }
 
-void glutSolidTeapot(GLdouble size) { LL_SOLID("glutSolidTeapot", solid_teapot(static_cast<GLfloat>(size))); }
-void glutWireTeapot(GLdouble size) { LL_SOLID("glutWireTeapot", wire_teapot(static_cast<GLfloat>(size))); }
-void glutSolidTeacup(GLdouble size) { LL_SOLID("glutSolidTeacup", solid_teacup(static_cast<GLfloat>(size))); }
-void glutWireTeacup(GLdouble size) { LL_SOLID("glutWireTeacup", wire_teacup(static_cast<GLfloat>(size))); }
-void glutSolidTeaspoon(GLdouble size) { LL_SOLID("glutSolidTeaspoon", solid_teaspoon(static_cast<GLfloat>(size))); }
-void glutWireTeaspoon(GLdouble size) { LL_SOLID("glutWireTeaspoon", wire_teaspoon(static_cast<GLfloat>(size))); }
+void glutSolidTeapot(GLdouble size) {
+    explain_draw("glutSolidTeapot", {static_cast<double>(size)});
+    LL_SOLID("glutSolidTeapot", solid_teapot(static_cast<GLfloat>(size)));
+}
+void glutWireTeapot(GLdouble size) {
+    explain_draw("glutWireTeapot", {static_cast<double>(size)});
+    LL_SOLID("glutWireTeapot", wire_teapot(static_cast<GLfloat>(size)));
+}
+void glutSolidTeacup(GLdouble size) {
+    explain_draw("glutSolidTeacup", {static_cast<double>(size)});
+    LL_SOLID("glutSolidTeacup", solid_teacup(static_cast<GLfloat>(size)));
+}
+void glutWireTeacup(GLdouble size) {
+    explain_draw("glutWireTeacup", {static_cast<double>(size)});
+    LL_SOLID("glutWireTeacup", wire_teacup(static_cast<GLfloat>(size)));
+}
+void glutSolidTeaspoon(GLdouble size) {
+    explain_draw("glutSolidTeaspoon", {static_cast<double>(size)});
+    LL_SOLID("glutSolidTeaspoon", solid_teaspoon(static_cast<GLfloat>(size)));
+}
+void glutWireTeaspoon(GLdouble size) {
+    explain_draw("glutWireTeaspoon", {static_cast<double>(size)});
+    LL_SOLID("glutWireTeaspoon", wire_teaspoon(static_cast<GLfloat>(size)));
+}
 
 void glutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks) {
+    explain_draw("glutSolidCylinder",
+                 {static_cast<double>(radius), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutSolidCylinder",
              solid_cylinder(static_cast<GLfloat>(radius), static_cast<GLfloat>(height), slices, stacks));
 }
 void glutWireCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks) {
+    explain_draw("glutWireCylinder",
+                 {static_cast<double>(radius), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
     LL_SOLID("glutWireCylinder",
              wire_cylinder(static_cast<GLfloat>(radius), static_cast<GLfloat>(height), slices, stacks));
 }
-void glutSolidTetrahedron(void) { LL_SOLID("glutSolidTetrahedron", solid_tetrahedron()); }
-void glutWireTetrahedron(void) { LL_SOLID("glutWireTetrahedron", wire_tetrahedron()); }
-void glutSolidOctahedron(void) { LL_SOLID("glutSolidOctahedron", solid_octahedron()); }
-void glutWireOctahedron(void) { LL_SOLID("glutWireOctahedron", wire_octahedron()); }
-void glutSolidDodecahedron(void) { LL_SOLID("glutSolidDodecahedron", solid_dodecahedron()); }
-void glutWireDodecahedron(void) { LL_SOLID("glutWireDodecahedron", wire_dodecahedron()); }
-void glutSolidIcosahedron(void) { LL_SOLID("glutSolidIcosahedron", solid_icosahedron()); }
-void glutWireIcosahedron(void) { LL_SOLID("glutWireIcosahedron", wire_icosahedron()); }
-void glutSolidRhombicDodecahedron(void) { LL_SOLID("glutSolidRhombicDodecahedron", solid_rhombic_dodecahedron()); }
-void glutWireRhombicDodecahedron(void) { LL_SOLID("glutWireRhombicDodecahedron", wire_rhombic_dodecahedron()); }
+void glutSolidTetrahedron(void) {
+    explain_draw("glutSolidTetrahedron");
+    LL_SOLID("glutSolidTetrahedron", solid_tetrahedron());
+}
+void glutWireTetrahedron(void) {
+    explain_draw("glutWireTetrahedron");
+    LL_SOLID("glutWireTetrahedron", wire_tetrahedron());
+}
+void glutSolidOctahedron(void) {
+    explain_draw("glutSolidOctahedron");
+    LL_SOLID("glutSolidOctahedron", solid_octahedron());
+}
+void glutWireOctahedron(void) {
+    explain_draw("glutWireOctahedron");
+    LL_SOLID("glutWireOctahedron", wire_octahedron());
+}
+void glutSolidDodecahedron(void) {
+    explain_draw("glutSolidDodecahedron");
+    LL_SOLID("glutSolidDodecahedron", solid_dodecahedron());
+}
+void glutWireDodecahedron(void) {
+    explain_draw("glutWireDodecahedron");
+    LL_SOLID("glutWireDodecahedron", wire_dodecahedron());
+}
+void glutSolidIcosahedron(void) {
+    explain_draw("glutSolidIcosahedron");
+    LL_SOLID("glutSolidIcosahedron", solid_icosahedron());
+}
+void glutWireIcosahedron(void) {
+    explain_draw("glutWireIcosahedron");
+    LL_SOLID("glutWireIcosahedron", wire_icosahedron());
+}
+void glutSolidRhombicDodecahedron(void) {
+    explain_draw("glutSolidRhombicDodecahedron");
+    LL_SOLID("glutSolidRhombicDodecahedron", solid_rhombic_dodecahedron());
+}
+void glutWireRhombicDodecahedron(void) {
+    explain_draw("glutWireRhombicDodecahedron");
+    LL_SOLID("glutWireRhombicDodecahedron", wire_rhombic_dodecahedron());
+}
 void glutSolidSierpinskiSponge(int num_levels, GLdouble offset[3], GLdouble scale) {
+    explain_draw("glutSolidSierpinskiSponge", {static_cast<double>(num_levels), static_cast<double>(scale)});
     LL_SOLID("glutSolidSierpinskiSponge", solid_sierpinski_sponge(num_levels, offset, scale));
 }
 void glutWireSierpinskiSponge(int num_levels, GLdouble offset[3], GLdouble scale) {
+    explain_draw("glutWireSierpinskiSponge", {static_cast<double>(num_levels), static_cast<double>(scale)});
     LL_SOLID("glutWireSierpinskiSponge", wire_sierpinski_sponge(num_levels, offset, scale));
 }
 

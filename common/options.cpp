@@ -118,6 +118,10 @@ std::string usage_text() {
            "                  GL_LIGHT0.GL_DIFFUSE=1,0,0,1, GL_LIGHT_MODEL_AMBIENT=0.5,0.5,0.5,1,\n"
            "                  GL_SHADE_MODEL=GL_SMOOTH, GL_LIGHT2=off; case-insensitive,\n"
            "                  GL_ optional (light1.spot_cutoff=30); every name in the README\n"
+           "  --explain X,Y   why pixel (X, Y) (top row 0) has its colour: every fragment,\n"
+           "                  its vertices' lighting terms, weights and fragment operations,\n"
+           "                  from the reference (on a Mesa backend: compared with its pixel)\n"
+           "  --explain-json FILE  the same explanation as JSON (schema in the README)\n"
            "  --help          print this and exit\n"
            "\n"
            "Mesa's driver: GALLIUM_DRIVER=llvmpipe (default) or GALLIUM_DRIVER=softpipe.\n"
@@ -221,6 +225,24 @@ Options parse_options(int *argcp, char **argv) {
                 throw Error(kUsageError, "--reference " + value +
                                              ": mesa (copy Mesa's departures from GL 2.1) or spec (follow GL 2.1)");
             o.reference = value;
+        } else if (key == "--explain") {
+            take_value();
+            const size_t comma = value.find(',');
+            auto whole = [](const std::string &t) {
+                if (t.empty() || t.size() > 6) return false;
+                for (char c : t)
+                    if (c < '0' || c > '9') return false;
+                return true;
+            };
+            if (comma == std::string::npos || !whole(value.substr(0, comma)) || !whole(value.substr(comma + 1)))
+                throw Error(kUsageError, "--explain " + value + ": not X,Y in image coordinates (whole numbers, "
+                                         "the top row is 0; e.g. --explain 450,609)");
+            o.explain_x = std::atoi(value.substr(0, comma).c_str());
+            o.explain_y = std::atoi(value.substr(comma + 1).c_str());
+        } else if (key == "--explain-json") {
+            take_value();
+            if (value.empty()) throw Error(kUsageError, "--explain-json: empty file name");
+            o.explain_json = value;
         } else if (key == "--set") {
             take_value();
             o.sets.push_back(value);
@@ -242,6 +264,11 @@ Options parse_options(int *argcp, char **argv) {
     if (!o.compare_backend.empty() && (o.frames > 1 || has_frame_number(o.output)))
         throw Error(kUsageError, "--compare " + o.compare_backend + ": compares one frame (leave out --frames and "
                                  "the frame number of --output)");
+    if (!o.explain_json.empty() && o.explain_x < 0)
+        throw Error(kUsageError, "--explain-json " + o.explain_json + ": only with --explain X,Y");
+    if (o.explain_x >= 0 && !o.compare_backend.empty())
+        throw Error(kUsageError, "--explain: not with --compare (--explain on a Mesa backend compares its pixel "
+                                 "with the reference's already)");
     if (!o.diff_path.empty() && o.compare_backend.empty())
         throw Error(kUsageError, "--diff " + o.diff_path + ": only with --compare BACKEND");
     for (char *a : rest) o.program_args.push_back(a);

@@ -82,6 +82,20 @@ struct GlArg {
 // After a call that left `error`: keep it for the program's next glGetError,
 // and the first time this function gives this error, one line on stderr.
 void gl_error_after(const char *function, const char *params_text, GLenum error, const std::vector<GlArg> &args);
+// --explain (explain.cpp): the program's glBegin calls counted in the frame;
+// each frame's records start again; the explanation of the last frame,
+// on the reference (from its records) or on a Mesa backend (from a second
+// run on the reference, with Mesa's pixel compared).
+struct Options;
+int explain_begin_count();
+void explain_frame_start();
+void explain_report_reference(const Options &o, const Image &frame);
+void explain_report_mesa(const Options &o, const char *backend, const Image &frame);
+// The call as a student writes it: "glMaterialf(GL_FRONT, GL_SHININESS, 200.0)".
+std::string call_text(const char *function, const char *params_text, const std::vector<GlArg> &args);
+// --explain: the draw call the vertices that follow come from (the
+// reference keeps it with each vertex); `args` as %g numbers.
+void explain_draw(const std::string &function, const std::vector<double> &args = {});
 // The same for GL work lightlab's GLUT did for `call` ("glutSolidSphere").
 void gl_error_from(const char *call);
 // What the program's glGetError returns: the error kept, else the backend's.
@@ -174,6 +188,8 @@ struct Options {
     bool time = false;         // --time: display every frame and print the median frame time
     std::string reference = "mesa";  // --reference mesa|spec: the reference's quirks on or off
     std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
+    int explain_x = -1, explain_y = -1;  // --explain X,Y (image coordinates, top row 0)
+    std::string explain_json;            // --explain-json FILE
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 

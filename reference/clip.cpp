@@ -4,6 +4,7 @@
 // (Mesa keeps the planes in clip coordinates: Derived::user_planes).
 // A new vertex on a plane gets P = t·P1 + (1−t)·P2 for every attribute
 // (position, colours), t from the plane distances.
+#include "explain.h"
 #include "pipeline.h"
 
 #include <cmath>
@@ -63,6 +64,17 @@ ProcessedVertex interpolate(float t, const ProcessedVertex &out, const Processed
     r.front_secondary = lerp(t, out.front_secondary, in.front_secondary);
     r.back_secondary = lerp(t, out.back_secondary, in.back_secondary);
     r.fog_coord = out.fog_coord + t * (in.fog_coord - out.fog_coord);
+    if (explaining()) {
+        r.record = explain_new_vertex();
+        VertexRecord &rec = explain_vertices()[r.record];
+        rec.clipped = true;
+        rec.from = out.record;
+        rec.to = in.record;
+        rec.t = t;
+        rec.eye = r.eye;
+        rec.face[0].colour = r.front;
+        rec.face[1].colour = r.back;
+    }
     return r;
 }
 

@@ -85,6 +85,7 @@ struct ProcessedVertex {
     Vec4 front_secondary{0, 0, 0, 0}, back_secondary{0, 0, 0, 0};  // separate specular
     float fog_coord = 0;  // §3.10: |z_e|
     bool from_clipping = false;  // made by clip.cpp (its window position is computed without FMA)
+    int record = -1;  // --explain: its index in explain_vertices() (explain.h)
 };
 
 // Values derived from the state when a vertex needs them, recomputed after

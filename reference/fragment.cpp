@@ -19,20 +19,7 @@
 
 namespace ll::ref {
 
-int g_trace_x = -1, g_trace_y = -1;
-
 namespace {
-
-// LIGHTLAB_TRACE_PIXEL=x,y (image coordinates, top row 0) prints every
-// fragment that reaches that pixel: its colour before and after 8-bit
-// conversion, its depth, and what the depth test and blending did.
-struct TracePixel {
-    TracePixel() {
-        if (const char *s = std::getenv("LIGHTLAB_TRACE_PIXEL")) {
-            if (std::sscanf(s, "%d,%d", &g_trace_x, &g_trace_y) != 2) g_trace_x = g_trace_y = -1;
-        }
-    }
-};
 
 // c·f/255 for 8-bit values, llvmpipe's lp_build_mul_norm (with its
 // shortcuts for the factors one and zero).
@@ -65,8 +52,6 @@ void factors(GLenum f, const int src[4], const int dst[4], int out[4]) {
     }
 }
 
-TracePixel g_trace_setup;
-
 }  // namespace
 
 void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
@@ -92,30 +77,48 @@ void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
 
 void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     const size_t at = static_cast<size_t>(y) * ctx.width + x;
-    const bool trace = x == g_trace_x && y == g_trace_y;
-    if (trace)
-        std::fprintf(stderr, "reference: pixel (%d,%d): fragment colour (%.9g, %.9g, %.9g, %.9g) ×255 = "
-                     "(%.6f, %.6f, %.6f, %.6f), depth 0x%06X\n", x, y, color[0], color[1], color[2], color[3],
-                     color[0] * 255.0f, color[1] * 255.0f, color[2] * 255.0f, color[3] * 255.0f, depth);
+    FragmentRecord *rec = nullptr;  // --explain: what happens to this fragment
+    if (x == g_explain_x && y == g_explain_y) {
+        rec = &explain_fragment_record();
+        rec->colour = color;
+        rec->depth = depth;
+        rec->depth_enabled = ctx.depth_test && ctx.has_depth;
+        rec->depth_func = ctx.depth_func;
+        rec->depth_stored = ctx.has_depth ? ctx.depth[at] : 0xffffffu;
+        rec->blend = ctx.blend;
+        rec->blend_src = ctx.blend_src;
+        rec->blend_dst = ctx.blend_dst;
+        for (int k = 0; k < 4; k++) rec->mask[k] = ctx.color_writemask[k];
+    }
     if (!scissor_test(ctx, x, y)) {
-        if (trace) std::fprintf(stderr, "reference:   outside the scissor rectangle\n");
+        if (rec) rec->discarded = "the scissor test (outside the scissor rectangle)";
         return;
     }
     if (!alpha_test(ctx, color[3])) {
-        if (trace) std::fprintf(stderr, "reference:   alpha test fails\n");
+        if (rec) rec->discarded = "the alpha test";
         return;
     }
     if (!stencil_and_depth_test(ctx, at, depth)) {
-        if (trace) std::fprintf(stderr, "reference:   stencil or depth test fails (stored depth 0x%06X)\n",
-                                ctx.has_depth ? ctx.depth[at] : 0xffffffu);
+        if (rec) {
+            rec->depth_passed = false;
+            rec->discarded = "the stencil or depth test";
+        }
         return;
     }
-    write_color(ctx, at, color);
-    if (trace) {
+    if (rec) {
         const uint8_t *px = &ctx.color[at * 4];
-        std::fprintf(stderr, "reference:   written (%d, %d, %d, %d)%s\n", px[0], px[1], px[2], px[3],
-                     ctx.blend ? " after blending" : "");
+        for (int k = 0; k < 4; k++) {
+            rec->source[k] = to_unorm8(color[k]);
+            rec->destination[k] = px[k];
+        }
+        if (ctx.blend) {
+            factors(ctx.blend_src, rec->source, rec->destination, rec->source_factor);
+            factors(ctx.blend_dst, rec->source, rec->destination, rec->destination_factor);
+        }
     }
+    write_color(ctx, at, color);
+    if (rec)
+        for (int k = 0; k < 4; k++) rec->written[k] = ctx.color[at * 4 + k];
 }
 
 }  // namespace ll::ref

@@ -2,6 +2,7 @@
 // every pixel, inline. fragment.cpp has the rest and documents the stage.
 #pragma once
 
+#include "explain.h"
 #include "float_ops.h"
 #include "pipeline.h"
 
@@ -9,8 +10,6 @@
 
 namespace ll::ref {
 
-// LIGHTLAB_TRACE_PIXEL's pixel, or (−1, −1).
-extern int g_trace_x, g_trace_y;
 
 // §4.1.6 the depth test for the pixel at `at` (y·width + x); writes the
 // depth when it passes and writing is on. With no depth buffer it passes.

@@ -1,5 +1,6 @@
 // The framebuffer (GL 2.1 §4.2.3): glClear of the colour and depth buffers.
 // Colour is RGBA8, depth 24-bit, rows stored from the top row down.
+#include "explain.h"
 #include "fragment.h"
 #include "pipeline.h"
 
@@ -30,6 +31,7 @@ Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer)
 // with the test off), through the colour and depth write masks.
 void clear(Context &ctx, GLbitfield mask) {
     long long x0 = 0, y0 = 0, x1 = ctx.width, y1 = ctx.height;  // columns [x0, x1), rows [y0, y1)
+    if (explaining() && (mask & GL_COLOR_BUFFER_BIT)) explain_clear() = {true, ctx.clear_color};
     if (ctx.scissor_test) {
         const ScissorBox b = scissor_box(ctx);
         x0 = std::max(x0, b.x0);

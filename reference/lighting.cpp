@@ -11,6 +11,7 @@
 // float_ops.h has the rounding of each operation), then clamped to [0,1]
 // (§2.14.8). Lights are summed in increasing index; for each: ambient, then
 // diffuse, then specular.
+#include "explain.h"
 #include "float_ops.h"
 #include "pipeline.h"
 
@@ -20,7 +21,7 @@
 namespace ll::ref {
 
 void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
-                  Vec4 &primary, Vec4 &secondary) {
+                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms) {
     const Material &m = ctx.material[face];
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
@@ -30,6 +31,20 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
     float c0[3], c1[3] = {0, 0, 0};
     for (int k = 0; k < 3; k++) c0[k] = ctx.light_model_ambient[k] * m.ambient[k] + m.emission[k];
     float *spec_acc = separate ? c1 : c0;
+    if (terms) {
+        terms->lights.clear();
+        terms->separate = separate;
+        terms->local_viewer = ctx.light_model_local_viewer;
+        terms->shininess = m.shininess;
+        for (int k = 0; k < 3; k++) terms->light_model_ambient[k] = ctx.light_model_ambient[k];
+        for (int k = 0; k < 3; k++) {
+            terms->emission[k] = m.emission[k];
+            terms->global_ambient[k] = ctx.light_model_ambient[k] * m.ambient[k];
+            terms->material_ambient[k] = m.ambient[k];
+            terms->material_diffuse[k] = m.diffuse[k];
+            terms->material_specular[k] = m.specular[k];
+        }
+    }
 
     for (const LightSetup &s : d.lights) {
         const Light &l = ctx.lights[s.index];
@@ -69,8 +84,8 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
         // n·VP_i and n·ĥ_i.
         const float n_dot_vp = dp3(n, vp);
         float n_dot_h = n_dot_vp;
+        float h[3] = {vp[0], vp[1], vp[2]};
         if (!d.shininess_zero) {
-            float h[3];
             if (ctx.light_model_local_viewer) {
                 // ĥ = normalize(VP − normalize(V)): the direction to the eye is −V.
                 float ve[3] = {V[0], V[1], V[2]};
@@ -111,6 +126,46 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
             c0[k] = y * diffuse + c0[k];
             spec_acc[k] = z * specular + spec_acc[k];
         }
+        if (terms) {  // the same values, kept: this light's part of the colour
+            LightTerms t{};
+            t.light = s.index;
+            t.positional = s.positional;
+            t.is_spot = s.spot;
+            for (int k = 0; k < 3; k++) {
+                t.vp[k] = vp[k];
+                t.h[k] = h[k];
+                t.ambient[k] = l.ambient[k] * m.ambient[k];
+                t.diffuse[k] = lit_y * (l.diffuse[k] * m.diffuse[k]);
+                t.specular[k] = lit_z * (l.specular[k] * m.specular[k]);
+                t.spot_direction[k] = s.spot_direction[k];
+                t.light_ambient[k] = l.ambient[k];
+                t.light_diffuse[k] = l.diffuse[k];
+                t.light_specular[k] = l.specular[k];
+            }
+            for (int k = 0; k < 4; k++) t.position[k] = s.position[k];
+            t.distance = s.positional ? std::sqrt(std::fabs(d2)) : 0.0f;
+            t.attenuation = 1.0f;
+            if (s.attenuated) {
+                const float dist_y = std::sqrt(std::fabs(d2)), dist_z = std::fabs(d2), dist_x = rsq(d2) * dist_y;
+                t.attenuation = 1.0f / ((l.quadratic_attenuation * dist_z + l.linear_attenuation * dist_y) +
+                                        l.constant_attenuation * dist_x);
+            }
+            t.spot = 1.0f;
+            t.cos_cutoff = s.cos_cutoff;
+            t.spot_exponent = l.spot_exponent;
+            t.cutoff_degrees = l.spot_cutoff;
+            t.k[0] = l.constant_attenuation;
+            t.k[1] = l.linear_attenuation;
+            t.k[2] = l.quadratic_attenuation;
+            if (s.spot) {
+                const float neg_vp[3] = {-vp[0], -vp[1], -vp[2]};
+                t.cos_angle = dp3(neg_vp, s.spot_direction);
+                t.spot = (s.cos_cutoff < t.cos_angle ? 1.0f : 0.0f) * pow_llvmpipe(std::fabs(t.cos_angle), l.spot_exponent);
+            }
+            t.n_dot_l = n_dot_vp;
+            t.n_dot_h = n_dot_h;
+            terms->lights.push_back(t);
+        }
     }
     // §2.14.8: clamp to [0,1]; alpha is d_cm's alpha (the secondary's is 1).
     for (int k = 0; k < 3; k++) {
@@ -119,6 +174,11 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
     }
     primary[3] = clamp01(m.diffuse[3]);
     secondary[3] = 1.0f;
+    if (terms) {
+        for (int k = 0; k < 3; k++) terms->sum[k] = c0[k] + (separate ? c1[k] : 0.0f);
+        terms->colour = primary;
+        terms->secondary = separate ? secondary : Vec4{0, 0, 0, 0};
+    }
 }
 
 }  // namespace ll::ref

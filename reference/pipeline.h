@@ -22,8 +22,10 @@ const Derived &derive(Context &ctx);
 // normal already flipped for the back face; `secondary` receives the
 // specular term when GL_SEPARATE_SPECULAR_COLOR is on (else it is zero).
 // GL_COLOR_MATERIAL has already written the current colour into the material.
+// With `terms` (--explain), each term is kept there as it is computed.
+struct FaceTerms;
 void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float normal[3], int face,
-                  Vec4 &primary, Vec4 &secondary);
+                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms = nullptr);
 
 // primitive.cpp (§2.6.1): a glBegin/glEnd batch or a glDrawArrays/Elements
 // call, split into points, lines and triangles.
@@ -67,6 +69,7 @@ struct WindowVertex {
     Vec4 color[2];     // primary colour, [0] front, [1] back
     Vec4 secondary[2]; // secondary colour (separate specular), front and back
     float fog;         // the fog coordinate (§3.10)
+    int record = -1;   // --explain: the vertex's record (explain.h)
 };
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v);
 // A filled triangle: facing, culling and two-sided colour are decided here,

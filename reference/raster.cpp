@@ -13,6 +13,7 @@
 //  - lines as one-pixel-wide parallelograms whose ends follow the
 //    diamond-exit rule, points at the pixel holding the snapped point.
 #include "float_ops.h"
+#include "explain.h"
 #include "fragment.h"
 #include "pipeline.h"
 #include "quirks.h"
@@ -169,6 +170,7 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     out.secondary[0] = v.front_secondary;
     out.secondary[1] = v.back_secondary;
     out.fog = v.fog_coord;
+    out.record = v.record;
     return out;
 }
 
@@ -278,8 +280,10 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         for (int px = static_cast<int>(lo); px <= hi; px++) {
             const float fx = static_cast<float>(px);
             const uint32_t depth = depth24(z_plane.at(fx, fy) + z_offset);
-            if (px == g_trace_x && py == g_trace_y) {
-                fragment(ctx, px, py, depth, colors.at(fx, fy));  // the traced, slow path
+            if (px == g_explain_x && py == g_explain_y) {
+                // --explain's pixel: the slow path, which keeps what it does.
+                explain_primitive(ctx, "triangle", v, 3, face, colors.flat, 2, px, py);
+                fragment(ctx, px, py, depth, colors.at(fx, fy));
                 continue;
             }
             // The depth test first (as llvmpipe's early depth test): colours
@@ -438,6 +442,10 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
             if (!inside) continue;
             const float fx = static_cast<float>(px), fy = static_cast<float>(py);
             const Vec4 col = colors.at(fx, fy);
+            if (px == g_explain_x && py == g_explain_y) {
+                const WindowVertex *ends[2] = {&a, &b};
+                explain_primitive(ctx, "line", ends, 2, face, colors.flat, 1, px, py);
+            }
             fragment(ctx, px, py, depth24(z_plane.at(fx, fy)), col);
         }
     }
@@ -468,8 +476,13 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     if (n == 1 && (X < 0 || Y1 < 1)) return;  // size 1: the pixel is off the framebuffer
     const uint32_t depth = depth24(p.z);
     for (long long py = std::max(0LL, y0); py < std::min<long long>(ctx.height, y0 + n); py++)
-        for (long long px = std::max(0LL, x0); px < std::min<long long>(ctx.width, x0 + n); px++)
+        for (long long px = std::max(0LL, x0); px < std::min<long long>(ctx.width, x0 + n); px++) {
+            if (px == g_explain_x && py == g_explain_y) {
+                const WindowVertex *one[1] = {&p};
+                explain_primitive(ctx, "point", one, 1, face, true, 0, static_cast<int>(px), static_cast<int>(py));
+            }
             fragment(ctx, static_cast<int>(px), static_cast<int>(py), depth, col);
+        }
 }
 
 }  // namespace ll::ref::LL_RASTER_NS

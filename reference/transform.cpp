@@ -7,6 +7,7 @@
 // inverse of M (which for a rotation is its transpose), and lighting in
 // object coordinates when nothing needs eye coordinates.
 #include "float_ops.h"
+#include "explain.h"
 #include "matrix.h"
 #include "pipeline.h"
 
@@ -123,10 +124,20 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     out.clip = transform(d.mvp, v);
     out.eye = transform(ctx.modelview.stack.back(), v);
     out.fog_coord = fog_coordinate(ctx, v, out.eye);
+    VertexRecord *rec = nullptr;  // --explain's record of this vertex
+    if (explaining()) {
+        out.record = explain_new_vertex();
+        rec = &explain_vertices()[out.record];
+        rec->object = v;
+        rec->eye = out.eye;
+        rec->current_colour = in.color;
+        for (int k = 0; k < 3; k++) rec->normal_given[k] = in.normal[k];
+    }
 
     if (!ctx.lighting) {
         // §2.14: with lighting off the colour is the current colour, clamped.
         for (int k = 0; k < 4; k++) out.front[k] = out.back[k] = clamp01(in.color[k]);
+        if (rec) rec->face[0].colour = rec->face[1].colour = out.front;
         return out;
     }
     // §2.11.3: n_e = n·M⁻¹, i.e. component k = n · (column k of M⁻¹), as a DP3.
@@ -140,12 +151,19 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
         // Mesa multiplies by the rescale factor when both hold (or by 1).
         for (float &c : n) c *= ctx.rescale_normal ? d.normal_scale : 1.0f;
     }
-    light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary);
+    if (rec) {
+        rec->lit = true;
+        rec->two_sided = ctx.light_model_two_side;
+        rec->eye_space = d.eye_space;
+        for (int k = 0; k < 3; k++) rec->normal_used[k] = n[k];
+    }
+    light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary, rec ? &rec->face[0] : nullptr);
     if (ctx.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.
         const float nb[3] = {-n[0], -n[1], -n[2]};
-        light_vertex(ctx, d, eye, nb, 1, out.back, out.back_secondary);
+        light_vertex(ctx, d, eye, nb, 1, out.back, out.back_secondary, rec ? &rec->face[1] : nullptr);
     } else {
+        if (rec) rec->face[1] = rec->face[0];
         out.back = out.front;
         out.back_secondary = out.front_secondary;
     }

@@ -203,6 +203,15 @@ add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_T
 add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
 set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
 
+# --- --explain: the numbers of every demo's explanations add up ----------------
+add_executable(test_explain test_explain.cpp)
+target_link_libraries(test_explain PRIVATE lltest_support)
+foreach(name ${demo_names})
+  add_dependencies(test_explain ${name})
+  add_test(NAME explain.${name} COMMAND $<TARGET_FILE:test_explain> ${name})
+  set_tests_properties(explain.${name} PROPERTIES LABELS demo)
+endforeach()
+
 # --- conformance: every program on Mesa against the reference ----------------
 add_executable(test_conformance test_conformance.cpp)
 target_link_libraries(test_conformance PRIVATE lltest_support)

@@ -106,6 +106,12 @@ INSTANTIATE_TEST_SUITE_P(
              "--output %d-%d.png: two frame numbers"},
         Case{"compare_frames", {"--backend", "reference", "--compare", "osmesa", "--frames", "3"}, {}, 2,
              "--compare osmesa: compares one frame (leave out --frames and the frame number of --output)"},
+        Case{"explain_malformed", {"--backend", "reference", "--explain", "450"}, {}, 2,
+             "--explain 450: not X,Y in image coordinates (whole numbers, the top row is 0; e.g. --explain 450,609)"},
+        Case{"explain_outside", {"--backend", "reference", "--explain", "900,0"}, {}, 2,
+             "--explain 900,0: outside the 900x900 image (x from 0 to 899, y from 0 to 899, the top row 0)"},
+        Case{"explain_json_alone", {"--backend", "reference", "--explain-json", "e.json"}, {}, 2,
+             "--explain-json e.json: only with --explain X,Y"},
         // --set: each kind of mistake names what is valid.
         Case{"set_missing_value", {"--backend", "reference", "--set"}, {}, 2, "--set: missing its value"},
         Case{"set_not_name_value", {"--backend", "reference", "--set", "light1"}, {}, 2,

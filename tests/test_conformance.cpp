@@ -226,15 +226,15 @@ TEST(Conformance, MatchesTheReference) {
     // One line for ci/report (build/report/index.html), tab-separated:
     // program, config, status, pixels, identical, largest error, x, y,
     // allowed pixels, allowed LSB, reason, Mesa image, reference image,
-    // error image ("-" when identical), the trace command for the worst
+    // error image ("-" when identical), the --explain command for the worst
     // pixel, the quirks the reference copied ("NAME §SECTION; ...", or "-").
     if (FILE *f = std::fopen((dir + "/result.tsv").c_str(), "w")) {
         std::fprintf(f, "%s\t%s\t%s\t%lld\t%lld\t%d\t%d\t%d\t%lld\t%d\t%s\t%s\t%s\t%s\t%s\t%s\n", g_program.c_str(),
                      config.c_str(), pass ? "pass" : "FAIL", r.pixels, r.identical, r.max_error_lsb, r.max_x, r.max_y,
                      allowed, allowed_lsb, e ? e->reason : "bit-identical", mesa.c_str(), ref.c_str(),
                      differing > 0 ? diff.c_str() : "-",
-                     ("LIGHTLAB_TRACE_PIXEL=" + std::to_string(r.max_x) + "," + std::to_string(r.max_y) + " " +
-                      lltest::bin(g_program) + " --backend reference")
+                     (lltest::bin(g_program) + " --backend reference --explain " + std::to_string(r.max_x) + "," +
+                      std::to_string(r.max_y))
                          .c_str(),
                      quirks.empty() ? "-" : quirks.c_str());
         std::fclose(f);
@@ -244,8 +244,8 @@ TEST(Conformance, MatchesTheReference) {
                       << allowed << "), largest error " << r.max_error_lsb << " LSB (allowed " << allowed_lsb
                       << ") at (" << r.max_x << "," << r.max_y << ")\n  Mesa image:      " << mesa
                       << "\n  reference image: " << ref << "\n  error image:     " << diff
-                      << "\n  trace a pixel:   LIGHTLAB_TRACE_PIXEL=" << r.max_x << "," << r.max_y << " "
-                      << lltest::bin(g_program) << " --backend reference";
+                      << "\n  explain a pixel: " << lltest::bin(g_program) << " --backend reference --explain "
+                      << r.max_x << "," << r.max_y;
     }
 }
 

@@ -1,0 +1,142 @@
+// --explain: the numbers add up (issue 8, "Done when"). For a demo, at its
+// probe pixels (probes.h) and at 20 random pixels the program drew on (a
+// fixed seed), on osmesa, egl and the reference, --explain-json's file:
+//  1. each lit vertex: its terms, emission + global ambient + Σ attenuation
+//     · spot · (ambient + diffuse + specular), give its `sum`, and the sum
+//     clamped to [0,1] is its `colour`;
+//  2. the weights applied to the vertices' colours give the fragment's
+//     `interpolated` colour, which is its `colour` (no fog or secondary
+//     colour in the demos); under GL_FLAT the colour is the provoking
+//     vertex's, exactly;
+//  3. the last written fragment's `written` is `value`, which is the
+//     reference image's pixel;
+//  4. on Mesa, `mesa.value` is Mesa's own image's pixel and `mesa.equal`
+//     says whether it is the reference's.
+// Tolerances: the reference sums the terms in float, in Mesa's order; the
+// test sums the printed values (6 significant digits) in double: 2e-5 for
+// sums of values up to about 2. The weights are double barycentrics of the
+// float window positions, against the float plane equations llvmpipe's
+// setup uses: 2e-5 too (the planes' own rounding over a 900-pixel image).
+#include "json.h"
+#include "probes.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+std::string g_demo;
+constexpr double kTermTolerance = 2e-5;
+constexpr double kWeightTolerance = 2e-5;
+
+void check_vertex(const lltest::Json &v) {
+    if (!v.has("terms") || v["terms"].kind == lltest::Json::Null) return;  // unlit, or made by the clipper
+    const lltest::Json &terms = v["terms"];
+    for (int k = 0; k < 3; k++) {
+        double sum = terms["emission"].num(k) + terms["global_ambient"].num(k);
+        for (const lltest::Json &l : terms["lights"].array)
+            sum += l["attenuation"].number * l["spot"].number *
+                   (l["ambient"].num(k) + l["diffuse"].num(k) + l["specular"].num(k));
+        EXPECT_NEAR(sum, v["sum"].num(k), kTermTolerance) << "channel " << k << ": the terms do not add up";
+        EXPECT_NEAR(std::fmin(1.0, std::fmax(0.0, sum)), v["colour"].num(k), kTermTolerance)
+            << "channel " << k << ": the clamped sum is not the colour";
+    }
+}
+
+void check_explanation(const lltest::Json &e, const ll::Image &reference, const ll::Image *mesa, int x, int y) {
+    int pixel[3];
+    lltest::pixel(reference, x, y, pixel);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(e["value"].num(k), pixel[k]) << "value is not the image's pixel";
+    const lltest::Json *last_written = nullptr;
+    for (const lltest::Json &f : e["fragments"].array) {
+        SCOPED_TRACE(f["call"].string);
+        const lltest::Json &vs = f["vertices"];
+        for (const lltest::Json &v : vs.array) check_vertex(v);
+        if (vs.size() > 0 && vs[0].has("colour")) {
+            if (f["weights"].kind == lltest::Json::Null) {
+                const lltest::Json &p = vs[static_cast<size_t>(f["provoking_vertex"].number)];
+                for (int k = 0; k < 3; k++) EXPECT_EQ(p["colour"].num(k), f["colour"].num(k)) << "GL_FLAT";
+            } else {
+                double weight_sum = 0;
+                for (int k = 0; k < 3; k++) {
+                    double c = 0;
+                    for (size_t i = 0; i < vs.size(); i++) c += f["weights"].num(i) * vs[i]["colour"].num(k);
+                    EXPECT_NEAR(c, f["interpolated"].num(k), kWeightTolerance);
+                    EXPECT_NEAR(c, f["colour"].num(k), kWeightTolerance)
+                        << "channel " << k << ": the weights do not give the fragment's colour";
+                }
+                for (size_t i = 0; i < vs.size(); i++) weight_sum += f["weights"].num(i);
+                EXPECT_NEAR(weight_sum, 1.0, 1e-9);
+            }
+        }
+        if (f["written"].kind != lltest::Json::Null) last_written = &f;
+    }
+    if (last_written)
+        for (int k = 0; k < 3; k++)
+            EXPECT_EQ((*last_written)["written"].num(k), e["value"].num(k)) << "the last written fragment";
+    EXPECT_FALSE(e["words"].string.empty());
+    if (mesa) {
+        ASSERT_TRUE(e.has("mesa")) << "a Mesa backend's explanation compares its pixel";
+        int m[3];
+        lltest::pixel(*mesa, x, y, m);
+        for (int k = 0; k < 3; k++) EXPECT_EQ(e["mesa"]["value"].num(k), m[k]);
+        EXPECT_EQ(e["mesa"]["equal"].boolean, m[0] == pixel[0] && m[1] == pixel[1] && m[2] == pixel[2]);
+    }
+}
+
+TEST(Explain, TheNumbersAddUp) {
+    const std::string dir = lltest::fresh_dir("explain/" + g_demo);
+    auto base = lltest::run({lltest::bin(g_demo), "--backend", "reference", "--output", dir + "/reference.png"}, dir);
+    ASSERT_EQ(base.exit_code, 0) << base.err;
+    const ll::Image reference = lltest::load(dir + "/reference.png");
+    // The pixels: the probes, then 20 the program drew on (not the
+    // background's colour at (10,10)).
+    std::vector<std::pair<int, int>> pixels;
+    for (const Probe &p : probes_for(g_demo)) pixels.push_back({p.x, p.y});
+    int background[3];
+    lltest::pixel(reference, 10, 10, background);
+    std::mt19937 random(20261215u + static_cast<unsigned>(g_demo.size()));
+    for (int tries = 0; pixels.size() < probes_for(g_demo).size() + 20 && tries < 100000; tries++) {
+        const int x = static_cast<int>(random() % reference.width), y = static_cast<int>(random() % reference.height);
+        int rgb[3];
+        lltest::pixel(reference, x, y, rgb);
+        if (rgb[0] != background[0] || rgb[1] != background[1] || rgb[2] != background[2]) pixels.push_back({x, y});
+    }
+    ASSERT_EQ(pixels.size(), probes_for(g_demo).size() + 20);
+    for (const std::string backend : {"reference", "osmesa", "egl"}) {
+        for (const auto &[x, y] : pixels) {
+            SCOPED_TRACE(backend + " at " + std::to_string(x) + "," + std::to_string(y));
+            const std::string json = dir + "/explain.json", out = dir + "/" + backend + ".png";
+            auto r = lltest::run({lltest::bin(g_demo), "--backend", backend, "--output", out, "--explain",
+                                  std::to_string(x) + "," + std::to_string(y), "--explain-json", json},
+                                 dir);
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+            EXPECT_NE(r.out.find("pixel (" + std::to_string(x) + "," + std::to_string(y) + ")"), std::string::npos);
+            lltest::Json e;
+            try {
+                e = lltest::parse_json(lltest::slurp(json));
+            } catch (const std::exception &ex) {
+                FAIL() << ex.what();
+            }
+            const ll::Image mesa = lltest::load(out);
+            check_explanation(e, reference, backend == "reference" ? nullptr : &mesa, x, y);
+            if (backend != "reference")
+                EXPECT_NE(r.out.find(std::string("on ") + backend + " the pixel is"), std::string::npos);
+        }
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: test_explain DEMO\n");
+        return 2;
+    }
+    g_demo = argv[1];
+    return RUN_ALL_TESTS();
+}
