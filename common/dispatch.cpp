@@ -86,6 +86,12 @@ bool g_flushed = false;           // the program called glFlush or glFinish
 }
 
 bool inside_begin_end() { return g_inside_begin_end; }
+void end_open_primitive() {
+    if (!g_inside_begin_end) return;
+    gl.End();
+    g_inside_begin_end = false;
+    g_end_closed_begin = true;
+}
 bool last_end_closed_begin() { return g_end_closed_begin; }
 bool take_program_flushed() {
     const bool f = g_flushed;

@@ -99,11 +99,15 @@ std::string choose_backend() {
 
 void capture_frame(const char *where) {
     if (!g.want_capture || g.captured) return;
-    if (inside_begin_end())
-        throw Error(kRuntimeFailure, std::string(where) +
-                                         ": reached between glBegin and glEnd (a glEnd is missing?): GL cannot "
-                                         "read the frame back there, so --output " +
-                                         frame_file(g.options.output, g.frame_index) + " is not written");
+    if (inside_begin_end()) {
+        // GL cannot read the frame back there (§2.6.3): lightlab ends the
+        // primitive, which then draws, and says so.
+        warning(std::string(where) + ": reached between glBegin and glEnd (a glEnd is missing?): lightlab called "
+                "glEnd to read the frame back, so the image shows the open primitive, which freeglut's window "
+                "would not");
+        end_open_primitive();
+        gl.GetError();
+    }
     int w = 0, h = 0;
     g.backend->size(&w, &h);
     g.frame = read_framebuffer(w, h);
@@ -208,23 +212,40 @@ void warning(const std::string &what) {
     std::fprintf(stderr, "%s: warning: %s\n", program_name().c_str(), what.c_str());
 }
 
-// After the display callback drew a frame offscreen: a frame freeglut would
-// not show, said once. Under GLUT_DOUBLE it shows what glutSwapBuffers
-// swaps; under GLUT_SINGLE what glFlush or glFinish (or glutSwapBuffers,
-// which flushes there) sends.
+// After the display callback drew a frame: a frame freeglut would not show,
+// said once (offscreen and in a window). Under GLUT_DOUBLE it shows what
+// glutSwapBuffers swaps; under GLUT_SINGLE what glFlush or glFinish (or
+// glutSwapBuffers, which flushes there) sends.
 void check_frame_shown(int swaps_before) {
+    const bool offscreen = g.backend->offscreen();
+    static bool said_open = false;
+    if (!said_open && inside_begin_end()) {
+        said_open = true;
+        warning("the display callback returned between glBegin and glEnd (a glEnd is missing?): GL draws "
+                "nothing of the open primitive, and the next frame's calls are made inside it");
+    }
     static bool said = false;
     if (said || g.swaps != swaps_before) return;
     const bool flushed = take_program_flushed();
     if (g.request.mode & GLUT_DOUBLE) {
         said = true;
-        warning("the display callback returned without glutSwapBuffers: under GLUT_DOUBLE freeglut's window "
-                "shows none of this frame (lightlab wrote the back buffer it drew into)");
+        warning(std::string("the display callback returned without glutSwapBuffers: under GLUT_DOUBLE freeglut's "
+                            "window shows none of this frame") +
+                (offscreen ? " (lightlab wrote the back buffer it drew into)" : ""));
     } else if (!flushed) {
         said = true;
-        warning("the display callback returned without glFlush or glFinish: under GLUT_SINGLE a window may "
-                "show none of this frame (lightlab wrote what was drawn)");
+        warning(std::string("the display callback returned without glFlush or glFinish: under GLUT_SINGLE a "
+                            "window may show none of this frame") +
+                (offscreen ? " (lightlab wrote what was drawn)" : ""));
     }
+}
+
+// A window's display callback, and the same checks as offscreen after it.
+void window_display() {
+    const int swaps_before = g.swaps;
+    take_program_flushed();
+    g.callbacks.display();
+    check_frame_shown(swaps_before);
 }
 
 // --explain X,Y: the explanation of the last frame (a window's first).
@@ -540,6 +561,7 @@ void glutMainLoop(void) {
         }
         // A window: the backend delivers events; timers run from the idle path.
         Callbacks cb = g.callbacks;
+        cb.display = window_display;
         g.backend->run_loop(cb, g.redisplay, g.leave, [](bool displayed) {
             if (g.want_capture) return displayed && finish_frame();
             if (displayed && !(g.request.mode & GLUT_DOUBLE) && panel_open()) {

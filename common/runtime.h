@@ -47,6 +47,9 @@ bool exiting_by_lightlab();
 // both): the frame cannot be read back then (glReadPixels is
 // GL_INVALID_OPERATION inside glBegin/glEnd, GL 2.1 §2.6.3).
 bool inside_begin_end();
+// Ends the program's open glBegin (a glEnd is missing), so that the frame
+// can be read back.
+void end_open_primitive();
 // Whether the last glEnd closed a glBegin GL had accepted (gl_errors.cpp
 // tells an error made between the two from a glEnd without its glBegin).
 bool last_end_closed_begin();

@@ -327,6 +327,11 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
            COMMAND ${XVFB_PANEL} ${CMAKE_CURRENT_SOURCE_DIR}/window-panel.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-panel)
   set_tests_properties(window.panel PROPERTIES LABELS demo)
+  lightlab_xvfb(XVFB_WARNINGS)
+  add_test(NAME window.warnings
+           COMMAND ${XVFB_WARNINGS} ${CMAKE_CURRENT_SOURCE_DIR}/window-warnings.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_BINARY_DIR}/test-output/window-warnings)
+  set_tests_properties(window.warnings PROPERTIES LABELS demo)
 endif()
 add_executable(test_robust test_robust.cpp)
 target_link_libraries(test_robust PRIVATE lltest_support PNG::PNG GTest::gtest_main)

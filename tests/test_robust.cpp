@@ -75,11 +75,27 @@ TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
         EXPECT_EQ(rgb[2], 255);
         EXPECT_EQ(rgb[0], 0);
         unlink((dir + "/s.png").c_str());
-        // A glEnd forgotten: GL cannot read the frame back inside glBegin/glEnd.
+        // A glEnd forgotten: GL cannot read the frame back inside glBegin/glEnd,
+        // so lightlab ends the primitive (which then draws) and warns.
         auto m = lltest::run({lltest::bin("missing-glend"), "--backend", backend, "--output", dir + "/m.png"}, dir,
                              {}, 30);
-        EXPECT_EQ(m.exit_code, 1);
-        expect_one_line(m, "missing-glend", "glutSwapBuffers: reached between glBegin and glEnd (a glEnd is missing?)");
+        EXPECT_EQ(m.exit_code, 0);
+        expect_one_line(m, "missing-glend",
+                        "warning: glutSwapBuffers: reached between glBegin and glEnd (a glEnd is missing?): lightlab "
+                        "called glEnd to read the frame back, so the image shows the open primitive");
+        const ll::Image mg = lltest::load(dir + "/m.png");
+        lltest::pixel(mg, 32, 32, rgb);  // inside the triangle: white, the current colour
+        EXPECT_EQ(rgb[0], 255);
+        EXPECT_EQ(rgb[2], 255);
+        lltest::pixel(mg, 2, 2, rgb);  // the green clear colour
+        EXPECT_EQ(rgb[0], 0);
+        EXPECT_EQ(rgb[1], 128);
+        unlink((dir + "/m.png").c_str());
+        auto quiet = lltest::run(
+            {lltest::bin("missing-glend"), "--backend", backend, "--quiet", "--output", dir + "/m.png"}, dir, {}, 30);
+        EXPECT_EQ(quiet.exit_code, 0);
+        EXPECT_EQ(quiet.err, "");
+        unlink((dir + "/m.png").c_str());
         EXPECT_TRUE(lltest::list_dir(dir).empty());
     }
 }

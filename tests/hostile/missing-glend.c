@@ -1,5 +1,6 @@
-/* A forgotten glEnd: GL leaves the primitive pending; the frame is what GL
- * drew (nothing of the open primitive), and the exit must not crash. */
+/* A forgotten glEnd: GL leaves the primitive pending and cannot read the
+ * frame back; lightlab ends the primitive to read it, and warns. The exit
+ * must not crash (tests/test_robust.cpp, window-warnings.sh). */
 #include <lightlab/glut.h>
 
 void display(void)
