@@ -153,6 +153,29 @@ const char *func_name(GLenum f) {
     }
 }
 
+// Where in its call a primitive is: "of its vertices 6, 1, 7", and for a
+// glutSolidSphere the stack and slice (freeglut draws one triangle strip a
+// stack from the top, two vertices a slice: geometry.cpp solid_sphere).
+std::string place_in_call(const ref::FragmentRecord &f, const std::vector<ref::VertexRecord> &vertices) {
+    std::string out;
+    int last = -1;
+    for (int i = 0; i < f.count; i++) {
+        const int id = f.vertices[i];
+        if (id < 0 || id >= static_cast<int>(vertices.size()) || vertices[id].clipped) continue;
+        out += std::string(out.empty() ? " of its vertices " : ", ") + std::to_string(vertices[id].ordinal);
+        last = std::max(last, vertices[id].ordinal);
+    }
+    double radius = 0;
+    int slices = 0, stacks = 0;
+    if (last >= 0 && std::sscanf(f.call.c_str(), "glutSolidSphere(%lf, %d, %d)", &radius, &slices, &stacks) == 3 &&
+        slices > 0) {
+        const int strip = 2 * (slices + 1);
+        out += " (stack " + std::to_string(last / strip) + " of " + std::to_string(stacks) + " from the top, slice " +
+               std::to_string((last % strip) / 2 % slices) + " of " + std::to_string(slices) + ")";
+    }
+    return out;
+}
+
 // One fragment's share of the pixel, by term, for the last line in words.
 struct Shares {
     std::vector<std::pair<std::string, double>> parts;
@@ -191,7 +214,8 @@ Explained explain(int x, int y, const Image &frame) {
     for (size_t fi = 0; fi < fragments.size(); fi++) {
         const ref::FragmentRecord &f = fragments[fi];
         Shares frag;  // this fragment's terms; the pixel's are the last written fragment's
-        t << "\nfragment " << fi + 1 << " of " << fragments.size() << ": " << f.call << ", a " << f.primitive;
+        t << "\nfragment " << fi + 1 << " of " << fragments.size() << ": " << f.call << ", a " << f.primitive
+          << place_in_call(f, vertices);
         j << (fi ? "," : "") << "\n    {\n      \"call\": " << json_string(f.call)
           << ",\n      \"primitive\": " << json_string(f.primitive) << ",\n      \"vertices\": [";
         if (f.count == 0) t << " (its colour is the raster colour)";
@@ -214,7 +238,7 @@ Explained explain(int x, int y, const Image &frame) {
             const ref::FaceTerms &face = v.face[f.face];
             interpolated += w * glm::dvec3(face.colour[0], face.colour[1], face.colour[2]);
             interpolated_alpha += w * face.colour[3];
-            j << "\"ordinal\": " << v.ordinal << ", \"call\": " << json_string(v.call);
+            j << "\"ordinal\": " << v.ordinal << ", \"index\": " << v.array_index << ", \"call\": " << json_string(v.call);
             if (v.clipped) {
                 t << "  vertex v" << i << ": made by the clipper, between vertices " << v.from << " and " << v.to
                   << " of the frame's records at t = " << num(v.t) << "; colour " << vec(face.colour.data(), 4)

@@ -14,6 +14,7 @@ std::vector<VertexRecord> g_vertices;
 std::vector<FragmentRecord> g_fragments;
 std::string g_call = "a GL call before the first frame";
 int g_ordinal = 0;
+int g_array_index = -1;
 bool g_pending = false;  // explain_primitive's record waits for its fragment
 }  // namespace
 
@@ -37,6 +38,8 @@ void explain_new_frame() {
 std::vector<VertexRecord> &explain_vertices() { return g_vertices; }
 std::vector<FragmentRecord> &explain_fragments() { return g_fragments; }
 
+void explain_array_index(int index) { g_array_index = index; }
+
 void explain_call(const std::string &call) {
     g_call = call;
     g_ordinal = 0;
@@ -46,6 +49,7 @@ int explain_new_vertex() {
     VertexRecord r;
     r.call = g_call;
     r.ordinal = g_ordinal++;
+    r.array_index = g_array_index;
     g_vertices.push_back(r);
     return static_cast<int>(g_vertices.size()) - 1;
 }

@@ -55,6 +55,7 @@ struct FaceTerms {
 struct VertexRecord {
     std::string call;         // the draw it came from
     int ordinal = 0;          // its place among the call's vertices, from 0
+    int array_index = -1;     // from a vertex array: its index there
     Vec4 object{}, eye{};
     float normal_given[3] = {0, 0, 1}, normal_used[3] = {0, 0, 1};
     bool lit = false, two_sided = false, eye_space = true;
@@ -112,6 +113,8 @@ std::vector<FragmentRecord> &explain_fragments();
 void explain_call(const std::string &call);
 // A new vertex record of the current call; returns its index.
 int explain_new_vertex();
+// The vertex array element the next vertex comes from (-1: none).
+void explain_array_index(int index);
 
 // The rasterizer found the explained pixel inside a primitive (`count`
 // vertices, `v` as it rasterizes them; colours of `face`; under `flat`

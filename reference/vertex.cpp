@@ -4,6 +4,7 @@
 #include "pipeline.h"
 #include "quirks.h"
 #include "vertex.h"
+#include "explain.h"
 
 #include <algorithm>
 #include <cstring>
@@ -114,7 +115,9 @@ void array_element(Context &ctx, GLint index) {
         const int n = ctx.vertex_array.size;
         Vec4 p{0, 0, 0, 1};
         for (int i = 0; i < n; i++) p[i] = fetch(ctx.vertex_array, index, i, n);
+        if (explaining()) explain_array_index(index);
         submit_vertex(ctx, p);
+        if (explaining()) explain_array_index(-1);
     }
 }
 
