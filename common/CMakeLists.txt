@@ -180,6 +180,12 @@ if(LIGHTLAB_LD_HAS_ERROR_SCRIPT)
     $<INSTALL_INTERFACE:-Wl,--error-handling-script=${CMAKE_INSTALL_FULL_LIBDIR}/lightlab/lightlab-link-hint>)
 endif()
 
+# lightlab-sweep: a parameter sweep of any program, one labelled grid (cairo).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_executable(lightlab-sweep sweep.cpp)
+target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime PkgConfig::CAIRO)
+target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
 add_executable(lightlab-diff diff.cpp)
 target_link_libraries(lightlab-diff PRIVATE lightlab_runtime)
@@ -195,7 +201,7 @@ target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_I
 install(TARGETS lightlab_runtime EXPORT lightlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS lightlab-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
 install(PROGRAMS lightlab-link-hint DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
-install(TARGETS lightlab-diff RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lightlab-diff lightlab-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES include/lightlab/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab)
 install(DIRECTORY include/lightlab/compat/GL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat)
 install(EXPORT lightlabTargets NAMESPACE lightlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)

@@ -181,11 +181,11 @@ void take_numbers(const std::string &text, const ParamInfo &p, const std::string
         s->n = 1;
         return;
     }
-    if (n != p.components && !(colour && n == 3)) {
+    if (n != p.components && !(colour && (n == 3 || n == 1))) {
         const std::string want = p.components == 1   ? "one number"
                                  : p.pname == GL_POSITION ? "4 numbers x,y,z,w (w = 1: a point light at x,y,z; "
                                                             "w = 0: a directional light from x,y,z)"
-                                 : colour                 ? "4 numbers r,g,b,a (or 3, with a = 1)"
+                                 : colour                 ? "4 numbers r,g,b,a (or 3, with a = 1; or 1, a grey)"
                                                           : std::to_string(p.components) + " numbers x,y,z";
         bad(text, std::string(p.name) + " takes " + want + ", not " + std::to_string(n));
     }
@@ -200,7 +200,8 @@ void take_numbers(const std::string &text, const ParamInfo &p, const std::string
         if (std::fabs(d) > std::numeric_limits<float>::max()) bad(text, "'" + parts[i] + "' is too large for GL");
         s->v[i] = static_cast<float>(d);
     }
-    if (n == 3 && colour) s->v[3] = 1.0f;
+    if (n == 1 && colour) s->v[1] = s->v[2] = s->v[0];  // a grey: k_d = 0.5 is (0.5, 0.5, 0.5)
+    if ((n == 3 || n == 1) && colour) s->v[3] = 1.0f;
     s->n = p.components;
 }
 
@@ -292,6 +293,14 @@ std::vector<Setting> parse_setting(const std::string &text) {
     }
     out.push_back(s);
     return out;
+}
+
+const ParamInfo *param_info(const Setting &s) {
+    for (const ParamInfo &p : parameter_table()) {
+        if (p.kind != s.kind) continue;
+        if (s.kind == ParamKind::ShadeModel || p.pname == s.pname) return &p;
+    }
+    return nullptr;
 }
 
 namespace {

@@ -50,6 +50,9 @@ struct Setting {
 // Error(kUsageError), naming the valid names or range.
 std::vector<Setting> parse_setting(const std::string &text);
 
+// The table's entry of a setting (its symbol, range), or nullptr.
+const ParamInfo *param_info(const Setting &s);
+
 // The settings of all --set options, in order (a later one wins).
 void set_overrides(std::vector<Setting> settings);
 bool overrides_active();

@@ -157,44 +157,52 @@ endforeach()
 # tests/set/cases.txt: each case's changed program is built from its
 # program's source (make-case.cmake), set-<case>: a demo, a textbook
 # program or a conformance program.
+# lightlab_source_cases(FILE PREFIX OUT_TARGETS): for each case of FILE
+# (name | program | --set | from | to), the program's source with the
+# change made, built as PREFIX-<case>.
+function(lightlab_source_cases file prefix out_targets)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} cases)
+  string(REPLACE ";" "<semicolon>" cases "${cases}")
+  string(REGEX MATCHALL "[^\n]+" cases "${cases}")
+  get_property(names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
+  get_property(sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
+  set(targets "")
+  foreach(line IN LISTS cases)
+    if(line MATCHES "^#")
+      continue()
+    endif()
+    if(NOT line MATCHES "^([a-z0-9-]+) \\| ([a-z0-9-]+) \\| ")
+      message(FATAL_ERROR "${file}: not 'name | program | --set | from | to': ${line}")
+    endif()
+    set(case ${CMAKE_MATCH_1})
+    set(program ${CMAKE_MATCH_2})
+    list(FIND names ${program} at)
+    if(at GREATER_EQUAL 0)
+      list(GET sources ${at} source)
+    elseif(program IN_LIST LIGHTLAB_TEXTBOOK_PROGRAMS)
+      set(source ${CMAKE_CURRENT_SOURCE_DIR}/textbook/${program}.c)
+    elseif(program IN_LIST LIGHTLAB_CONFORMANCE_PROGRAMS)
+      set(source ${CMAKE_CURRENT_SOURCE_DIR}/conformance/${program}.c)
+    else()
+      message(FATAL_ERROR "${file}: case ${case}: ${program} is neither a registered demo nor a "
+                          "textbook or conformance program")
+    endif()
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/${prefix}/${case}.c)
+    add_custom_command(OUTPUT ${out}
+      COMMAND ${CMAKE_COMMAND} -DCASES=${file} -DNAME=${case} -DSOURCE=${source} -DOUT=${out}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake
+      DEPENDS ${file} ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake ${source}
+      COMMENT "The ${case} case of ${file}: its program's source, changed")
+    add_executable(${prefix}-${case} ${out})
+    target_link_libraries(${prefix}-${case} PRIVATE lightlab::runtime m)
+    list(APPEND targets ${prefix}-${case})
+  endforeach()
+  set(${out_targets} ${targets} PARENT_SCOPE)
+endfunction()
 set(LIGHTLAB_SET_CASES_FILE ${CMAKE_CURRENT_SOURCE_DIR}/set/cases.txt)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${LIGHTLAB_SET_CASES_FILE})
-file(READ ${LIGHTLAB_SET_CASES_FILE} set_cases)
-string(REPLACE ";" "<semicolon>" set_cases "${set_cases}")
-string(REGEX MATCHALL "[^\n]+" set_cases "${set_cases}")
+lightlab_source_cases(${LIGHTLAB_SET_CASES_FILE} set LIGHTLAB_SET_TARGETS)
 get_property(set_demo_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
-get_property(set_demo_sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
-set(LIGHTLAB_SET_TARGETS "")
-foreach(line IN LISTS set_cases)
-  if(line MATCHES "^#")
-    continue()
-  endif()
-  if(NOT line MATCHES "^([a-z0-9-]+) \\| ([a-z0-9-]+) \\| ")
-    message(FATAL_ERROR "${LIGHTLAB_SET_CASES_FILE}: not 'name | program | --set | from | to': ${line}")
-  endif()
-  set(case ${CMAKE_MATCH_1})
-  set(program ${CMAKE_MATCH_2})
-  list(FIND set_demo_names ${program} at)
-  if(at GREATER_EQUAL 0)
-    list(GET set_demo_sources ${at} source)
-  elseif(program IN_LIST LIGHTLAB_TEXTBOOK_PROGRAMS)
-    set(source ${CMAKE_CURRENT_SOURCE_DIR}/textbook/${program}.c)
-  elseif(program IN_LIST LIGHTLAB_CONFORMANCE_PROGRAMS)
-    set(source ${CMAKE_CURRENT_SOURCE_DIR}/conformance/${program}.c)
-  else()
-    message(FATAL_ERROR "${LIGHTLAB_SET_CASES_FILE}: case ${case}: ${program} is neither a registered demo nor a "
-                        "textbook or conformance program")
-  endif()
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/set/${case}.c)
-  add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -DCASES=${LIGHTLAB_SET_CASES_FILE} -DNAME=${case} -DSOURCE=${source} -DOUT=${out}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake
-    DEPENDS ${LIGHTLAB_SET_CASES_FILE} ${CMAKE_CURRENT_SOURCE_DIR}/set/make-case.cmake ${source}
-    COMMENT "The ${case} case of --set: its program's source, changed")
-  add_executable(set-${case} ${out})
-  target_link_libraries(set-${case} PRIVATE lightlab::runtime m)
-  list(APPEND LIGHTLAB_SET_TARGETS set-${case})
-endforeach()
 add_executable(test_set test_set.cpp)
 target_link_libraries(test_set PRIVATE lltest_support GTest::gtest_main)
 target_compile_definitions(test_set PRIVATE LIGHTLAB_SET_CASES="${LIGHTLAB_SET_CASES_FILE}")
@@ -202,6 +210,16 @@ add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_T
                  ${LIGHTLAB_CONFORMANCE_PROGRAMS})
 add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
 set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
+
+# --- lightlab-sweep: cells against builds of the changed source --------------
+lightlab_source_cases(${CMAKE_CURRENT_SOURCE_DIR}/sweep/cases.txt sweep LIGHTLAB_SWEEP_TARGETS)
+add_executable(test_sweep test_sweep.cpp)
+target_link_libraries(test_sweep PRIVATE lltest_support GTest::gtest_main)
+add_dependencies(test_sweep ${LIGHTLAB_SWEEP_TARGETS} lightlab-sweep materials)
+add_test(NAME cli.sweep COMMAND $<TARGET_FILE:test_sweep>)
+set_tests_properties(cli.sweep PROPERTIES LABELS cli)
+
+
 
 # --- --explain: the numbers of every demo's explanations add up ----------------
 add_executable(test_explain test_explain.cpp)

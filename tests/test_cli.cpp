@@ -136,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"set_attenuation_negative", {"--backend", "reference", "--set", "light0.quadratic_attenuation=-1"}, {},
              2, "GL_QUADRATIC_ATTENUATION (a_2) must be at least 0"},
         Case{"set_colour_count", {"--backend", "reference", "--set", "light0.diffuse=1,0"}, {}, 2,
-             "GL_DIFFUSE takes 4 numbers r,g,b,a (or 3, with a = 1), not 2"},
+             "GL_DIFFUSE takes 4 numbers r,g,b,a (or 3, with a = 1; or 1, a grey), not 2"},
         Case{"set_position_w", {"--backend", "reference", "--set", "light0.position=1,2,3"}, {}, 2,
              "GL_POSITION takes 4 numbers x,y,z,w (w = 1: a point light at x,y,z; w = 0: a directional light"},
         Case{"set_not_a_number", {"--backend", "reference", "--set", "light0.diffuse=1,x,0"}, {}, 2,

@@ -1,0 +1,89 @@
+// lightlab-sweep (issue 9, "Done when"): the sweep of materials over
+// GL_FRONT.GL_SHININESS=5,10,20,65,128 gives, cell by cell, the pixels of
+// five builds of the slide program with those shininess values
+// (tests/sweep/cases.txt), on osmesa and the reference; the grid holds each
+// cell where its layout says, pixel for pixel; two runs give the same bytes.
+// No tolerance: a cell is the program run with --set, which makes the very
+// call the changed source makes.
+#include "json.h"
+#include "support.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+const int kValues[] = {5, 10, 20, 65, 128};
+
+TEST(Sweep, CellsAreTheChangedSourcesAndTheGridHoldsThem) {
+    const std::string dir = lltest::fresh_dir("sweep");
+    for (const std::string backend : {"osmesa", "reference"}) {
+        SCOPED_TRACE(backend);
+        const std::string cells = dir + "/cells-" + backend, grid = dir + "/grid-" + backend + ".png";
+        auto r = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols",
+                              "GL_FRONT.GL_SHININESS=5,10,20,65,128", "--backend", backend, "--cell", "200x200",
+                              "--cells", cells, "--layout", dir + "/layout.json", "--output", grid,
+                              "--title", "Reflexão especular: n_s"},
+                             dir);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const lltest::Json layout = lltest::parse_json(lltest::slurp(dir + "/layout.json"));
+        const ll::Image g = lltest::load(grid);
+        ASSERT_EQ(layout["cells"].size(), 5u);
+        for (int k = 0; k < 5; k++) {
+            SCOPED_TRACE("n_s = " + std::to_string(kValues[k]));
+            const std::string built = dir + "/built-" + std::to_string(kValues[k]) + ".png";
+            auto b = lltest::run({lltest::bin("sweep-shininess-" + std::to_string(kValues[k])), "--backend", backend,
+                                  "--size", "200x200", "--output", built},
+                                 dir);
+            ASSERT_EQ(b.exit_code, 0) << b.err;
+            const ll::Image cell = lltest::load(cells + "/cell-0-" + std::to_string(k) + ".png");
+            const ll::Image source = lltest::load(built);
+            EXPECT_EQ(cell.rgb, source.rgb) << "the cell is not the build with this shininess";
+            const lltest::Json &at = layout["cells"][k];
+            const int x0 = static_cast<int>(at["x"].number), y0 = static_cast<int>(at["y"].number);
+            int differing = 0;
+            for (int y = 0; y < 200; y++)
+                for (int x = 0; x < 200; x++) {
+                    int a[3], c[3];
+                    lltest::pixel(g, x0 + x, y0 + y, a);
+                    lltest::pixel(cell, x, y, c);
+                    differing += a[0] != c[0] || a[1] != c[1] || a[2] != c[2];
+                }
+            EXPECT_EQ(differing, 0) << "the grid's cell at (" << x0 << "," << y0 << ")";
+        }
+        auto again = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols",
+                                  "GL_FRONT.GL_SHININESS=5,10,20,65,128", "--backend", backend, "--cell", "200x200",
+                                  "--output", dir + "/again.png", "--title", "Reflexão especular: n_s"},
+                                 dir);
+        ASSERT_EQ(again.exit_code, 0) << again.err;
+        EXPECT_EQ(lltest::slurp(grid), lltest::slurp(dir + "/again.png")) << "two runs, other bytes";
+    }
+}
+
+TEST(Sweep, BadInputIsASentence) {
+    const std::string dir = lltest::fresh_dir("sweep-bad");
+    struct Bad {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::vector<Bad> cases = {
+        {{"materials", "--rows", "GL_FRONT.GL_SHINY=5,10"},
+         "--rows GL_FRONT.GL_SHINY=5: GL_FRONT has no parameter GL_SHINY (valid: GL_AMBIENT"},
+        {{"materials", "--rows", "GL_FRONT.GL_SHININESS=5,200"},
+         "--rows GL_FRONT.GL_SHININESS=200: GL_SHININESS (n_s) must be from 0 to 128"},
+        {{"materials", "--rows", "shininess"}, "--rows shininess: not of the form NAME=V1,V2,..."},
+        {{"no-such-program", "--rows", "GL_FRONT.GL_SHININESS=5"},
+         "no-such-program: no such program beside lightlab-sweep (give its path"},
+        {{"materials"}, "--rows NAME=V1,V2,... or --cols NAME=V1,V2,...: give at least one"},
+    };
+    for (const Bad &c : cases) {
+        std::vector<std::string> argv = {lltest::bin("lightlab-sweep")};
+        argv.insert(argv.end(), c.args.begin(), c.args.end());
+        argv.insert(argv.end(), {"--output", dir + "/x.png"});
+        auto r = lltest::run(argv, dir);
+        EXPECT_EQ(r.exit_code, 2) << c.message;
+        lltest::expect_one_line(r, "lightlab-sweep", c.message);
+        EXPECT_TRUE(lltest::list_dir(dir).empty()) << "no partial image";
+    }
+}
+
+}  // namespace
