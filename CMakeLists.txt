@@ -92,6 +92,13 @@ endif()
 get_property(_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
 string(REPLACE ";" "\n" _lines "${_names}")
 file(WRITE ${CMAKE_BINARY_DIR}/demos.txt "${_lines}\n")
+# The same with each program's source, for lightlab-figures: "name|source".
+get_property(_sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
+set(_registry "")
+foreach(_n _s IN ZIP_LISTS _names _sources)
+  string(APPEND _registry "${_n}|${_s}\n")
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/figure-programs.txt "${_registry}")
 string(REPLACE ";" " " _backends "${LIGHTLAB_BACKENDS}")
 file(WRITE ${CMAKE_BINARY_DIR}/backends.txt "${_backends}\n")
 

@@ -66,6 +66,7 @@ add_library(lightlab_runtime STATIC
   options.cpp
   explain.cpp
   parameters.cpp
+  process.cpp
   parameter_panel.cpp
   glut.cpp
   glut_devices.cpp
@@ -185,6 +186,14 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(lightlab-sweep sweep.cpp)
 target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# lightlab-figures: every figure of the lecture, with a manifest and a gallery.
+add_executable(lightlab-figures figures.cpp)
+target_link_libraries(lightlab-figures PRIVATE lightlab_runtime)
+target_include_directories(lightlab-figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(lightlab-figures PRIVATE
+  LIGHTLAB_FIGURE_LIST="${PROJECT_SOURCE_DIR}/demos/figures.txt"
+  LIGHTLAB_FIGURE_PROGRAMS="${CMAKE_BINARY_DIR}/figure-programs.txt")
 
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
 add_executable(lightlab-diff diff.cpp)

@@ -21,11 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
-
-extern char **environ;
 
 namespace ll {
 
@@ -395,23 +391,6 @@ Explained explain(int x, int y, const Image &frame) {
     return {t.str(), j.str(), words};
 }
 
-void write_text_file(const std::string &path, const std::string &text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw Error(kRuntimeFailure, "--explain-json " + path + ": cannot write it");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw Error(kRuntimeFailure, "--explain-json " + path + ": cannot rename it into place");
-    }
-}
-
 }  // namespace
 
 int explain_begin_count() { return ++g_begins; }
@@ -432,7 +411,7 @@ void explain_report_reference(const Options &o, const Image &frame) {
     const Explained e = explain(o.explain_x, o.explain_y, frame);
     std::fputs(e.text.c_str(), stdout);
     std::fflush(stdout);
-    if (!o.explain_json.empty()) write_text_file(o.explain_json, e.json);
+    if (!o.explain_json.empty()) write_text_file(o.explain_json, e.json, "--explain-json " + o.explain_json);
 }
 
 void explain_report_mesa(const Options &o, const char *backend, const Image &frame) {
@@ -450,20 +429,13 @@ void explain_report_mesa(const Options &o, const char *backend, const Image &fra
         args.push_back(a);
     for (const std::string &set : o.sets) args.push_back("--set=" + set);
     if (o.fps != 30) args.push_back("--fps=" + num(o.fps));
-    std::vector<char *> argv;
-    for (auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
-    argv.push_back(nullptr);
-    std::fflush(stdout);
-    pid_t pid = 0;
-    int status = 0;
-    const bool started = posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) == 0;
-    if (started) waitpid(pid, &status, 0);
+    const int status = run_and_wait("/proc/self/exe", args);
     auto cleanup = [&] {
         std::remove(ref_png.c_str());
         std::remove(ref_json.c_str());
         rmdir(dir);
     };
-    if (!started || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (status != 0) {
         cleanup();
         throw Error(kRuntimeFailure, "--explain: the reference's run failed (its message is above)");
     }
@@ -493,7 +465,7 @@ void explain_report_mesa(const Options &o, const char *backend, const Image &fra
                                 "}\n";
         const size_t last = json.find_last_not_of(" \n", end - 1);
         json = json.substr(0, last + 1) + mesa_part + "}\n";
-        write_text_file(o.explain_json, json);
+        write_text_file(o.explain_json, json, "--explain-json " + o.explain_json);
     }
     cleanup();
 }

@@ -16,11 +16,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <spawn.h>
 #include <unistd.h>
-#include <sys/wait.h>
 
-extern char **environ;
 
 namespace ll {
 namespace {
@@ -162,15 +159,7 @@ int run_compare() {
         args.push_back(a);
     args.push_back(std::to_string(w) + "x" + std::to_string(h));
     for (const std::string &set : o.sets) args.push_back("--set=" + set);
-    std::vector<char *> argv;
-    for (auto &a : args) argv.push_back(const_cast<char *>(a.c_str()));
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0)
-        throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": cannot start a second run");
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if (run_and_wait("/proc/self/exe", args) != 0)
         throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
                                          " failed (its message is above)");
     const Image a = read_image(out), b = read_image(other);

@@ -107,6 +107,16 @@ GLenum take_gl_error();
 // name for the value); else 0x and four hex digits.
 std::string gl_enum_name(GLenum e);
 
+// process.cpp: runs the program at `path` with argv (argv[0] its name, as
+// it will say it) and waits; its exit status, or -1 when it could not start
+// or died of a signal.
+int run_and_wait(const std::string &path, const std::vector<std::string> &argv);
+// The path of program `name` in the directory of the running program.
+std::string beside_this_program(const std::string &name);
+// Writes `text` to `path` whole (a temporary name, then renamed); `what`
+// starts the sentence when it cannot.
+void write_text_file(const std::string &path, const std::string &text, const std::string &what);
+
 // Runs `body`; an Error or any other exception becomes die(). Every extern "C"
 // entry point wraps its work in this, so no exception crosses into C code.
 void guarded(const std::function<void()> &body);

@@ -16,14 +16,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <spawn.h>
 #include <string>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
-
-extern char **environ;
 
 namespace {
 
@@ -147,29 +143,14 @@ std::string header(const Axis &a, const std::string &value) {
 
 std::string resolve_program(const std::string &program) {
     if (program.find('/') != std::string::npos) return program;
-    char self[4096];
-    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-    if (n > 0) {
-        self[n] = 0;
-        std::string dir(self);
-        dir = dir.substr(0, dir.rfind('/'));
-        const std::string beside = dir + "/" + program;
-        if (access(beside.c_str(), X_OK) == 0) return beside;
-    }
+    const std::string beside = ll::beside_this_program(program);
+    if (access(beside.c_str(), X_OK) == 0) return beside;
     throw Error(kUsageError, program + ": no such program beside lightlab-sweep (give its path, e.g. ./build/bin/" +
                                  program + ")");
 }
 
 void run_cell(const std::vector<std::string> &argv, const std::string &what) {
-    std::vector<char *> args;
-    for (const std::string &a : argv) args.push_back(const_cast<char *>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid = 0;
-    if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0)
-        throw Error(kRuntimeFailure, what + ": cannot start " + argv[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    if (ll::run_and_wait(argv[0], argv) != 0)
         throw Error(kRuntimeFailure, what + ": " + argv[0] + " failed (its message is above)");
 }
 
@@ -230,6 +211,9 @@ int main(int argc, char **argv) {
         if (!have_rows && !have_cols)
             throw Error(kUsageError, "--rows NAME=V1,V2,... or --cols NAME=V1,V2,...: give at least one (see --help)");
         if (!have_rows) rows.values = {""};
+        // Two axes of one symbol (I_l for a light's diffuse and specular):
+        // the headers give GL's names instead.
+        if (have_rows && have_cols && rows.symbol == cols.symbol) rows.symbol = cols.symbol = "";
         if (!have_cols) cols.values = {""};
         ll::check_output_path(output);
         const std::string exe = resolve_program(program);

@@ -156,10 +156,11 @@ void APIENTRY LightModeli(GLenum pname, GLint v) {
 
 void APIENTRY LightModeliv(GLenum pname, const GLint *v) {
     if (!v) return;
-    GLfloat p[4];
-    for (int i = 0; i < 4; i++)
-        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? int_color(v[i])
-                                               : static_cast<GLfloat>(v[i]);
+    // One value but for GL_LIGHT_MODEL_AMBIENT: read no further than the pname's.
+    GLfloat p[4] = {0, 0, 0, 0};
+    const int n = pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1;
+    for (int i = 0; i < n; i++)
+        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? int_color(v[i]) : static_cast<GLfloat>(v[i]);
     LightModelfv(pname, p);
 }
 
@@ -232,7 +233,8 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     if (pname != GL_AMBIENT && pname != GL_DIFFUSE && pname != GL_SPECULAR && pname != GL_EMISSION &&
         pname != GL_AMBIENT_AND_DIFFUSE && pname != GL_SHININESS)
         return set_error(c, GL_INVALID_ENUM);
-    const Vec4 v{p[0], p[1], p[2], p[3]};
+    // GL_SHININESS takes one value: a program may pass the address of one float.
+    const Vec4 v = pname == GL_SHININESS ? Vec4{p[0], 0, 0, 0} : Vec4{p[0], p[1], p[2], p[3]};
     if (!c.in_begin_end) flush_vertices(c);  // measured: it ends a GL_QUADS batch
     c.material_in_vertex_format = true;
     for (int f = 0; f < 2; f++) {
@@ -267,8 +269,9 @@ void APIENTRY Materiali(GLenum face, GLenum pname, GLint v) { Materialf(face, pn
 
 void APIENTRY Materialiv(GLenum face, GLenum pname, const GLint *v) {
     if (!v) return;
-    GLfloat p[4];
-    for (int i = 0; i < 4; i++)
+    GLfloat p[4] = {0, 0, 0, 0};
+    const int n = pname == GL_SHININESS ? 1 : 4;  // GL_SHININESS: one value, as glMaterialfv's
+    for (int i = 0; i < n; i++)
         p[i] = pname == GL_SHININESS ? static_cast<GLfloat>(v[i]) : int_color(v[i]);
     Materialfv(face, pname, p);
 }

@@ -137,6 +137,8 @@ set_tests_properties(student.installed PROPERTIES LABELS cli COST 20)
 
 # --- the figures: the same bytes from two runs into two folders, and the
 # README's picture is what the programs render today ------------------------
+add_test(NAME docs.gallery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gallery.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(docs.gallery PROPERTIES LABELS demo)
 add_test(NAME docs.contact-sheet
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
@@ -235,7 +237,9 @@ add_executable(test_conformance test_conformance.cpp)
 target_link_libraries(test_conformance PRIVATE lltest_support)
 target_compile_definitions(test_conformance PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_conformance ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS})
-foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS})
+get_property(figure_programs GLOBAL PROPERTY LIGHTLAB_FIGURE_PROGRAM_NAMES)
+add_dependencies(test_conformance ${figure_programs})
+foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS} ${figure_programs})
   if(p STREQUAL "gl-errors")
     continue()
   endif()

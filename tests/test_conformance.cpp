@@ -59,6 +59,9 @@ const Expected kExpected[] = {
     {"global-ambient", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
     {"emission", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
     {"materials", "osmesa-softpipe", 1, 1, SOFTPIPE_EDGES},
+    {"spot-floor", "osmesa-softpipe", 321, 214,
+     "the floor's far edge, one row of pixels against the white background (up to 214 LSB), which "
+     "softpipe's edge rule gives to the other side; a few pixels inside by 1 LSB (measured: 321)"},
     {"transparency", "osmesa-softpipe", 43206, 1,
      "softpipe blends in float and rounds once; llvmpipe (and the reference) round each 8-bit product: "
      "1 LSB on 5.3% of the pixels, all inside the blended spheres"},

@@ -1,0 +1,305 @@
+// lightlab-figures [--out DIR] [--only NAME] [--list FILE] [--programs FILE] [--backend B]
+//
+// Every figure of the lecture that lightlab computes, into DIR (default
+// figures/): each registered program's own image (its slide title from
+// the first line of its source), and the figures of the list
+// (demos/figures.txt: sweeps and renders with --set, each a section),
+// with DIR/manifest.json (file, slide, kind, command) and DIR/index.html,
+// a gallery giving each figure, its slide title as on the slide, what it
+// shows, and the one command that regenerates it alone. The same bytes
+// on every run: nothing holds a date, a path outside DIR or the clock.
+#include "runtime.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+using ll::Error;
+using ll::kRuntimeFailure;
+using ll::kUsageError;
+
+const char *kUsage =
+    "usage: lightlab-figures [--out DIR] [--only NAME] [--backend osmesa|egl|reference]\n"
+    "                        [--list FILE] [--programs FILE]\n"
+    "\n"
+    "Renders every figure of the lecture lightlab computes into DIR (default\n"
+    "figures), with DIR/manifest.json and DIR/index.html (the gallery).\n"
+    "  --only NAME     that figure alone (the manifest and gallery stay as they are)\n"
+    "  --backend       where the programs render (default osmesa)\n"
+    "  --list FILE     the figure list (default: this build's demos/figures.txt)\n"
+    "  --programs FILE the registered programs, one 'name|source.c' a line\n"
+    "                  (default: this build's)\n";
+
+struct Figure {
+    std::string name, slide, shows, program, kind;  // kind: program, sweep
+    std::string rows, cols, title, size = "900x900", cell = "240x240";
+    std::vector<std::string> sets;
+    int line = 0;
+};
+
+std::string trim(const std::string &s) {
+    const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
+    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// The list: sections of key = value lines. Every mistake names its line.
+std::vector<Figure> read_list(const std::string &path) {
+    std::ifstream in(path);
+    if (!in) throw Error(kUsageError, "--list " + path + ": cannot read it");
+    std::vector<Figure> figures;
+    std::string raw;
+    int n = 0;
+    auto bad = [&](const std::string &why) { throw Error(kUsageError, path + ":" + std::to_string(n) + ": " + why); };
+    while (std::getline(in, raw)) {
+        n++;
+        const std::string line = trim(raw);
+        if (line.empty() || line[0] == '#') continue;
+        if (line[0] == '[') {
+            if (line.back() != ']' || line.size() < 3) bad("a section is [name]");
+            Figure f;
+            f.name = line.substr(1, line.size() - 2);
+            for (char c : f.name)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-'))
+                    bad("[" + f.name + "]: a figure's name is letters, digits and '-' (it names its file)");
+            for (const Figure &g : figures)
+                if (g.name == f.name) bad("[" + f.name + "]: a second figure of that name (the first is line " +
+                                          std::to_string(g.line) + ")");
+            f.line = n;
+            figures.push_back(f);
+            continue;
+        }
+        const size_t eq = line.find('=');
+        if (eq == std::string::npos) bad("not 'key = value' nor '[name]': " + line);
+        if (figures.empty()) bad("a key before the first [name]");
+        Figure &f = figures.back();
+        const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+        if (value.empty()) bad(key + ": no value");
+        if (key == "slide") f.slide = value;
+        else if (key == "shows") f.shows = value;
+        else if (key == "program") f.program = value;
+        else if (key == "rows") f.rows = value;
+        else if (key == "cols") f.cols = value;
+        else if (key == "set") f.sets.push_back(value);
+        else if (key == "size") f.size = value;
+        else if (key == "cell") f.cell = value;
+        else if (key == "title") f.title = value;
+        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title)");
+    }
+    for (Figure &f : figures) {
+        n = f.line;
+        if (f.slide.empty() || f.shows.empty() || f.program.empty())
+            bad("[" + f.name + "]: needs slide, shows and program");
+        f.kind = f.rows.empty() && f.cols.empty() ? "program" : "sweep";
+    }
+    return figures;
+}
+
+// A registered program's figure: its slide title from its source's first
+// comment line (` * name — "Title"`), what it shows from its "Shows:" lines.
+Figure program_figure(const std::string &name, const std::string &source) {
+    Figure f;
+    f.name = name;
+    f.program = name;
+    f.kind = "program";
+    std::ifstream in(source);
+    std::string line, shows;
+    bool in_shows = false;
+    while (std::getline(in, line)) {
+        if (f.slide.empty()) {
+            const size_t a = line.find('"'), b = line.rfind('"');
+            if (a != std::string::npos && b > a) f.slide = line.substr(a + 1, b - a - 1);
+        }
+        const size_t at = line.find("Shows:");
+        if (at != std::string::npos) {
+            in_shows = true;
+            shows = trim(line.substr(at + 6));
+            continue;
+        }
+        if (in_shows) {
+            std::string t = trim(line);
+            if (t.rfind("*/", 0) == 0) break;
+            if (t.rfind("*", 0) == 0) t = trim(t.substr(1));
+            if (t.empty()) break;
+            shows += " " + t;
+        }
+        if (line.find("*/") != std::string::npos) break;
+    }
+    if (f.slide.empty()) f.slide = name;
+    f.shows = shows.empty() ? "The program's own image." : shows;
+    return f;
+}
+
+// The figure's command, as the gallery shows it (programs by name, in the
+// build's bin/), and as it runs.
+std::vector<std::string> command(const Figure &f, const std::string &out, const std::string &backend) {
+    std::vector<std::string> c;
+    if (f.kind == "program") {
+        c = {f.program, "--backend", backend, "--size", f.size, "--quiet"};
+        for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
+        c.insert(c.end(), {"--output", out});
+    } else {
+        c = {"lightlab-sweep", f.program, "--backend", backend, "--cell", f.cell};
+        if (!f.rows.empty()) c.insert(c.end(), {"--rows", f.rows});
+        if (!f.cols.empty()) c.insert(c.end(), {"--cols", f.cols});
+        for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
+        if (!f.title.empty()) c.insert(c.end(), {"--title", f.title});
+        c.insert(c.end(), {"--output", out});
+    }
+    return c;
+}
+
+std::string shell_quote(const std::string &s) {
+    bool plain = !s.empty();
+    for (char c : s) plain &= std::isalnum(static_cast<unsigned char>(c)) || std::strchr("-_./=,:", c);
+    if (plain) return s;
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+void run(std::vector<std::string> argv, const std::string &what) {
+    argv[0] = ll::beside_this_program(argv[0]);
+    if (ll::run_and_wait(argv[0], argv) != 0)
+        throw Error(kRuntimeFailure, what + ": " + argv[0] + " failed (its message is above)");
+}
+
+std::string html(const std::string &s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '&') out += "&amp;";
+        else if (c == '<') out += "&lt;";
+        else if (c == '>') out += "&gt;";
+        else if (c == '"') out += "&quot;";
+        else out += c;
+    }
+    return out;
+}
+
+std::string json(const std::string &s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    ll::set_program_name(argv[0]);
+    ll::guarded([&] {
+        std::string out = "figures", only, list = LIGHTLAB_FIGURE_LIST, programs = LIGHTLAB_FIGURE_PROGRAMS;
+        std::string backend = "osmesa";
+        for (int i = 1; i < argc; i++) {
+            const std::string a = argv[i];
+            auto value = [&]() -> std::string {
+                if (i + 1 >= argc) throw Error(kUsageError, a + ": missing its value (see --help)");
+                return argv[++i];
+            };
+            if (a == "--help") {
+                std::fputs(kUsage, stdout);
+                std::exit(0);
+            } else if (a == "--out") out = value();
+            else if (a == "--only") only = value();
+            else if (a == "--list") list = value();
+            else if (a == "--programs") programs = value();
+            else if (a == "--backend") {
+                backend = value();
+                if (backend != "osmesa" && backend != "egl" && backend != "reference")
+                    throw Error(kUsageError, "--backend " + backend + ": one of osmesa, egl, reference");
+            } else throw Error(kUsageError, a + ": unknown option (see --help)");
+        }
+        std::vector<Figure> figures;
+        std::ifstream reg(programs);
+        if (!reg) throw Error(kUsageError, "--programs " + programs + ": cannot read it");
+        for (std::string line; std::getline(reg, line);) {
+            const size_t bar = line.find('|');
+            if (bar == std::string::npos) continue;
+            figures.push_back(program_figure(line.substr(0, bar), line.substr(bar + 1)));
+        }
+        for (const Figure &f : read_list(list)) {
+            for (const Figure &g : figures)
+                if (g.name == f.name)
+                    throw Error(kUsageError, list + ":" + std::to_string(f.line) + ": [" + f.name +
+                                                 "]: a registered program has that name");
+            figures.push_back(f);
+        }
+        if (!only.empty()) {
+            std::vector<Figure> one;
+            for (const Figure &f : figures)
+                if (f.name == only) one.push_back(f);
+            if (one.empty()) {
+                std::string names;
+                for (const Figure &f : figures) names += (names.empty() ? "" : ", ") + f.name;
+                throw Error(kUsageError, "--only " + only + ": no such figure (valid: " + names + ")");
+            }
+            figures = one;
+        }
+        if (mkdir(out.c_str(), 0755) != 0 && errno != EEXIST)
+            throw Error(kRuntimeFailure, "--out " + out + ": cannot make it (" + std::strerror(errno) + ")");
+
+        std::string manifest = "[", gallery;
+        for (size_t i = 0; i < figures.size(); i++) {
+            const Figure &f = figures[i];
+            const std::string file = f.name + ".png";
+            run(command(f, out + "/" + file, backend), "figure " + f.name);
+            std::vector<std::string> shown = command(f, "figures/" + file, backend);
+            shown[0] = "build/bin/" + shown[0];
+            std::string cmd;
+            for (const std::string &a : shown) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+            const std::string alone = "build/bin/lightlab-figures --only " + f.name;
+            manifest += std::string(i ? "," : "") + "\n  {\"file\": " + json(file) + ", \"name\": " + json(f.name) +
+                        ", \"slide\": " + json(f.slide) + ", \"kind\": " + json(f.kind) + ", \"shows\": " +
+                        json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + "}";
+            gallery += "<figure id=\"" + html(f.name) + "\">\n<a href=\"" + html(file) + "\"><img src=\"" +
+                       html(file) + "\" alt=\"" + html(f.slide) + "\"></a>\n<figcaption><h2>" +
+                       html(f.slide) + "</h2>\n<p>" + html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
+                       "<details><summary>what it runs</summary><pre>" + html(cmd) +
+                       "</pre></details></figcaption>\n</figure>\n";
+            std::printf("lightlab-figures: %s\n", (out + "/" + file).c_str());
+        }
+        std::fflush(stdout);
+        if (!only.empty()) return;
+        ll::write_text_file(out + "/manifest.json", manifest + "\n]\n", out + "/manifest.json");
+        ll::write_text_file(out + "/index.html",
+                   "<!DOCTYPE html>\n<html lang=\"pt-BR\">\n<head>\n<meta charset=\"utf-8\">\n"
+                   "<title>Modelos de Iluminação: as figuras</title>\n<style>\n"
+                   "body{font-family:'DejaVu Sans',sans-serif;margin:2em;background:#fafafa;color:#222}\n"
+                   "main{display:grid;grid-template-columns:repeat(auto-fill,minmax(420px,1fr));gap:1.5em}\n"
+                   "figure{margin:0;background:#fff;border:1px solid #ddd;padding:1em}\n"
+                   "img{max-width:100%;height:auto;display:block;margin:auto}\n"
+                   "h2{font-size:1.05em;margin:.6em 0 .3em}\n"
+                   "pre{white-space:pre-wrap;font-size:.8em;background:#f3f3f3;padding:.4em}\n"
+                   "</style>\n</head>\n<body>\n<h1>Modelos de Iluminação e Métodos para Rendering de "
+                   "Superfície: as figuras</h1>\n<p>" +
+                       std::to_string(figures.size()) +
+                       " figures, each regenerated alone by the command under it (from the project's "
+                       "root, after the build). manifest.json lists them.</p>\n<main>\n" +
+                       gallery +
+                       "</main>\n<script>\n"
+                       "// For tests/gallery.sh in headless Chromium: how many images loaded.\n"
+                       "window.addEventListener('load', function () {\n"
+                       "  var imgs = document.images, ok = 0, bad = [];\n"
+                       "  for (var i = 0; i < imgs.length; i++)\n"
+                       "    if (imgs[i].complete && imgs[i].naturalWidth > 0) ok++; else bad.push(imgs[i].getAttribute('src'));\n"
+                       "  document.body.setAttribute('data-images', ok + ' of ' + imgs.length + ' loaded');\n"
+                       "  if (bad.length) console.error('images that did not load: ' + bad.join(', '));\n"
+                       "});\n</script>\n</body>\n</html>\n",
+                            out + "/index.html");
+        std::printf("lightlab-figures: %zu figures, manifest.json and index.html in %s\n", figures.size(),
+                    out.c_str());
+    });
+    return 0;
+}

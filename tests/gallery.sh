@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# ctest docs.gallery: lightlab-figures into two folders gives byte-identical
+# files; manifest.json lists every figure, each file there and an image;
+# the gallery (index.html) in headless Chromium loads every image with no
+# console message, and its screenshot is kept for a person to look at.
+#   tests/gallery.sh BUILD_DIR
+set -euo pipefail
+build=$1
+work=$build/test-output/gallery
+rm -rf "$work" && mkdir -p "$work"
+fail=0
+"$build/bin/lightlab-figures" --out "$work/a" >/dev/null
+"$build/bin/lightlab-figures" --out "$work/other-folder" >/dev/null
+files=0
+for f in "$work/a"/*; do
+  name=$(basename "$f")
+  if ! cmp -s "$f" "$work/other-folder/$name"; then echo "FAIL: $name differs between two runs"; fail=1; fi
+  files=$((files + 1))
+done
+echo "ok: $files files, two runs compared"
+# The manifest: every figure's file exists and reads as an image.
+mapfile -t listed < <(grep -o '"file": "[^"]*"' "$work/a/manifest.json" | sed 's/"file": "//; s/"$//')
+demos=$(grep -c . "$build/demos.txt")
+if [ "${#listed[@]}" -le "$demos" ]; then echo "FAIL: the manifest lists ${#listed[@]} figures, no more than the $demos demos"; fail=1; fi
+for f in "${listed[@]}"; do
+  if ! "$build/bin/lightlab-diff" "$work/a/$f" "$work/other-folder/$f" >/dev/null; then
+    echo "FAIL: $f: not an image lightlab reads, or not the same twice"; fail=1
+  fi
+done
+echo "ok: the manifest lists ${#listed[@]} figures, each an image"
+# In Chromium: the page's own script counts the images that loaded.
+export HOME=$work  # Chromium keeps a profile there
+loaded=$(timeout 90 chromium --headless=new --no-sandbox --disable-gpu --enable-logging=stderr --v=0 \
+           --virtual-time-budget=10000 --dump-dom "file://$work/a/index.html" 2>"$work/chromium.log" |
+         grep -o 'data-images="[^"]*"' || true)
+if [ "$loaded" = "data-images=\"${#listed[@]} of ${#listed[@]} loaded\"" ]; then echo "ok: Chromium: $loaded"
+else echo "FAIL: Chromium: '$loaded', wanted all ${#listed[@]} images loaded"; fail=1; fi
+if grep -q "CONSOLE" "$work/chromium.log"; then
+  echo "FAIL: the page wrote on the console:"; grep "CONSOLE" "$work/chromium.log"; fail=1
+else echo "ok: no console message"; fi
+timeout 90 chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,3000 \
+  --screenshot="$work/gallery.png" "file://$work/a/index.html" >/dev/null 2>&1 || true
+[ -s "$work/gallery.png" ] && echo "ok: screenshot $work/gallery.png" || { echo "FAIL: no screenshot"; fail=1; }
+exit $fail
