@@ -38,18 +38,19 @@ struct LightTerms {
     float light_ambient[3], light_diffuse[3], light_specular[3];
 };
 
+// (Every member starts at zero: an unlit vertex's record keeps only its colour.)
 struct FaceTerms {
-    float emission[3];        // e_cm                (I_surfemission)
-    float global_ambient[3];  // a_cm·a_cs            (k_a·I_a)
+    float emission[3] = {};        // e_cm                (I_surfemission)
+    float global_ambient[3] = {};  // a_cm·a_cs            (k_a·I_a)
     std::vector<LightTerms> lights;
-    float sum[3];             // before the clamp of §2.14.8
-    Vec4 colour;              // the primary colour, clamped
-    Vec4 secondary;           // GL_SEPARATE_SPECULAR_COLOR's, else 0
+    float sum[3] = {};             // before the clamp of §2.14.8
+    Vec4 colour{};                 // the primary colour, clamped
+    Vec4 secondary{};              // GL_SEPARATE_SPECULAR_COLOR's, else 0
     bool separate = false;
     // The material and the eye, for the exact evaluation.
-    float material_ambient[3], material_diffuse[3], material_specular[3], shininess;
-    float light_model_ambient[3];  // a_cs
-    bool local_viewer;
+    float material_ambient[3] = {}, material_diffuse[3] = {}, material_specular[3] = {}, shininess = 0;
+    float light_model_ambient[3] = {};  // a_cs
+    bool local_viewer = false;
 };
 
 struct VertexRecord {

@@ -231,6 +231,10 @@ foreach(name ${demo_names})
   add_test(NAME explain.${name} COMMAND $<TARGET_FILE:test_explain> ${name})
   set_tests_properties(explain.${name} PROPERTIES LABELS demo)
 endforeach()
+# The same checks on fewer pixels, labelled cli so that ci/test-sanitize runs
+# --explain's code under AddressSanitizer and UndefinedBehaviorSanitizer.
+add_test(NAME cli.explain COMMAND $<TARGET_FILE:test_explain> transparency 2)
+set_tests_properties(cli.explain PROPERTIES LABELS cli)
 
 # --- conformance: every program on Mesa against the reference ----------------
 add_executable(test_conformance test_conformance.cpp)

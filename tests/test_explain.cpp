@@ -29,6 +29,7 @@
 namespace {
 
 std::string g_demo;
+size_t g_random_pixels = 20;  // the second argument, when given (cli.explain: fewer, under the sanitizers)
 constexpr double kTermTolerance = 2e-5;
 constexpr double kWeightTolerance = 2e-5;
 
@@ -99,13 +100,13 @@ TEST(Explain, TheNumbersAddUp) {
     int background[3];
     lltest::pixel(reference, 10, 10, background);
     std::mt19937 random(20261215u + static_cast<unsigned>(g_demo.size()));
-    for (int tries = 0; pixels.size() < probes_for(g_demo).size() + 20 && tries < 100000; tries++) {
+    for (int tries = 0; pixels.size() < probes_for(g_demo).size() + g_random_pixels && tries < 100000; tries++) {
         const int x = static_cast<int>(random() % reference.width), y = static_cast<int>(random() % reference.height);
         int rgb[3];
         lltest::pixel(reference, x, y, rgb);
         if (rgb[0] != background[0] || rgb[1] != background[1] || rgb[2] != background[2]) pixels.push_back({x, y});
     }
-    ASSERT_EQ(pixels.size(), probes_for(g_demo).size() + 20);
+    ASSERT_EQ(pixels.size(), probes_for(g_demo).size() + g_random_pixels);
     for (const std::string backend : {"reference", "osmesa", "egl"}) {
         for (const auto &[x, y] : pixels) {
             SCOPED_TRACE(backend + " at " + std::to_string(x) + "," + std::to_string(y));
@@ -133,10 +134,11 @@ TEST(Explain, TheNumbersAddUp) {
 
 int main(int argc, char **argv) {
     ::testing::InitGoogleTest(&argc, argv);
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: test_explain DEMO\n");
+    if (argc != 2 && argc != 3) {
+        std::fprintf(stderr, "usage: test_explain DEMO [RANDOM_PIXELS]\n");
         return 2;
     }
     g_demo = argv[1];
+    if (argc == 3) g_random_pixels = static_cast<size_t>(std::atoi(argv[2]));
     return RUN_ALL_TESTS();
 }
