@@ -13,6 +13,7 @@
 #include "runtime.h"
 
 #include "../reference/explain.h"
+#include "../reference/pipeline.h"
 
 #include <glm/glm.hpp>
 
@@ -319,6 +320,10 @@ Explained explain(int x, int y, const Image &frame) {
               << " give " << vec(&interpolated[0], 3) << "\n";
             j << "      \"weights\": " << json_weights(f.weights, f.count) << ", \"provoking_vertex\": null,\n";
             how = "Gouraud-interpolated from " + std::to_string(f.count) + " vertices";
+            if (ref::phong_shading() && first_lit && f.primitive == "triangle") {
+                t << "  --shading phong: the fragment is lit at the interpolated position and normal instead\n";
+                how = "Phong-shaded: the equation at the interpolated position and normal";
+            }
         } else {
             j << "      \"weights\": null, \"provoking_vertex\": null,\n";
             how = "the raster colour of a bitmap or pixel rectangle";

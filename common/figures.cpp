@@ -43,7 +43,7 @@ const char *kUsage =
 
 struct Figure {
     std::string name, slide, shows, program, kind;  // kind: program, sweep
-    std::string rows, cols, title, size = "900x900", cell = "240x240";
+    std::string rows, cols, title, size = "900x900", cell = "240x240", backend;
     std::vector<std::string> sets;
     int line = 0;
 };
@@ -94,7 +94,8 @@ std::vector<Figure> read_list(const std::string &path) {
         else if (key == "size") f.size = value;
         else if (key == "cell") f.cell = value;
         else if (key == "title") f.title = value;
-        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title)");
+        else if (key == "backend") f.backend = value;
+        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend)");
     }
     for (Figure &f : figures) {
         n = f.line;
@@ -142,7 +143,8 @@ Figure program_figure(const std::string &name, const std::string &source) {
 
 // The figure's command, as the gallery shows it (programs by name, in the
 // build's bin/), and as it runs.
-std::vector<std::string> command(const Figure &f, const std::string &out, const std::string &backend) {
+std::vector<std::string> command(const Figure &f, const std::string &out, std::string backend) {
+    if (!f.backend.empty()) backend = f.backend;  // the figure needs that backend (Phong: the reference)
     std::vector<std::string> c;
     if (f.kind == "program") {
         c = {f.program, "--backend", backend, "--size", f.size, "--quiet"};

@@ -9,6 +9,7 @@
 #include "parameters.h"
 #include "runtime.h"
 #include "../reference/explain.h"
+#include "../reference/pipeline.h"
 #include "../reference/quirks.h"
 
 #include <algorithm>
@@ -338,6 +339,7 @@ void glutInit(int *argcp, char **argv) {
             for (const Setting &s : parse_setting(text)) settings.push_back(s);
         set_overrides(settings);
         ref::set_follow_mesa(g.options.reference == "mesa");
+        ref::set_phong_shading(g.options.shading == "phong");
         if (!g.options.output.empty()) check_output_path(frame_file(g.options.output, 0));
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
         if (!g.initialised) std::atexit(at_exit);
@@ -381,6 +383,10 @@ int glutCreateWindow(const char *title) {
         // An animated GIF: every frame into one file (offscreen, more than one frame).
         g.animation = g.want_capture && backend->offscreen() && g.options.frames > 1 && !g.options.time &&
                       !has_frame_number(g.options.output) && image_extension(g.options.output) == "gif";
+        if (g.options.shading == "phong" && name != "reference")
+            throw Error(kUsageError, "--shading phong: only with --backend reference for now (on Mesa it needs a "
+                                     "GLSL program made from the fixed-function state, which lightlab does not "
+                                     "make yet)");
         if (g.options.explain_x >= 0) {
             if (name == "reference") ref::set_explain_pixel(g.options.explain_x, g.options.explain_y);
             if (g.options.output.empty()) {  // a window: its first frame, in a file of lightlab's own

@@ -118,6 +118,8 @@ std::string usage_text() {
            "                  GL_LIGHT0.GL_DIFFUSE=1,0,0,1, GL_LIGHT_MODEL_AMBIENT=0.5,0.5,0.5,1,\n"
            "                  GL_SHADE_MODEL=GL_SMOOTH, GL_LIGHT2=off; case-insensitive,\n"
            "                  GL_ optional (light1.spot_cutoff=30); every name in the README\n"
+           "  --shading gouraud|phong  phong: the reference lights every fragment of a\n"
+           "                  smooth-shaded triangle at its interpolated position and normal\n"
            "  --explain X,Y   why pixel (X, Y) (top row 0) has its colour: every fragment,\n"
            "                  its vertices' lighting terms, weights and fragment operations,\n"
            "                  from the reference (on a Mesa backend: compared with its pixel)\n"
@@ -239,6 +241,12 @@ Options parse_options(int *argcp, char **argv) {
                                          "the top row is 0; e.g. --explain 450,609)");
             o.explain_x = std::atoi(value.substr(0, comma).c_str());
             o.explain_y = std::atoi(value.substr(comma + 1).c_str());
+        } else if (key == "--shading") {
+            take_value();
+            if (value != "gouraud" && value != "phong")
+                throw Error(kUsageError, "--shading " + value + ": gouraud (GL's, the default) or phong (the "
+                                         "lighting equation at every fragment)");
+            o.shading = value;
         } else if (key == "--explain-json") {
             take_value();
             if (value.empty()) throw Error(kUsageError, "--explain-json: empty file name");

@@ -203,6 +203,7 @@ struct Options {
     std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
     int explain_x = -1, explain_y = -1;  // --explain X,Y (image coordinates, top row 0)
     std::string explain_json;            // --explain-json FILE
+    std::string shading = "gouraud";     // --shading gouraud|phong (phong: the reference only)
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 

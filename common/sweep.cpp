@@ -37,6 +37,8 @@ const char *kUsage =
     "  --rows, --cols  a parameter and its values, separated by ',', or by ';' when\n"
     "                  they are vectors (GL_FRONT.GL_DIFFUSE=1,0,0;0,1,0); one number\n"
     "                  is a grey for a colour (GL_FRONT.GL_DIFFUSE=0,0.5,1)\n"
+    "                  shading=flat,gouraud,phong compares the shadings (phong: on\n"
+    "                  the reference's --shading phong)\n"
     "  --set           a fixed override for every cell (repeatable)\n"
     "  --backend       where the cells render (default osmesa)\n"
     "  --cell WxH      each cell's size in pixels (default 300x300)\n"
@@ -60,6 +62,19 @@ Axis parse_axis(const std::string &option, const std::string &text) {
     Axis a;
     a.name = text.substr(0, eq);
     const std::string list = text.substr(eq + 1);
+    if (a.name == "shading") {  // not GL state: how the fragments take their colour
+        size_t start = 0;
+        for (;;) {
+            const size_t at = list.find(',', start);
+            const std::string v = list.substr(start, at == std::string::npos ? std::string::npos : at - start);
+            if (v != "flat" && v != "gouraud" && v != "phong")
+                throw Error(kUsageError, option + " shading=" + v + ": flat (GL_FLAT), gouraud (GL_SMOOTH) or phong "
+                                         "(GL_SMOOTH and --shading phong, on the reference)");
+            a.values.push_back(v);
+            if (at == std::string::npos) return a;
+            start = at + 1;
+        }
+    }
     // Values are separated by ';' when there is one (vectors:
     // GL_FRONT.GL_DIFFUSE=1,0,0;0,1,0), else by ',' (numbers, and colours
     // as greys: GL_FRONT.GL_DIFFUSE=0,0.5,1).
@@ -208,6 +223,10 @@ int main(int argc, char **argv) {
             }
         }
         if (program.empty()) throw Error(kUsageError, "no program given (see --help)");
+        for (const Axis *a : {&rows, &cols})
+            for (const std::string &v : a->values)
+                if (a->name == "shading" && v == "phong" && backend != "reference")
+                    throw Error(kUsageError, "shading=phong: only with --backend reference for now");
         if (!have_rows && !have_cols)
             throw Error(kUsageError, "--rows NAME=V1,V2,... or --cols NAME=V1,V2,...: give at least one (see --help)");
         if (!have_rows) rows.values = {""};
@@ -236,8 +255,16 @@ int main(int argc, char **argv) {
                                                  std::to_string(cw) + "x" + std::to_string(ch), "--output", path,
                                                  "--quiet"};
                 for (const std::string &s : sets) args.insert(args.end(), {"--set", s});
-                if (have_rows) args.insert(args.end(), {"--set", rows.name + "=" + rows.values[r]});
-                if (have_cols) args.insert(args.end(), {"--set", cols.name + "=" + cols.values[c]});
+                for (const Axis *axis : {have_rows ? &rows : nullptr, have_cols ? &cols : nullptr}) {
+                    if (!axis) continue;
+                    const std::string &v = axis == &rows ? rows.values[r] : cols.values[c];
+                    if (axis->name != "shading") {
+                        args.insert(args.end(), {"--set", axis->name + "=" + v});
+                        continue;
+                    }
+                    args.insert(args.end(), {"--set", v == "flat" ? "GL_SHADE_MODEL=GL_FLAT" : "GL_SHADE_MODEL=GL_SMOOTH"});
+                    if (v == "phong") args.insert(args.end(), {"--shading", "phong"});
+                }
                 run_cell(args, "cell (row " + std::to_string(r) + ", column " + std::to_string(c) + ")");
                 cells.push_back(ll::read_image(path));
                 if (cells_dir.empty()) std::remove(path.c_str());

@@ -64,6 +64,10 @@ ProcessedVertex interpolate(float t, const ProcessedVertex &out, const Processed
     r.front_secondary = lerp(t, out.front_secondary, in.front_secondary);
     r.back_secondary = lerp(t, out.back_secondary, in.back_secondary);
     r.fog_coord = out.fog_coord + t * (in.fog_coord - out.fog_coord);
+    for (int k = 0; k < 3; k++) {
+        r.lit_position[k] = out.lit_position[k] + t * (in.lit_position[k] - out.lit_position[k]);
+        r.lit_normal[k] = out.lit_normal[k] + t * (in.lit_normal[k] - out.lit_normal[k]);
+    }
     if (explaining()) {
         r.record = explain_new_vertex();
         VertexRecord &rec = explain_vertices()[r.record];

@@ -86,6 +86,9 @@ struct ProcessedVertex {
     float fog_coord = 0;  // §3.10: |z_e|
     bool from_clipping = false;  // made by clip.cpp (its window position is computed without FMA)
     int record = -1;  // --explain: its index in explain_vertices() (explain.h)
+    // --shading phong: the vertex and its normal as lighting used them
+    // (lighting space: eye coordinates, or object ones where Mesa lights there).
+    float lit_position[3] = {0, 0, 0}, lit_normal[3] = {0, 0, 1};
 };
 
 // Values derived from the state when a vertex needs them, recomputed after

@@ -20,6 +20,12 @@
 
 namespace ll::ref {
 
+namespace {
+bool g_phong = false;
+}
+void set_phong_shading(bool on) { g_phong = on; }
+bool phong_shading() { return g_phong; }
+
 void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
                   Vec4 &primary, Vec4 &secondary, FaceTerms *terms) {
     const Material &m = ctx.material[face];

@@ -70,7 +70,13 @@ struct WindowVertex {
     Vec4 secondary[2]; // secondary colour (separate specular), front and back
     float fog;         // the fog coordinate (§3.10)
     int record = -1;   // --explain: the vertex's record (explain.h)
+    float lit_position[3], lit_normal[3];  // --shading phong (ProcessedVertex's)
 };
+// --shading phong: each fragment of a lit, smooth-shaded triangle is lit by
+// light_vertex itself, at the perspective-correct interpolation of its
+// vertices' lighting-space position and normal (the normal renormalised).
+void set_phong_shading(bool on);
+bool phong_shading();
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v);
 // A filled triangle: facing, culling and two-sided colour are decided here,
 // on the snapped vertices, as llvmpipe decides them. `flat`: every vertex

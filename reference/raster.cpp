@@ -111,6 +111,47 @@ struct ColorPlanes {
     }
 };
 
+// --shading phong: planes of the lighting-space position and normal (over
+// w, as the colours'), and the fragment's colour from light_vertex there.
+struct PhongPlanes {
+    bool on = false;
+    const Context *ctx = nullptr;
+    int face = 0;
+    bool secondary = false;
+    Fog fog;
+    Plane w, p[3], n[3], f;
+    Vec4 at(float fx, float fy) const {
+        const float oow = 1.0f / w.at(fx, fy);
+        Vec4 eye{p[0].at(fx, fy) * oow, p[1].at(fx, fy) * oow, p[2].at(fx, fy) * oow, 1.0f};
+        float normal[3] = {n[0].at(fx, fy) * oow, n[1].at(fx, fy) * oow, n[2].at(fx, fy) * oow};
+        normalize_vp(normal);  // Phong: the interpolated normal, made unit again
+        if (face == 1)
+            for (float &c : normal) c = -c;  // §2.14.1: the back face's colour uses −n
+        Vec4 primary, second;
+        light_vertex(*ctx, derive(const_cast<Context &>(*ctx)), eye, normal, face, primary, second);
+        Vec4 col = secondary ? color_sum(primary, second, !fog.on) : primary;
+        return fog.on ? fog.apply(col, f.at(fx, fy) * oow) : col;
+    }
+};
+
+template <class PlaneOf>
+PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int face, PlaneOf plane_of) {
+    PhongPlanes ph;
+    ph.on = phong_shading() && ctx.lighting && !gouraud.flat;
+    if (!ph.on) return ph;
+    ph.ctx = &ctx;
+    ph.face = face;
+    ph.secondary = gouraud.secondary;
+    ph.fog = gouraud.fog;
+    ph.w = plane_of([](const WindowVertex &v) { return v.inv_w; });
+    if (ph.fog.on) ph.f = plane_of([](const WindowVertex &v) { return v.fog * v.inv_w; });
+    for (int k = 0; k < 3; k++) {
+        ph.p[k] = plane_of([&](const WindowVertex &v) { return v.lit_position[k] * v.inv_w; });
+        ph.n[k] = plane_of([&](const WindowVertex &v) { return v.lit_normal[k] * v.inv_w; });
+    }
+    return ph;
+}
+
 // `plane_of(value)` builds the primitive's plane of value(vertex).
 template <class PlaneOf>
 ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int face, const WindowVertex &provoking,
@@ -171,6 +212,10 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     out.secondary[1] = v.back_secondary;
     out.fog = v.fog_coord;
     out.record = v.record;
+    for (int k = 0; k < 3; k++) {
+        out.lit_position[k] = v.lit_position[k];
+        out.lit_normal[k] = v.lit_normal[k];
+    }
     return out;
 }
 
@@ -260,7 +305,15 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         z_offset = polygon_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
         if (!ctx.polygon_offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
     }
-    const ColorPlanes colors = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
+    const ColorPlanes gouraud = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
+    const PhongPlanes phong = phong_planes(ctx, gouraud, face, plane_of);
+    // The fragment colours: Gouraud's planes, or light_vertex per fragment.
+    struct Colours {
+        const ColorPlanes &gouraud;
+        const PhongPlanes &phong;
+        bool flat;
+        Vec4 at(float fx, float fy) const { return phong.on ? phong.at(fx, fy) : gouraud.at(fx, fy); }
+    } colors{gouraud, phong, gouraud.flat};
 
     for (int py = y0; py <= y1; py++) {
         // Each edge keeps the pixels with A − k·px > 0, A = c + dcdy·256·py,

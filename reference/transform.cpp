@@ -157,6 +157,10 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
         rec->eye_space = d.eye_space;
         for (int k = 0; k < 3; k++) rec->normal_used[k] = n[k];
     }
+    for (int k = 0; k < 3; k++) {
+        out.lit_position[k] = eye[k];
+        out.lit_normal[k] = n[k];
+    }
     light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary, rec ? &rec->face[0] : nullptr);
     if (ctx.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.

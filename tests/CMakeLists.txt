@@ -213,6 +213,13 @@ add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_T
 add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
 set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
 
+# --- --shading phong on the reference -------------------------------------------
+add_executable(test_shading test_shading.cpp)
+target_link_libraries(test_shading PRIVATE lltest_support GTest::gtest_main)
+add_dependencies(test_shading materials flat-smooth)
+add_test(NAME cli.shading COMMAND $<TARGET_FILE:test_shading>)
+set_tests_properties(cli.shading PROPERTIES LABELS cli)
+
 # --- lightlab-sweep: cells against builds of the changed source --------------
 lightlab_source_cases(${CMAKE_CURRENT_SOURCE_DIR}/sweep/cases.txt sweep LIGHTLAB_SWEEP_TARGETS)
 add_executable(test_sweep test_sweep.cpp)

@@ -112,6 +112,10 @@ INSTANTIATE_TEST_SUITE_P(
              "--explain 900,0: outside the 900x900 image (x from 0 to 899, y from 0 to 899, the top row 0)"},
         Case{"explain_json_alone", {"--backend", "reference", "--explain-json", "e.json"}, {}, 2,
              "--explain-json e.json: only with --explain X,Y"},
+        Case{"shading_unknown", {"--backend", "reference", "--shading", "blinn"}, {}, 2,
+             "--shading blinn: gouraud (GL's, the default) or phong"},
+        Case{"shading_phong_on_mesa", {"--backend", "osmesa", "--shading", "phong"}, {}, 2,
+             "--shading phong: only with --backend reference for now"},
         // --set: each kind of mistake names what is valid.
         Case{"set_missing_value", {"--backend", "reference", "--set"}, {}, 2, "--set: missing its value"},
         Case{"set_not_name_value", {"--backend", "reference", "--set", "light1"}, {}, 2,
