@@ -89,7 +89,9 @@ void check_explanation(const lltest::Json &e, const ll::Image &reference, const 
 }
 
 TEST(Explain, TheNumbersAddUp) {
-    const std::string dir = lltest::fresh_dir("explain/" + g_demo);
+    // A folder of its own for each pixel count: cli.explain and explain.<demo>
+    // may run at once on the same demo.
+    const std::string dir = lltest::fresh_dir("explain/" + g_demo + "-" + std::to_string(g_random_pixels));
     auto base = lltest::run({lltest::bin(g_demo), "--backend", "reference", "--output", dir + "/reference.png"}, dir);
     ASSERT_EQ(base.exit_code, 0) << base.err;
     const ll::Image reference = lltest::load(dir + "/reference.png");
