@@ -307,51 +307,52 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     }
     const ColorPlanes gouraud = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
     const PhongPlanes phong = phong_planes(ctx, gouraud, face, plane_of);
-    // The fragment colours: Gouraud's planes, or light_vertex per fragment.
-    struct Colours {
-        const ColorPlanes &gouraud;
-        const PhongPlanes &phong;
-        bool flat;
-        Vec4 at(float fx, float fy) const { return phong.on ? phong.at(fx, fy) : gouraud.at(fx, fy); }
-    } colors{gouraud, phong, gouraud.flat};
-
-    for (int py = y0; py <= y1; py++) {
-        // Each edge keeps the pixels with A − k·px > 0, A = c + dcdy·256·py,
-        // k = dcdx·256: an interval of px, found exactly with integer floor
-        // division. Their intersection is this row's span; every pixel in it
-        // passes all three edge tests.
-        long long lo = x0, hi = x1;
-        for (int i = 0; i < 3 && lo <= hi; i++) {
-            const long long A = e[i].c + e[i].dcdy * 256 * py, k = e[i].dcdx * 256;
-            if (k > 0) hi = std::min(hi, floor_div(A - 1, k));
-            else if (k < 0) lo = std::max(lo, floor_div(-A, -k) + 1);
-            else if (A <= 0) lo = hi + 1;
-        }
-        const float fy = static_cast<float>(py);
-        const size_t row_at = static_cast<size_t>(py) * ctx.width;
-        if (lo > hi) continue;  // an empty span: nothing to cast into px
-        for (int px = static_cast<int>(lo); px <= hi; px++) {
-            const float fx = static_cast<float>(px);
-            const uint32_t depth = depth24(z_plane.at(fx, fy) + z_offset);
-            if (px == g_explain_x && py == g_explain_y) {
-                // --explain's pixel: the slow path, which keeps what it does.
-                explain_primitive(ctx, "triangle", v, 3, face, colors.flat, 2, px, py);
-                fragment(ctx, px, py, depth, colors.at(fx, fy));
-                continue;
+    // The fragment colours: Gouraud's planes, or light_vertex per fragment
+    // (--shading phong); the loop is made for each, so that Gouraud's pays
+    // no test per pixel.
+    auto fill = [&](const auto &colors) {
+        for (int py = y0; py <= y1; py++) {
+            // Each edge keeps the pixels with A − k·px > 0, A = c + dcdy·256·py,
+            // k = dcdx·256: an interval of px, found exactly with integer floor
+            // division. Their intersection is this row's span; every pixel in it
+            // passes all three edge tests.
+            long long lo = x0, hi = x1;
+            for (int i = 0; i < 3 && lo <= hi; i++) {
+                const long long A = e[i].c + e[i].dcdy * 256 * py, k = e[i].dcdx * 256;
+                if (k > 0) hi = std::min(hi, floor_div(A - 1, k));
+                else if (k < 0) lo = std::max(lo, floor_div(-A, -k) + 1);
+                else if (A <= 0) lo = hi + 1;
             }
-            // The depth test first (as llvmpipe's early depth test): colours
-            // are only computed for fragments that pass. With the alpha test
-            // on, the colour decides first (§4.1.4 comes before §4.1.6).
-            const size_t at = row_at + px;
-            if (ctx.alpha_test) {
-                const Vec4 col = colors.at(fx, fy);
-                if (alpha_test(ctx, col[3]) && stencil_and_depth_test(ctx, at, depth)) write_color(ctx, at, col);
-                continue;
+            const float fy = static_cast<float>(py);
+            const size_t row_at = static_cast<size_t>(py) * ctx.width;
+            if (lo > hi) continue;  // an empty span: nothing to cast into px
+            for (int px = static_cast<int>(lo); px <= hi; px++) {
+                const float fx = static_cast<float>(px);
+                const uint32_t depth = depth24(z_plane.at(fx, fy) + z_offset);
+                if (px == g_explain_x && py == g_explain_y) {
+                    // --explain's pixel: the slow path, which keeps what it does.
+                    explain_primitive(ctx, "triangle", v, 3, face, gouraud.flat, 2, px, py);
+                    fragment(ctx, px, py, depth, colors.at(fx, fy));
+                    continue;
+                }
+                // The depth test first (as llvmpipe's early depth test): colours
+                // are only computed for fragments that pass. With the alpha test
+                // on, the colour decides first (§4.1.4 comes before §4.1.6).
+                const size_t at = row_at + px;
+                if (ctx.alpha_test) {
+                    const Vec4 col = colors.at(fx, fy);
+                    if (alpha_test(ctx, col[3]) && stencil_and_depth_test(ctx, at, depth)) write_color(ctx, at, col);
+                    continue;
+                }
+                if (!stencil_and_depth_test(ctx, at, depth)) continue;
+                write_color(ctx, at, colors.at(fx, fy));
             }
-            if (!stencil_and_depth_test(ctx, at, depth)) continue;
-            write_color(ctx, at, colors.at(fx, fy));
         }
-    }
+    };
+    if (phong.on)
+        fill(phong);
+    else
+        fill(gouraud);
 }
 
 namespace {
