@@ -183,13 +183,13 @@ endif()
 
 # lightlab-sweep: a parameter sweep of any program, one labelled grid (cairo).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_executable(lightlab-sweep sweep.cpp)
+add_executable(lightlab-sweep sweep.cpp slide_text.cpp)
 target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # lightlab-figures: every figure of the lecture, with a manifest and a gallery.
-add_executable(lightlab-figures figures.cpp)
-target_link_libraries(lightlab-figures PRIVATE lightlab_runtime)
+add_executable(lightlab-figures figures.cpp plots.cpp slide_text.cpp)
+target_link_libraries(lightlab-figures PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lightlab-figures PRIVATE
   LIGHTLAB_FIGURE_LIST="${PROJECT_SOURCE_DIR}/demos/figures.txt"

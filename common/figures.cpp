@@ -8,6 +8,7 @@
 // a gallery giving each figure, its slide title as on the slide, what it
 // shows, and the one command that regenerates it alone. The same bytes
 // on every run: nothing holds a date, a path outside DIR or the clock.
+#include "plots.h"
 #include "runtime.h"
 
 #include <cctype>
@@ -44,6 +45,7 @@ const char *kUsage =
 struct Figure {
     std::string name, slide, shows, program, kind;  // kind: program, sweep
     std::string rows, cols, title, size = "900x900", cell = "240x240", backend;
+    std::string plot, values;  // a plot (plots.h) and its curves' parameters
     std::vector<std::string> sets;
     int line = 0;
 };
@@ -95,13 +97,16 @@ std::vector<Figure> read_list(const std::string &path) {
         else if (key == "cell") f.cell = value;
         else if (key == "title") f.title = value;
         else if (key == "backend") f.backend = value;
-        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend)");
+        else if (key == "plot") f.plot = value;
+        else if (key == "values") f.values = value;
+        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend, "
+                 "plot, values)");
     }
     for (Figure &f : figures) {
         n = f.line;
-        if (f.slide.empty() || f.shows.empty() || f.program.empty())
-            bad("[" + f.name + "]: needs slide, shows and program");
-        f.kind = f.rows.empty() && f.cols.empty() ? "program" : "sweep";
+        if (f.slide.empty() || f.shows.empty() || (f.program.empty() == f.plot.empty()))
+            bad("[" + f.name + "]: needs slide, shows, and a program or a plot");
+        f.kind = !f.plot.empty() ? "plot" : f.rows.empty() && f.cols.empty() ? "program" : "sweep";
     }
     return figures;
 }
@@ -256,20 +261,31 @@ int main(int argc, char **argv) {
         for (size_t i = 0; i < figures.size(); i++) {
             const Figure &f = figures[i];
             const std::string file = f.name + ".png";
-            run(command(f, out + "/" + file, backend), "figure " + f.name);
-            std::vector<std::string> shown = command(f, "figures/" + file, backend);
-            shown[0] = "build/bin/" + shown[0];
-            std::string cmd;
-            for (const std::string &a : shown) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+            std::string cmd, vector;
+            if (f.kind == "plot") {
+                // Drawn here, as PNG for the gallery and as SVG and PDF.
+                for (const char *ext : {".png", ".svg", ".pdf"})
+                    ll::draw_plot(f.plot, f.values, out + "/" + f.name + ext, "figure " + f.name);
+                cmd = "(drawn by lightlab-figures: plot " + f.plot + (f.values.empty() ? "" : " of " + f.values) + ")";
+                vector = ", \"vector\": [" + json(f.name + ".svg") + ", " + json(f.name + ".pdf") + "]";
+            } else {
+                run(command(f, out + "/" + file, backend), "figure " + f.name);
+                std::vector<std::string> shown = command(f, "figures/" + file, backend);
+                shown[0] = "build/bin/" + shown[0];
+                for (const std::string &a : shown) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+            }
             const std::string alone = "build/bin/lightlab-figures --only " + f.name;
             manifest += std::string(i ? "," : "") + "\n  {\"file\": " + json(file) + ", \"name\": " + json(f.name) +
                         ", \"slide\": " + json(f.slide) + ", \"kind\": " + json(f.kind) + ", \"shows\": " +
-                        json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + "}";
+                        json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + vector + "}";
             gallery += "<figure id=\"" + html(f.name) + "\">\n<a href=\"" + html(file) + "\"><img src=\"" +
                        html(file) + "\" alt=\"" + html(f.slide) + "\"></a>\n<figcaption><h2>" +
                        html(f.slide) + "</h2>\n<p>" + html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
-                       "<details><summary>what it runs</summary><pre>" + html(cmd) +
-                       "</pre></details></figcaption>\n</figure>\n";
+                       "<details><summary>what it runs</summary><pre>" + html(cmd) + "</pre></details>" +
+                       (f.kind == "plot" ? "<p><a href=\"" + html(f.name) + ".svg\">SVG</a> · <a href=\"" +
+                                               html(f.name) + ".pdf\">PDF</a></p>"
+                                         : "") +
+                       "</figcaption>\n</figure>\n";
             std::printf("lightlab-figures: %s\n", (out + "/" + file).c_str());
         }
         std::fflush(stdout);

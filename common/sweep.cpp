@@ -9,6 +9,7 @@
 // lightlab image is (image.cpp: the same bytes every run).
 #include "parameters.h"
 #include "runtime.h"
+#include "slide_text.h"
 
 #include <cairo.h>
 
@@ -100,56 +101,11 @@ Axis parse_axis(const std::string &option, const std::string &text) {
     return a;
 }
 
-// ---- text with the slide's subscripts: "n_s = 10" draws the s lowered.
-struct TextRun {
-    std::string text;
-    bool sub;
-};
-std::vector<TextRun> runs(const std::string &s) {
-    std::vector<TextRun> out;
-    std::string cur;
-    bool sub = false;
-    for (size_t i = 0; i < s.size(); i++) {
-        const char c = s[i];
-        if (!sub && c == '_' && i + 1 < s.size() && s[i + 1] != ' ') {
-            if (!cur.empty()) out.push_back({cur, false});
-            cur.clear();
-            sub = true;
-            continue;
-        }
-        if (sub && (c == ' ' || c == ',' || c == ')' || c == '=')) {
-            out.push_back({cur, true});
-            cur.clear();
-            sub = false;
-        }
-        cur += c;
-    }
-    if (!cur.empty()) out.push_back({cur, sub});
-    return out;
-}
+constexpr double kFont = 18;
 
-constexpr double kFont = 18, kSubScale = 0.7;
-
-double text_width(cairo_t *cr, const std::string &s) {
-    double w = 0;
-    for (const TextRun &r : runs(s)) {
-        cairo_set_font_size(cr, r.sub ? kFont * kSubScale : kFont);
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, r.text.c_str(), &e);
-        w += e.x_advance;
-    }
-    return w;
-}
-
+double text_width(cairo_t *cr, const std::string &s) { return ll::slide_text_width(cr, s, kFont); }
 void draw_text(cairo_t *cr, const std::string &s, double x, double baseline) {
-    for (const TextRun &r : runs(s)) {
-        cairo_set_font_size(cr, r.sub ? kFont * kSubScale : kFont);
-        cairo_move_to(cr, x, baseline + (r.sub ? kFont * 0.25 : 0));
-        cairo_show_text(cr, r.text.c_str());
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, r.text.c_str(), &e);
-        x += e.x_advance;
-    }
+    ll::draw_slide_text(cr, s, x, baseline, kFont);
 }
 
 std::string header(const Axis &a, const std::string &value) {

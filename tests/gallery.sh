@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest docs.gallery: lightlab-figures into two folders gives byte-identical
-# files; manifest.json lists every figure, each file there and an image;
+# files (PNG, SVG and PDF alike); manifest.json lists every figure, each file
+# there and an image, each plot also an SVG document and a whole PDF;
 # the gallery (index.html) in headless Chromium loads every image with no
 # console message, and its screenshot is kept for a person to look at.
 #   tests/gallery.sh BUILD_DIR
@@ -28,6 +29,16 @@ for f in "${listed[@]}"; do
   fi
 done
 echo "ok: the manifest lists ${#listed[@]} figures, each an image"
+# The plots' vector files: an SVG document and a whole PDF each.
+vectors=0
+for f in "$work/a"/*.svg; do
+  [ -e "$f" ] || continue
+  grep -q "<svg" "$f" || { echo "FAIL: $f is not an SVG document"; fail=1; }
+  pdf=${f%.svg}.pdf
+  { head -c 5 "$pdf" | grep -q "%PDF-" && tail -c 7 "$pdf" | grep -q "%%EOF"; } || { echo "FAIL: $pdf is not a whole PDF"; fail=1; }
+  vectors=$((vectors + 1))
+done
+if [ "$vectors" -ge 3 ]; then echo "ok: $vectors plots as SVG and PDF"; else echo "FAIL: $vectors plots as SVG and PDF, wanted 3 or more"; fail=1; fi
 # In Chromium: the page's own script counts the images that loaded.
 export HOME=$work  # Chromium keeps a profile there
 loaded=$(timeout 90 chromium --headless=new --no-sandbox --disable-gpu --enable-logging=stderr --v=0 \

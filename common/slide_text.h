@@ -1,0 +1,17 @@
+// Text as the slides write it, drawn with cairo (DejaVu Sans): "k_d" has
+// its d lowered and smaller, "cos^n_s φ" its n_s raised; a sub- or
+// superscript runs to the next space, ',', ')', '=', ':' or ';'.
+// lightlab-sweep's headers and the plots' labels use it.
+#pragma once
+
+#include <cairo.h>
+
+#include <string>
+
+namespace ll {
+
+double slide_text_width(cairo_t *cr, const std::string &text, double size);
+// Draws `text` with its baseline at y, starting at x.
+void draw_slide_text(cairo_t *cr, const std::string &text, double x, double y, double size);
+
+}  // namespace ll
