@@ -37,6 +37,8 @@ const char *kUsage =
     "Renders every figure of the lecture lightlab computes into DIR (default\n"
     "figures), with DIR/manifest.json and DIR/index.html (the gallery).\n"
     "  --only NAME     that figure alone (the manifest and gallery stay as they are)\n"
+    "  --supersample N render N times larger and average each N x N block\n"
+    "                  (antialiasing; plots are drawn antialiased already)\n"
     "  --backend       where the programs render (default osmesa)\n"
     "  --list FILE     the figure list (default: this build's demos/figures.txt)\n"
     "  --programs FILE the registered programs, one 'name|source.c' a line\n"
@@ -148,15 +150,22 @@ Figure program_figure(const std::string &name, const std::string &source) {
 
 // The figure's command, as the gallery shows it (programs by name, in the
 // build's bin/), and as it runs.
-std::vector<std::string> command(const Figure &f, const std::string &out, std::string backend) {
+// `supersample` > 1: a program renders that many times larger (the
+// caller averages it down); a sweep does it cell by cell itself.
+std::vector<std::string> command(const Figure &f, const std::string &out, std::string backend, int supersample) {
     if (!f.backend.empty()) backend = f.backend;  // the figure needs that backend (Phong: the reference)
     std::vector<std::string> c;
     if (f.kind == "program") {
-        c = {f.program, "--backend", backend, "--size", f.size, "--quiet"};
+        int w = 0, h = 0;
+        std::string size = f.size;
+        if (supersample > 1 && std::sscanf(f.size.c_str(), "%dx%d", &w, &h) == 2)
+            size = std::to_string(w * supersample) + "x" + std::to_string(h * supersample);
+        c = {f.program, "--backend", backend, "--size", size, "--quiet"};
         for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
         c.insert(c.end(), {"--output", out});
     } else {
         c = {"lightlab-sweep", f.program, "--backend", backend, "--cell", f.cell};
+        if (supersample > 1) c.insert(c.end(), {"--supersample", std::to_string(supersample)});
         if (!f.rows.empty()) c.insert(c.end(), {"--rows", f.rows});
         if (!f.cols.empty()) c.insert(c.end(), {"--cols", f.cols});
         for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
@@ -209,6 +218,7 @@ int main(int argc, char **argv) {
     ll::guarded([&] {
         std::string out = "figures", only, list = LIGHTLAB_FIGURE_LIST, programs = LIGHTLAB_FIGURE_PROGRAMS;
         std::string backend = "osmesa";
+        int supersample = 1;
         for (int i = 1; i < argc; i++) {
             const std::string a = argv[i];
             auto value = [&]() -> std::string {
@@ -220,6 +230,13 @@ int main(int argc, char **argv) {
                 std::exit(0);
             } else if (a == "--out") out = value();
             else if (a == "--only") only = value();
+            else if (a == "--supersample") {
+                const std::string v = value();
+                supersample = std::atoi(v.c_str());
+                if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || supersample < 1 ||
+                    supersample > 8)
+                    throw Error(kUsageError, "--supersample " + v + ": a whole number from 1 to 8");
+            }
             else if (a == "--list") list = value();
             else if (a == "--programs") programs = value();
             else if (a == "--backend") {
@@ -269,12 +286,16 @@ int main(int argc, char **argv) {
                 cmd = "(drawn by lightlab-figures: plot " + f.plot + (f.values.empty() ? "" : " of " + f.values) + ")";
                 vector = ", \"vector\": [" + json(f.name + ".svg") + ", " + json(f.name + ".pdf") + "]";
             } else {
-                run(command(f, out + "/" + file, backend), "figure " + f.name);
-                std::vector<std::string> shown = command(f, "figures/" + file, backend);
+                run(command(f, out + "/" + file, backend, supersample), "figure " + f.name);
+                if (supersample > 1 && f.kind == "program")  // rendered larger: averaged down
+                    ll::write_image(ll::box_downsample(ll::read_image(out + "/" + file), supersample),
+                                    out + "/" + file);
+                std::vector<std::string> shown = command(f, "figures/" + file, backend, supersample);
                 shown[0] = "build/bin/" + shown[0];
                 for (const std::string &a : shown) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
             }
-            const std::string alone = "build/bin/lightlab-figures --only " + f.name;
+            const std::string alone = "build/bin/lightlab-figures --only " + f.name +
+                                      (supersample > 1 ? " --supersample " + std::to_string(supersample) : "");
             manifest += std::string(i ? "," : "") + "\n  {\"file\": " + json(file) + ", \"name\": " + json(f.name) +
                         ", \"slide\": " + json(f.slide) + ", \"kind\": " + json(f.kind) + ", \"shows\": " +
                         json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + vector + "}";

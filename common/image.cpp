@@ -386,6 +386,24 @@ void write_animation(const std::vector<Image> &frames, const std::string &path, 
     tmp.commit(target);
 }
 
+Image box_downsample(const Image &image, int n) {
+    Image out;
+    out.width = image.width / n;
+    out.height = image.height / n;
+    out.rgb.resize(static_cast<size_t>(out.width) * out.height * 3);
+    const int area = n * n;
+    for (int y = 0; y < out.height; y++)
+        for (int x = 0; x < out.width; x++)
+            for (int k = 0; k < 3; k++) {
+                int sum = 0;
+                for (int j = 0; j < n; j++)
+                    for (int i = 0; i < n; i++)
+                        sum += image.rgb[((static_cast<size_t>(y) * n + j) * image.width + x * n + i) * 3 + k];
+                out.rgb[(static_cast<size_t>(y) * out.width + x) * 3 + k] = static_cast<unsigned char>((sum + area / 2) / area);
+            }
+    return out;
+}
+
 Image read_image(const std::string &path) {
     Image img;
     std::string why;

@@ -45,6 +45,11 @@ std::string resolve_output_path(const std::string &path);
 // Throws Error(kUsageError) with a sentence when it can't.
 Image read_image(const std::string &path);
 
+// --supersample N: each n x n block of `image` averaged into one pixel (a
+// box filter, the exact area average, rounded to nearest); the size must
+// divide by n.
+Image box_downsample(const Image &image, int n);
+
 // Throws Error(kUsageError) unless `path` ends in an extension lightlab can
 // write; the sentence starts with "<option> <path>" and lists the extensions
 // that work. PNG is answered without loading OpenImageIO.

@@ -43,6 +43,8 @@ const char *kUsage =
     "  --set           a fixed override for every cell (repeatable)\n"
     "  --backend       where the cells render (default osmesa)\n"
     "  --cell WxH      each cell's size in pixels (default 300x300)\n"
+    "  --supersample N render each cell N times larger and average each N x N block\n"
+    "                  (antialiasing; default 1)\n"
     "  --output FILE   the grid (default sweep.png; any lightlab image format)\n"
     "  --cells DIR     also keep each cell as DIR/cell-ROW-COL.png\n"
     "  --layout FILE   write where each cell is in the grid, as JSON\n"
@@ -134,7 +136,7 @@ int main(int argc, char **argv) {
         std::vector<std::string> sets;
         Axis rows, cols;
         bool have_rows = false, have_cols = false;
-        int cw = 300, ch = 300;
+        int cw = 300, ch = 300, supersample = 1;
         for (int i = 1; i < argc; i++) {
             const std::string a = argv[i];
             auto value = [&]() -> std::string {
@@ -162,6 +164,12 @@ int main(int argc, char **argv) {
                 const std::string v = value();
                 if (std::sscanf(v.c_str(), "%dx%d", &cw, &ch) != 2 || cw < 1 || ch < 1 || cw > 4096 || ch > 4096)
                     throw Error(kUsageError, "--cell " + v + ": not WxH with sizes from 1 to 4096 (e.g. 300x300)");
+            } else if (a == "--supersample") {
+                const std::string v = value();
+                supersample = std::atoi(v.c_str());
+                if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || supersample < 1 ||
+                    supersample > 8)
+                    throw Error(kUsageError, "--supersample " + v + ": a whole number from 1 to 8");
             } else if (a == "--output") {
                 output = value();
             } else if (a == "--cells") {
@@ -207,9 +215,10 @@ int main(int argc, char **argv) {
         for (size_t r = 0; r < nr; r++)
             for (size_t c = 0; c < nc; c++) {
                 const std::string path = dir + "/cell-" + std::to_string(r) + "-" + std::to_string(c) + ".png";
-                std::vector<std::string> args = {exe, "--backend", backend, "--size",
-                                                 std::to_string(cw) + "x" + std::to_string(ch), "--output", path,
-                                                 "--quiet"};
+                std::vector<std::string> args = {
+                    exe,   "--backend", backend, "--size",
+                    std::to_string(cw * supersample) + "x" + std::to_string(ch * supersample), "--output", path,
+                    "--quiet"};
                 for (const std::string &s : sets) args.insert(args.end(), {"--set", s});
                 for (const Axis *axis : {have_rows ? &rows : nullptr, have_cols ? &cols : nullptr}) {
                     if (!axis) continue;
@@ -223,6 +232,10 @@ int main(int argc, char **argv) {
                 }
                 run_cell(args, "cell (row " + std::to_string(r) + ", column " + std::to_string(c) + ")");
                 cells.push_back(ll::read_image(path));
+                if (supersample > 1) {  // rendered N times larger, averaged down
+                    cells.back() = ll::box_downsample(cells.back(), supersample);
+                    if (!cells_dir.empty()) ll::write_image(cells.back(), path);
+                }
                 if (cells_dir.empty()) std::remove(path.c_str());
             }
         if (cells_dir.empty()) rmdir(dir.c_str());

@@ -59,6 +59,40 @@ TEST(Sweep, CellsAreTheChangedSourcesAndTheGridHoldsThem) {
     }
 }
 
+// --supersample 2: each cell is the program rendered at twice the size, each
+// 2x2 block averaged (rounded to nearest), computed here independently.
+TEST(Sweep, SupersampleAveragesALargerRender) {
+    const std::string dir = lltest::fresh_dir("sweep-supersample");
+    auto r = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols", "GL_FRONT.GL_SHININESS=65",
+                          "--backend", "reference", "--cell", "200x200", "--supersample", "2", "--cells",
+                          dir + "/cells", "--output", dir + "/grid.png"},
+                         dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto big = lltest::run({lltest::bin("sweep-shininess-65"), "--backend", "reference", "--size", "400x400",
+                            "--output", dir + "/big.png"},
+                           dir);
+    auto plain = lltest::run({lltest::bin("sweep-shininess-65"), "--backend", "reference", "--size", "200x200",
+                              "--output", dir + "/plain.png"},
+                             dir);
+    ASSERT_EQ(big.exit_code, 0) << big.err;
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    const ll::Image cell = lltest::load(dir + "/cells/cell-0-0.png"), b = lltest::load(dir + "/big.png");
+    const ll::Image p = lltest::load(dir + "/plain.png");
+    int differing = 0, smoothed = 0;
+    for (int y = 0; y < 200; y++)
+        for (int x = 0; x < 200; x++)
+            for (int k = 0; k < 3; k++) {
+                int sum = 0;
+                for (int j = 0; j < 2; j++)
+                    for (int i = 0; i < 2; i++) sum += b.rgb[((2 * y + j) * 400 + 2 * x + i) * 3 + k];
+                const int c = cell.rgb[(y * 200 + x) * 3 + k];
+                differing += c != (sum + 2) / 4;
+                smoothed += c != p.rgb[(y * 200 + x) * 3 + k];
+            }
+    EXPECT_EQ(differing, 0) << "the cell is not the average of the 2x render";
+    EXPECT_GT(smoothed, 0) << "supersampling changed nothing";
+}
+
 TEST(Sweep, BadInputIsASentence) {
     const std::string dir = lltest::fresh_dir("sweep-bad");
     struct Bad {
