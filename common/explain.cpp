@@ -37,50 +37,24 @@ std::string num(double v) {
     return buf;
 }
 
-template <class T> std::string vec(const T *v, int n) {
-    std::string s = "(";
-    for (int k = 0; k < n; k++) s += (k ? ", " : "") + num(v[k]);
-    return s + ")";
-}
-std::string vec(const glm::dvec3 &v) {
-    const double a[3] = {v.x, v.y, v.z};
-    return vec(a, 3);
-}
-
-// Weights with the digits to sum to 1 within 1e-9.
-std::string json_weights(const double *v, int n) {
-    std::string s = "[";
+// "(1, 0.5, 0)" for the text, "[1, 0.5, 0]" for the JSON; `digits`
+// significant digits (weights get 12, to sum to 1 within 1e-9).
+template <class T> std::string listed(const T *v, int n, const char *brackets, int digits = 6) {
+    std::string s(1, brackets[0]);
     char buf[32];
     for (int k = 0; k < n; k++) {
-        std::snprintf(buf, sizeof buf, "%.12g", v[k]);
+        double d = static_cast<double>(v[k]);
+        if (d == 0) d = 0;  // no "-0"
+        std::snprintf(buf, sizeof buf, "%.*g", digits, d);
         s += (k ? ", " : "") + std::string(buf);
     }
-    return s + "]";
+    return s + brackets[1];
 }
-
-template <class T> std::string json_vec(const T *v, int n) {
-    std::string s = "[";
-    for (int k = 0; k < n; k++) s += (k ? ", " : "") + num(v[k]);
-    return s + "]";
-}
-std::string json_vec(const glm::dvec3 &v) {
-    const double a[3] = {v.x, v.y, v.z};
-    return json_vec(a, 3);
-}
-std::string json_string(const std::string &s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
+template <class T> std::string vec(const T *v, int n) { return listed(v, n, "()"); }
+template <class T> std::string json_vec(const T *v, int n) { return listed(v, n, "[]"); }
+std::string vec(const glm::dvec3 &v) { return listed(&v[0], 3, "()"); }
+std::string json_vec(const glm::dvec3 &v) { return listed(&v[0], 3, "[]"); }
+std::string json_weights(const double *v, int n) { return listed(v, n, "[]", 12); }
 
 glm::dvec3 d3(const float *v) { return glm::dvec3(v[0], v[1], v[2]); }
 
@@ -213,8 +187,8 @@ Explained explain(int x, int y, const Image &frame) {
         Shares frag;  // this fragment's terms; the pixel's are the last written fragment's
         t << "\nfragment " << fi + 1 << " of " << fragments.size() << ": " << f.call << ", a " << f.primitive
           << place_in_call(f, vertices);
-        j << (fi ? "," : "") << "\n    {\n      \"call\": " << json_string(f.call)
-          << ",\n      \"primitive\": " << json_string(f.primitive) << ",\n      \"vertices\": [";
+        j << (fi ? "," : "") << "\n    {\n      \"call\": " << json_quoted(f.call)
+          << ",\n      \"primitive\": " << json_quoted(f.primitive) << ",\n      \"vertices\": [";
         if (f.count == 0) t << " (its colour is the raster colour)";
         t << "\n";
         for (int i = 0; i < f.count; i++)
@@ -235,7 +209,7 @@ Explained explain(int x, int y, const Image &frame) {
             const ref::FaceTerms &face = v.face[f.face];
             interpolated += w * glm::dvec3(face.colour[0], face.colour[1], face.colour[2]);
             interpolated_alpha += w * face.colour[3];
-            j << "\"ordinal\": " << v.ordinal << ", \"index\": " << v.array_index << ", \"call\": " << json_string(v.call);
+            j << "\"ordinal\": " << v.ordinal << ", \"index\": " << v.array_index << ", \"call\": " << json_quoted(v.call);
             if (v.clipped) {
                 t << "  vertex v" << i << ": made by the clipper, between vertices " << v.from << " and " << v.to
                   << " of the frame's records at t = " << num(v.t) << "; colour " << vec(face.colour.data(), 4)
@@ -293,7 +267,7 @@ Explained explain(int x, int y, const Image &frame) {
                   << "  exact " << vec(x.diffuse) << "\n";
                 t << "      specular  (N·H)^s_rm·s_cm·s_cli (k_s·I_l·(N·H)^n_s) = " << vec(l.specular, 3)
                   << "  exact " << vec(x.specular) << "\n";
-                j << (li ? ", " : "") << "{\"light\": " << json_string(name) << ", \"ambient\": "
+                j << (li ? ", " : "") << "{\"light\": " << json_quoted(name) << ", \"ambient\": "
                   << json_vec(l.ambient, 3) << ", \"diffuse\": " << json_vec(l.diffuse, 3) << ", \"specular\": "
                   << json_vec(l.specular, 3) << ", \"attenuation\": " << num(l.attenuation) << ", \"spot\": "
                   << num(l.spot) << ", \"n_dot_l\": " << num(l.n_dot_l) << ", \"n_dot_h\": " << num(l.n_dot_h)
@@ -347,13 +321,13 @@ Explained explain(int x, int y, const Image &frame) {
             t << "  depth test " << func_name(f.depth_func) << ": 0x" << std::hex << f.depth << " against 0x"
               << f.depth_stored << std::dec << ": " << (f.depth_passed ? "passes" : "fails") << "\n";
         j << "      \"blend\": {\"enabled\": " << (f.blend ? "true" : "false") << ", \"src\": "
-          << json_string(gl_enum_name(f.blend_src)) << ", \"dst\": " << json_string(gl_enum_name(f.blend_dst))
+          << json_quoted(gl_enum_name(f.blend_src)) << ", \"dst\": " << json_quoted(gl_enum_name(f.blend_dst))
           << ", \"source\": " << json_vec(f.source, 4) << ", \"destination\": " << json_vec(f.destination, 4)
           << ", \"source_factor\": " << json_vec(f.source_factor, 4) << ", \"destination_factor\": "
           << json_vec(f.destination_factor, 4) << "},\n";
         if (!f.discarded.empty()) {
             t << "  discarded by " << f.discarded << "\n";
-            j << "      \"discarded\": " << json_string(f.discarded) << ",\n      \"written\": null\n    }";
+            j << "      \"discarded\": " << json_quoted(f.discarded) << ",\n      \"written\": null\n    }";
             continue;
         }
         if (f.blend)
@@ -392,7 +366,7 @@ Explained explain(int x, int y, const Image &frame) {
             words += " (the last written of " + std::to_string(fragments.size()) + " fragments)";
     }
     t << "\n" << words << "\n";
-    j << "  \"words\": " << json_string(words) << "\n}\n";
+    j << "  \"words\": " << json_quoted(words) << "\n}\n";
     return {t.str(), j.str(), words};
 }
 
@@ -465,7 +439,7 @@ void explain_report_mesa(const Options &o, const char *backend, const Image &fra
             cleanup();
             throw Error(kRuntimeFailure, "--explain-json: the reference's explanation is not there");
         }
-        std::string mesa_part = ",\n  \"mesa\": {\"backend\": " + json_string(backend) +
+        std::string mesa_part = ",\n  \"mesa\": {\"backend\": " + json_quoted(backend) +
                                 ", \"value\": " + json_vec(mesa, 3) + ", \"equal\": " + (equal ? "true" : "false") +
                                 "}\n";
         const size_t last = json.find_last_not_of(" \n", end - 1);

@@ -190,6 +190,8 @@ void run(std::vector<std::string> argv, const std::string &what) {
         throw Error(kRuntimeFailure, what + ": " + argv[0] + " failed (its message is above)");
 }
 
+std::string json(const std::string &s) { return ll::json_quoted(s); }
+
 std::string html(const std::string &s) {
     std::string out;
     for (char c : s) {
@@ -202,14 +204,6 @@ std::string html(const std::string &s) {
     return out;
 }
 
-std::string json(const std::string &s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
 
 }  // namespace
 
@@ -231,11 +225,7 @@ int main(int argc, char **argv) {
             } else if (a == "--out") out = value();
             else if (a == "--only") only = value();
             else if (a == "--supersample") {
-                const std::string v = value();
-                supersample = std::atoi(v.c_str());
-                if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || supersample < 1 ||
-                    supersample > 8)
-                    throw Error(kUsageError, "--supersample " + v + ": a whole number from 1 to 8");
+                supersample = ll::parse_whole_number(a, value(), 1, 8);
             }
             else if (a == "--list") list = value();
             else if (a == "--programs") programs = value();

@@ -143,6 +143,12 @@ double parse_number(const std::string &opt, const std::string &text, double lo, 
     return v;
 }
 
+int parse_whole_number(const std::string &opt, const std::string &text, int lo, int hi) {
+    const double v = parse_number(opt, text, lo, hi);
+    if (v != static_cast<int>(v)) throw Error(kUsageError, opt + " " + text + ": not a whole number");
+    return static_cast<int>(v);
+}
+
 Options parse_options(int *argcp, char **argv) {
     Options o;
     if (!argcp || !argv) return o;
@@ -256,9 +262,7 @@ Options parse_options(int *argcp, char **argv) {
             o.sets.push_back(value);
         } else if (key == "--frames") {
             take_value();
-            const double f = parse_number(key, value, 1, 100000);
-            if (f != static_cast<int>(f)) throw Error(kUsageError, "--frames " + value + ": not a whole number");
-            o.frames = static_cast<int>(f);
+            o.frames = parse_whole_number(key, value, 1, 100000);
         } else if (key == "--fps") {
             take_value();
             o.fps = parse_number(key, value, 1, 1000);

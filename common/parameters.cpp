@@ -449,20 +449,27 @@ void set_as_program(const Setting &s) {
 
 // The panel's changes, and what each state was before the first of them
 // (GL's own value, read back; a position in eye coordinates).
-std::vector<Setting> g_before;
+struct Before {
+    Setting setting;
+    bool eye_coordinates;  // a position or spot direction read back from GL: set through the identity
+};
+std::vector<Before> g_before;
+
+// `s` into `settings`, in place of the one for the same state (a later one wins).
+void replace_setting(std::vector<Setting> &settings, const Setting &s) {
+    for (auto it = settings.begin(); it != settings.end(); ++it)
+        if (same_state(*it, s.kind, s.target, s.pname)) {
+            settings.erase(it);
+            break;
+        }
+    settings.push_back(s);
+}
 
 }  // namespace
 
 void set_overrides(std::vector<Setting> settings) {
     g_settings.clear();
-    for (const Setting &s : settings) {
-        for (auto it = g_settings.begin(); it != g_settings.end(); ++it)
-            if (same_state(*it, s.kind, s.target, s.pname)) {
-                g_settings.erase(it);
-                break;
-            }
-        g_settings.push_back(s);
-    }
+    for (const Setting &s : settings) replace_setting(g_settings, s);
     g_command_line = g_settings;
 }
 
@@ -564,40 +571,35 @@ void panel_set(const State &st, const float v[4]) {
     Setting s{p.kind, st.target, p.kind == ParamKind::ShadeModel ? 0u : p.pname, state_components(st), {}};
     for (int k = 0; k < 4; k++) s.v[k] = v[k];
     bool before = false;
-    for (const Setting &b : g_before) before |= same_state(b, s.kind, s.target, s.pname);
+    for (const Before &b : g_before) before |= same_state(b.setting, s.kind, s.target, s.pname);
     if (!before) {  // what GL holds now, to go back to
-        Setting b = s;
-        state_value(st, b.v);
-        if (p.kind == ParamKind::Light && (p.pname == GL_POSITION || p.pname == GL_SPOT_DIRECTION)) {
-            gl.GetLightfv(st.target, p.pname, b.v);  // eye coordinates: set back through the identity
-            b.n = -1;
-        }
+        Before b{s, p.kind == ParamKind::Light && (p.pname == GL_POSITION || p.pname == GL_SPOT_DIRECTION)};
+        if (b.eye_coordinates)
+            gl.GetLightfv(st.target, p.pname, b.setting.v);
+        else
+            state_value(st, b.setting.v);
         g_before.push_back(b);
     }
-    for (auto it = g_settings.begin(); it != g_settings.end(); ++it)
-        if (same_state(*it, s.kind, s.target, s.pname)) {
-            g_settings.erase(it);
-            break;
-        }
-    g_settings.push_back(s);
+    replace_setting(g_settings, s);
     set_as_program(s);
     gl.GetError();
 }
 
 void panel_reset() {
     g_settings = g_command_line;
-    for (const Setting &b : g_before) {
+    for (const Before &b : g_before) {
+        const Setting &was = b.setting;
         bool from_command_line = false;
         for (const Setting &c : g_command_line)
-            if (same_state(c, b.kind, b.target, b.pname)) {
+            if (same_state(c, was.kind, was.target, was.pname)) {
                 set_as_program(c);
                 from_command_line = true;
             }
         if (from_command_line) continue;
-        if (b.n == -1)
-            with_modelview(kIdentity, [&] { set_one(b); });
+        if (b.eye_coordinates)
+            with_modelview(kIdentity, [&] { set_one(was); });
         else
-            set_one(b);
+            set_one(was);
     }
     g_before.clear();
     gl.GetError();

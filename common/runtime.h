@@ -116,6 +116,8 @@ std::string beside_this_program(const std::string &name);
 // Writes `text` to `path` whole (a temporary name, then renamed); `what`
 // starts the sentence when it cannot.
 void write_text_file(const std::string &path, const std::string &text, const std::string &what);
+// `s` as a JSON string, quoted, with '"', '\\' and control characters escaped.
+std::string json_quoted(const std::string &s);
 
 // Runs `body`; an Error or any other exception becomes die(). Every extern "C"
 // entry point wraps its work in this, so no exception crosses into C code.
@@ -215,6 +217,8 @@ std::string usage_text();
 // The number `text` given to option `opt`, which must lie in [lo, hi];
 // throws Error(kUsageError) with a sentence otherwise.
 double parse_number(const std::string &opt, const std::string &text, double lo, double hi);
+// The same for a whole number.
+int parse_whole_number(const std::string &opt, const std::string &text, int lo, int hi);
 
 // --output with a frame number ("frame-%03d.png"): every frame to its own
 // file. frame_file() puts frame k's number in; a path without one is itself.

@@ -165,11 +165,7 @@ int main(int argc, char **argv) {
                 if (std::sscanf(v.c_str(), "%dx%d", &cw, &ch) != 2 || cw < 1 || ch < 1 || cw > 4096 || ch > 4096)
                     throw Error(kUsageError, "--cell " + v + ": not WxH with sizes from 1 to 4096 (e.g. 300x300)");
             } else if (a == "--supersample") {
-                const std::string v = value();
-                supersample = std::atoi(v.c_str());
-                if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || supersample < 1 ||
-                    supersample > 8)
-                    throw Error(kUsageError, "--supersample " + v + ": a whole number from 1 to 8");
+                supersample = ll::parse_whole_number(a, value(), 1, 8);
             } else if (a == "--output") {
                 output = value();
             } else if (a == "--cells") {
