@@ -22,6 +22,11 @@ else()
 endif()
 option(LIGHTLAB_DEMOS "Build the lecture's demos" ${LIGHTLAB_TOP_LEVEL})
 option(LIGHTLAB_TESTS "Build the test suite" ${LIGHTLAB_TOP_LEVEL})
+# Programs link the runtime statically (the fast start issue 1 measured).
+# ON makes it liblightlab.so instead: ci/test-sanitize's build, where every
+# program carrying its own sanitized copy of the runtime took 20 MB each,
+# 2.8 GB in all, and ran a CI machine's disk full.
+option(LIGHTLAB_SHARED_RUNTIME "Build the runtime as a shared library" OFF)
 
 find_package(PkgConfig REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake package config names

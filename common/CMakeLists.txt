@@ -53,7 +53,12 @@ add_custom_command(
   DEPENDS gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman_M.src
   COMMENT "Generating GLUT's stroke fonts from the PEX Roman fonts")
 
-add_library(lightlab_runtime STATIC
+if(LIGHTLAB_SHARED_RUNTIME)
+  set(LIGHTLAB_RUNTIME_KIND SHARED)
+else()
+  set(LIGHTLAB_RUNTIME_KIND STATIC)
+endif()
+add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
   ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h
