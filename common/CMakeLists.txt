@@ -193,7 +193,7 @@ target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # lightlab-figures: every figure of the lecture, with a manifest and a gallery.
-add_executable(lightlab-figures figures.cpp plots.cpp slide_text.cpp)
+add_executable(lightlab-figures figures.cpp plots.cpp diagrams.cpp drawing.cpp slide_text.cpp)
 target_link_libraries(lightlab-figures PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lightlab-figures PRIVATE

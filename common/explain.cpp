@@ -62,6 +62,7 @@ glm::dvec3 d3(const float *v) { return glm::dvec3(v[0], v[1], v[2]); }
 struct ExactLight {
     double attenuation = 1, spot = 1, n_dot_l = 0, n_dot_h = 0;
     glm::dvec3 half{0, 0, 1}, ambient{0}, diffuse{0}, specular{0};
+    glm::dvec3 to_light{0}, to_eye{0, 0, 1};  // the slide's L and V, unit
 };
 struct Exact {
     glm::dvec3 sum{0}, colour{0};
@@ -92,6 +93,8 @@ Exact exact_face(const ref::FaceTerms &f, const glm::dvec3 &V, const glm::dvec3 
         const glm::dvec3 eye_dir = f.local_viewer ? glm::normalize(-V) : glm::dvec3(0, 0, 1);
         const glm::dvec3 h = glm::normalize(vp + eye_dir);
         x.half = h;
+        x.to_light = vp;
+        x.to_eye = eye_dir;
         x.n_dot_l = glm::dot(n, vp);
         x.n_dot_h = glm::dot(n, h);
         x.ambient = d3(t.light_ambient) * d3(f.material_ambient);
@@ -309,6 +312,30 @@ Explained explain(int x, int y, const Image &frame) {
             t << "  per-pixel (Phong) shading here, exact, from the interpolated position and normal: "
               << vec(phong.colour) << " = " << vec(&(glm::round(phong.colour * 255.0))[0], 3) << "/255\n";
             j << "      \"phong\": " << json_vec(phong.colour) << ",\n";
+            // The slide's vectors at the pixel itself (the diagrams of
+            // lightlab-figures are drawn from them): the interpolated
+            // position and normal, and for each light L, V, H and
+            // R = N(2N·L) − L, exact.
+            const ref::FaceTerms &face = first_lit->face[f.face];
+            j << "      \"at_pixel\": {\"space\": \"" << (first_lit->eye_space ? "eye" : "object")
+              << "\", \"position\": " << json_vec(phong_V) << ", \"normal\": " << json_vec(n) << ", \"lights\": [";
+            for (size_t li = 0; li < phong.lights.size() && li < face.lights.size(); li++) {
+                const ExactLight &x = phong.lights[li];
+                const ref::LightTerms &lt = face.lights[li];
+                const glm::dvec3 r = 2.0 * glm::dot(n, x.to_light) * n - x.to_light;
+                j << (li ? ", " : "") << "{\"light\": \"GL_LIGHT" << lt.light << "\", \"positional\": "
+                  << (lt.positional ? "true" : "false") << ", \"light_position\": " << json_vec(lt.position, 3)
+                  << ", \"L\": " << json_vec(x.to_light) << ", \"V\": " << json_vec(x.to_eye)
+                  << ", \"H\": " << json_vec(x.half) << ", \"R\": " << json_vec(r) << ", \"spot\": ";
+                if (lt.is_spot)
+                    j << "{\"direction\": " << json_vec(glm::normalize(d3(lt.spot_direction)))
+                      << ", \"cutoff\": " << num(lt.cutoff_degrees) << ", \"exponent\": " << num(lt.spot_exponent)
+                      << ", \"f_angatten\": " << num(x.spot) << "}";
+                else
+                    j << "null";
+                j << "}";
+            }
+            j << "]},\n";
         }
         t << "  fragment colour " << vec(f.colour.data(), 4) << " (×255: " << num(f.colour[0] * 255.0f) << ", "
           << num(f.colour[1] * 255.0f) << ", " << num(f.colour[2] * 255.0f) << "), depth 0x" << std::hex

@@ -8,9 +8,12 @@
 // a gallery giving each figure, its slide title as on the slide, what it
 // shows, and the one command that regenerates it alone. The same bytes
 // on every run: nothing holds a date, a path outside DIR or the clock.
+#include "diagrams.h"
+#include "image.h"
 #include "plots.h"
 #include "runtime.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -45,9 +48,12 @@ const char *kUsage =
     "                  (default: this build's)\n";
 
 struct Figure {
-    std::string name, slide, shows, program, kind;  // kind: program, sweep
+    std::string name, slide, shows, program, kind;  // kind: program, sweep, plot, diagram
     std::string rows, cols, title, size = "900x900", cell = "240x240", backend;
     std::string plot, values;  // a plot (plots.h) and its curves' parameters
+    std::string diagram, pixel;  // a diagram (diagrams.h), and the pixel "X,Y" it is drawn from
+    std::string shading;         // --shading (phong: on the reference)
+    int profile = -1;            // a program's figure: the row whose values are plotted under it
     std::vector<std::string> sets;
     int line = 0;
 };
@@ -101,14 +107,51 @@ std::vector<Figure> read_list(const std::string &path) {
         else if (key == "backend") f.backend = value;
         else if (key == "plot") f.plot = value;
         else if (key == "values") f.values = value;
-        else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend, "
-                 "plot, values)");
+        else if (key == "diagram") f.diagram = value;
+        else if (key == "pixel") {
+            int x = -1, y = -1;
+            char end = 0;
+            if (std::sscanf(value.c_str(), "%d,%d%c", &x, &y, &end) != 2 || x < 0 || y < 0)
+                bad("pixel = X,Y: two whole numbers, image coordinates (the top row is 0), not '" + value + "'");
+            f.pixel = value;
+        } else if (key == "shading") {
+            if (value != "phong" && value != "gouraud") bad("shading = gouraud or phong, not '" + value + "'");
+            f.shading = value;
+        } else if (key == "profile") {
+            char *end = nullptr;
+            const long row = std::strtol(value.c_str(), &end, 10);
+            if (*end || row < 0 || row > 100000) bad("profile = a row of the image (a whole number, top row 0)");
+            f.profile = static_cast<int>(row);
+        } else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend, "
+                   "plot, values, diagram, pixel, shading, profile)");
     }
     for (Figure &f : figures) {
         n = f.line;
-        if (f.slide.empty() || f.shows.empty() || (f.program.empty() == f.plot.empty()))
-            bad("[" + f.name + "]: needs slide, shows, and a program or a plot");
-        f.kind = !f.plot.empty() ? "plot" : f.rows.empty() && f.cols.empty() ? "program" : "sweep";
+        const std::string name = "[" + f.name + "]: ";
+        if (f.slide.empty() || f.shows.empty()) bad(name + "needs slide and shows");
+        if (!f.plot.empty() + !f.diagram.empty() > 1) bad(name + "a plot or a diagram, not both");
+        if (!f.plot.empty()) {
+            if (!f.program.empty()) bad(name + "a plot is drawn by lightlab-figures itself: no program");
+            f.kind = "plot";
+        } else if (!f.diagram.empty()) {
+            const auto &valid = ll::diagram_kinds();
+            if (std::find(valid.begin(), valid.end(), f.diagram) == valid.end()) {
+                std::string names;
+                for (const std::string &k : valid) names += (names.empty() ? "" : ", ") + k;
+                bad(name + "no diagram '" + f.diagram + "' (valid: " + names + ")");
+            }
+            if (ll::diagram_needs_pixel(f.diagram) && (f.program.empty() || f.pixel.empty()))
+                bad(name + "diagram " + f.diagram + " is drawn from a pixel of a program: needs program and pixel");
+            if (!ll::diagram_needs_pixel(f.diagram) && !(f.program.empty() && f.pixel.empty()))
+                bad(name + "diagram " + f.diagram + " is schematic: no program nor pixel");
+            f.kind = "diagram";
+        } else {
+            if (f.program.empty()) bad(name + "needs a program, a plot or a diagram");
+            f.kind = f.rows.empty() && f.cols.empty() ? "program" : "sweep";
+        }
+        if (f.kind != "program" && (f.profile >= 0 || !f.shading.empty()))
+            bad(name + "profile and shading are for a program's figure (no rows, cols, plot or diagram)");
+        if (f.kind != "diagram" && !f.pixel.empty()) bad(name + "pixel is for a diagram drawn from a pixel");
     }
     return figures;
 }
@@ -161,8 +204,15 @@ std::vector<std::string> command(const Figure &f, const std::string &out, std::s
         if (supersample > 1 && std::sscanf(f.size.c_str(), "%dx%d", &w, &h) == 2)
             size = std::to_string(w * supersample) + "x" + std::to_string(h * supersample);
         c = {f.program, "--backend", backend, "--size", size, "--quiet"};
+        if (!f.shading.empty()) c.insert(c.end(), {"--shading", f.shading});
         for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
         c.insert(c.end(), {"--output", out});
+    } else if (f.kind == "diagram") {
+        // The program on the reference, which explains the pixel: its image
+        // (out) and its --explain-json (out + ".json").
+        c = {f.program, "--backend", "reference", "--size", f.size, "--quiet"};
+        for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
+        c.insert(c.end(), {"--explain", f.pixel, "--explain-json", out + ".json", "--output", out});
     } else {
         c = {"lightlab-sweep", f.program, "--backend", backend, "--cell", f.cell};
         if (supersample > 1) c.insert(c.end(), {"--supersample", std::to_string(supersample)});
@@ -184,9 +234,9 @@ std::string shell_quote(const std::string &s) {
     return q + "'";
 }
 
-void run(std::vector<std::string> argv, const std::string &what) {
+void run(std::vector<std::string> argv, const std::string &what, const std::string &stdout_to = "") {
     argv[0] = ll::beside_this_program(argv[0]);
-    if (ll::run_and_wait(argv[0], argv) != 0)
+    if (ll::run_and_wait(argv[0], argv, stdout_to) != 0)
         throw Error(kRuntimeFailure, what + ": " + argv[0] + " failed (its message is above)");
 }
 
@@ -269,21 +319,66 @@ int main(int argc, char **argv) {
             const Figure &f = figures[i];
             const std::string file = f.name + ".png";
             std::string cmd, vector;
+            const std::string what = "figure " + f.name;
+            auto shown_command = [&](const std::string &target) {
+                std::vector<std::string> shown = command(f, target, backend, supersample);
+                shown[0] = "build/bin/" + shown[0];
+                std::string line;
+                for (const std::string &a : shown) line += (line.empty() ? "" : " ") + shell_quote(a);
+                return line;
+            };
+            const char *const formats[] = {".png", ".svg", ".pdf"};
             if (f.kind == "plot") {
                 // Drawn here, as PNG for the gallery and as SVG and PDF.
-                for (const char *ext : {".png", ".svg", ".pdf"})
-                    ll::draw_plot(f.plot, f.values, out + "/" + f.name + ext, "figure " + f.name);
+                for (const char *ext : formats) ll::draw_plot(f.plot, f.values, out + "/" + f.name + ext, what);
                 cmd = "(drawn by lightlab-figures: plot " + f.plot + (f.values.empty() ? "" : " of " + f.values) + ")";
-                vector = ", \"vector\": [" + json(f.name + ".svg") + ", " + json(f.name + ".pdf") + "]";
+            } else if (f.kind == "diagram" && f.program.empty()) {
+                for (const char *ext : formats) ll::draw_diagram(f.diagram, {}, out + "/" + f.name + ext, what);
+                cmd = "(drawn by lightlab-figures: diagram " + f.diagram + ")";
+            } else if (f.kind == "diagram") {
+                // The pixel's explanation, in hidden files beside the figure.
+                const std::string render = out + "/." + f.name + ".render.png";
+                ll::DiagramPixel px{f.program, render, render + ".json", -1, -1};
+                std::sscanf(f.pixel.c_str(), "%d,%d", &px.x, &px.y);
+                try {
+                    run(command(f, render, backend, 1), what, "/dev/null");
+                    for (const char *ext : formats) ll::draw_diagram(f.diagram, px, out + "/" + f.name + ext, what);
+                } catch (...) {
+                    std::remove(px.image.c_str());
+                    std::remove(px.explain_json.c_str());
+                    throw;
+                }
+                std::remove(px.image.c_str());
+                std::remove(px.explain_json.c_str());
+                cmd = shown_command("figures/." + f.name + ".render.png") + "  (then drawn by lightlab-figures: diagram " +
+                      f.diagram + ")";
             } else {
-                run(command(f, out + "/" + file, backend, supersample), "figure " + f.name);
+                run(command(f, out + "/" + file, backend, supersample), what);
                 if (supersample > 1 && f.kind == "program")  // rendered larger: averaged down
                     ll::write_image(ll::box_downsample(ll::read_image(out + "/" + file), supersample),
                                     out + "/" + file);
-                std::vector<std::string> shown = command(f, "figures/" + file, backend, supersample);
-                shown[0] = "build/bin/" + shown[0];
-                for (const std::string &a : shown) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+                cmd = shown_command("figures/" + file);
+                if (f.profile >= 0) {
+                    // The render, then the figure: it with its row's profile under it.
+                    const std::string render = out + "/." + f.name + ".render.png";
+                    if (std::rename((out + "/" + file).c_str(), render.c_str()) != 0)
+                        throw Error(kRuntimeFailure, what + ": cannot rename its render");
+                    try {
+                        const std::string title = f.title.empty() ? "Intensidade ao longo da linha " +
+                                                                        std::to_string(f.profile)
+                                                                  : f.title;
+                        for (const char *ext : formats)
+                            ll::draw_profile(render, f.profile, title, out + "/" + f.name + ext, what);
+                    } catch (...) {
+                        std::remove(render.c_str());
+                        throw;
+                    }
+                    std::remove(render.c_str());
+                    cmd += "  (then drawn by lightlab-figures: the profile of row " + std::to_string(f.profile) + ")";
+                }
             }
+            const bool drawn = f.kind == "plot" || f.kind == "diagram" || f.profile >= 0;
+            if (drawn) vector = ", \"vector\": [" + json(f.name + ".svg") + ", " + json(f.name + ".pdf") + "]";
             const std::string alone = "build/bin/lightlab-figures --only " + f.name +
                                       (supersample > 1 ? " --supersample " + std::to_string(supersample) : "");
             manifest += std::string(i ? "," : "") + "\n  {\"file\": " + json(file) + ", \"name\": " + json(f.name) +
@@ -293,7 +388,7 @@ int main(int argc, char **argv) {
                        html(file) + "\" alt=\"" + html(f.slide) + "\"></a>\n<figcaption><h2>" +
                        html(f.slide) + "</h2>\n<p>" + html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
                        "<details><summary>what it runs</summary><pre>" + html(cmd) + "</pre></details>" +
-                       (f.kind == "plot" ? "<p><a href=\"" + html(f.name) + ".svg\">SVG</a> · <a href=\"" +
+                       (drawn ? "<p><a href=\"" + html(f.name) + ".svg\">SVG</a> · <a href=\"" +
                                                html(f.name) + ".pdf\">PDF</a></p>"
                                          : "") +
                        "</figcaption>\n</figure>\n";

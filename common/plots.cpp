@@ -5,15 +5,17 @@
 // extension, the same bytes every run (the PDF's date is fixed).
 #include "plots.h"
 
+#include "drawing.h"
+#include "image.h"
 #include "runtime.h"
 #include "slide_text.h"
 #include "../reference/float_ops.h"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -34,6 +36,7 @@ struct Axes {
     double x0, x1, y0, y1;
     std::vector<double> x_ticks, y_ticks;
     std::vector<std::string> x_tick_labels;  // empty: the numbers
+    int samples = 400;                       // each curve at samples + 1 points
 };
 
 const double kColours[][3] = {{0.12, 0.35, 0.75}, {0.85, 0.33, 0.10}, {0.20, 0.60, 0.25},
@@ -87,15 +90,15 @@ void draw(cairo_t *cr, double w, double h, const Axes &a, const std::vector<Curv
     cairo_rotate(cr, -kPi / 2);
     text(cr, a.y_label, 0, 0, 15, 0.5);
     cairo_restore(cr);
-    // The curves, each sampled at 400 points, and the legend.
+    // The curves, each sampled at a.samples + 1 points, and the legend.
     cairo_rectangle(cr, left, top, pw, ph);
     cairo_clip(cr);
     for (size_t c = 0; c < curves.size(); c++) {
         const double *rgb = kColours[c % 6];
         cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
         cairo_set_line_width(cr, 2.2);
-        for (int i = 0; i <= 400; i++) {
-            const double x = a.x0 + (a.x1 - a.x0) * i / 400.0;
+        for (int i = 0; i <= a.samples; i++) {
+            const double x = a.x0 + (a.x1 - a.x0) * i / a.samples;
             if (i == 0) cairo_move_to(cr, X(x), Y(curves[c].f(x)));
             else cairo_line_to(cr, X(x), Y(curves[c].f(x)));
         }
@@ -136,7 +139,8 @@ std::vector<std::vector<double>> numbers(const std::string &text, const std::str
 }  // namespace
 
 const std::vector<std::string> &plot_kinds() {
-    static const std::vector<std::string> kinds = {"cos-ns", "radial-attenuation", "lambert"};
+    static const std::vector<std::string> kinds = {"cos-ns", "radial-attenuation", "lambert", "spot-attenuation",
+                                                    "fresnel"};
     return kinds;
 }
 
@@ -180,43 +184,94 @@ void draw_plot(const std::string &kind, const std::string &values, const std::st
                 curves.push_back({"k_d = " + tick(kd), [kd](double deg) {
                                       return kd * std::fmax(std::cos(deg * kPi / 180.0), 0.0);
                                   }});
+    } else if (kind == "spot-attenuation") {
+        // f_angatten(φ) = cos^a_l φ inside the cone (cos φ > cos θ_l), 0
+        // outside, as lighting.cpp computes it: llvmpipe's pow in float.
+        a = {"Atenuação angular: f_angatten(φ) = cos^a_l φ dentro do cone", "φ (graus, a partir do eixo do cone)",
+             "f_angatten", 0, 90, 0, 1.02, {0, 15, 30, 45, 60, 75, 90}, {0, 0.25, 0.5, 0.75, 1}, {}};
+        for (const auto &k : numbers(values.empty() ? "90,0;45,0;45,2;45,10;45,50" : values, what)) {
+            if (k.size() != 2 || k[0] < 0 || k[0] > 90 || k[1] < 0 || k[1] > 128)
+                throw Error(kUsageError, what + ": each curve is θ_l,a_l (0 ≤ θ_l ≤ 90, 0 ≤ a_l ≤ 128)");
+            const float cos_cutoff = static_cast<float>(std::cos(k[0] * kPi / 180.0));
+            const float exponent = static_cast<float>(k[1]);
+            curves.push_back({"θ_l = " + tick(k[0]) + "°, a_l = " + tick(k[1]), [cos_cutoff, exponent](double deg) {
+                                  const float c = static_cast<float>(std::cos(deg * kPi / 180.0));
+                                  return cos_cutoff < c ? static_cast<double>(ref::pow_llvmpipe(c, exponent)) : 0.0;
+                              }});
+        }
+    } else if (kind == "fresnel") {
+        // W(θ): the Fresnel reflectance of unpolarised light, the mean of
+        // the s and p reflectances, for a complex index of refraction
+        // n + iκ seen from air (exact, in double; κ = 0 for a dielectric).
+        a = {"Coeficiente de reflexão especular W(θ) (lei de Fresnel)", "θ (ângulo de incidência, graus)", "W(θ)", 0,
+             90, 0, 1.02, {0, 15, 30, 45, 60, 75, 90}, {0, 0.25, 0.5, 0.75, 1}, {}};
+        for (const auto &k : numbers(values.empty() ? "0.06,3.59;0.43,2.46;1.5,0" : values, what)) {
+            if (k.size() != 2 || k[0] <= 0 || k[1] < 0)
+                throw Error(kUsageError, what + ": each curve is n,κ (the index n + iκ; n > 0, κ ≥ 0)");
+            const std::complex<double> eta(k[0], k[1]);
+            curves.push_back({"n = " + tick(k[0]) + (k[1] > 0 ? " + " + tick(k[1]) + "i" : ""), [eta](double deg) {
+                                  const double t = deg * kPi / 180.0, ci = std::cos(t), si = std::sin(t);
+                                  const std::complex<double> ct = std::sqrt(1.0 - si * si / (eta * eta));
+                                  const double rs = std::norm((ci - eta * ct) / (ci + eta * ct));
+                                  const double rp = std::norm((ct - eta * ci) / (ct + eta * ci));
+                                  return (rs + rp) / 2;
+                              }});
+        }
     } else {
         std::string kinds;
         for (const std::string &k : plot_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
         throw Error(kUsageError, what + ": no plot '" + kind + "' (valid: " + kinds + ")");
     }
-    const double w = 900, h = 560;
-    const std::string ext = image_extension(path);
-    const std::string tmp = path + ".tmp." + ext;
-    cairo_surface_t *s = nullptr;
-    if (ext == "svg") {
-        s = cairo_svg_surface_create(tmp.c_str(), w, h);
-    } else if (ext == "pdf") {
-        s = cairo_pdf_surface_create(tmp.c_str(), w, h);
-        // A fixed date: two runs, the same bytes.
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "1970-01-01T00:00:00Z");
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, "1970-01-01T00:00:00Z");
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "lightlab");
-    } else if (ext == "png") {
-        s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(w), static_cast<int>(h));
-    } else {
-        throw Error(kUsageError, what + ": a plot is .png, .svg or .pdf, not ." + ext);
+    write_drawing(path, 900, 560, what, [&](cairo_t *cr) { draw(cr, 900, 560, a, curves); });
+}
+
+void draw_profile(const std::string &image, int row, const std::string &title, const std::string &path,
+                  const std::string &what) {
+    const Image img = read_image(image);
+    if (row < 0 || row >= img.height)
+        throw Error(kUsageError, what + ": profile row " + std::to_string(row) + " is outside the image (0 to " +
+                                     std::to_string(img.height - 1) + ")");
+    // The row's values, a step a pixel; one curve when R = G = B.
+    const int w = img.width;
+    auto value = [&img, row, w](int channel) {
+        return [&img, row, w, channel](double x) {
+            const int column = std::min(std::max(static_cast<int>(x), 0), w - 1);
+            return img.rgb[(static_cast<size_t>(row) * w + column) * 3 + channel] / 255.0;
+        };
+    };
+    bool grey = true;
+    for (int x = 0; x < w; x++) {
+        const unsigned char *p = &img.rgb[(static_cast<size_t>(row) * w + x) * 3];
+        grey &= p[0] == p[1] && p[1] == p[2];
     }
-    cairo_t *cr = cairo_create(s);
-    draw(cr, w, h, a, curves);
-    cairo_destroy(cr);
-    cairo_status_t st = CAIRO_STATUS_SUCCESS;
-    if (ext == "png") {
-        st = cairo_surface_write_to_png(s, tmp.c_str());
-    } else {
-        cairo_surface_finish(s);
-        st = cairo_surface_status(s);
-    }
-    cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        throw Error(kRuntimeFailure, what + ": cannot write " + path + " (" + cairo_status_to_string(st) + ")");
-    }
+    Axes a{title, "x (coluna do pixel)", "valor do pixel / 255", 0, static_cast<double>(w), 0, 1.02, {},
+           {0, 0.25, 0.5, 0.75, 1}, {}};
+    a.samples = w;
+    for (int x = 0; x <= w; x += w >= 400 ? 100 : 50) a.x_ticks.push_back(x);
+    std::vector<Curve> curves;
+    if (grey) curves.push_back({"R = G = B", value(0)});
+    else curves = {{"R", value(0)}, {"G", value(1)}, {"B", value(2)}};
+    // The image above the plot, as wide as the plot's area, so that a
+    // column of the image stands over its value.
+    const double plot_left = 80, plot_width = 900 - 80 - 190, plot_height = 460;
+    const double s = std::min(plot_width / w, 640.0 / img.height);
+    const double image_top = 20, image_height = img.height * s;
+    const double total = image_top + image_height + 10 + plot_height;
+    write_drawing(path, 900, total, what, [&](cairo_t *cr) {
+        cairo_save(cr);
+        cairo_translate(cr, 0, image_top + image_height + 10);
+        draw(cr, 900, plot_height, a, curves);
+        cairo_restore(cr);
+        paint_image(cr, img, plot_left, image_top, s);
+        // The row, marked on the image.
+        cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+        cairo_set_line_width(cr, 1.5);
+        const double y = image_top + (row + 0.5) * s;
+        cairo_move_to(cr, plot_left - 12, y);
+        cairo_line_to(cr, plot_left + w * s + 12, y);
+        cairo_stroke(cr);
+        text(cr, "linha " + std::to_string(row), plot_left + w * s + 18, y + 5, 14, 0);
+    });
 }
 
 }  // namespace ll

@@ -4,6 +4,7 @@
 #include "runtime.h"
 
 #include <cerrno>
+#include <fcntl.h>
 #include <cstdio>
 #include <fstream>
 #include <spawn.h>
@@ -14,13 +15,21 @@ extern char **environ;
 
 namespace ll {
 
-int run_and_wait(const std::string &path, const std::vector<std::string> &argv) {
+int run_and_wait(const std::string &path, const std::vector<std::string> &argv, const std::string &stdout_to) {
     std::vector<char *> args;
     for (const std::string &a : argv) args.push_back(const_cast<char *>(a.c_str()));
     args.push_back(nullptr);
     std::fflush(stdout);  // the child's output comes after ours
     pid_t pid = 0;
-    if (argv.empty() || posix_spawn(&pid, path.c_str(), nullptr, nullptr, args.data(), environ) != 0) return -1;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    if (!stdout_to.empty())
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_to.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+    const int spawned =
+        argv.empty() ? -1 : posix_spawn(&pid, path.c_str(), &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) return -1;
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)
         if (errno != EINTR) return -1;

@@ -109,8 +109,10 @@ std::string gl_enum_name(GLenum e);
 
 // process.cpp: runs the program at `path` with argv (argv[0] its name, as
 // it will say it) and waits; its exit status, or -1 when it could not start
-// or died of a signal.
-int run_and_wait(const std::string &path, const std::vector<std::string> &argv);
+// or died of a signal. `stdout_to`: a file its standard output goes to
+// instead of ours (stderr stays ours, for its error sentences).
+int run_and_wait(const std::string &path, const std::vector<std::string> &argv,
+                 const std::string &stdout_to = "");
 // The path of program `name` in the directory of the running program.
 std::string beside_this_program(const std::string &name);
 // Writes `text` to `path` whole (a temporary name, then renamed); `what`

@@ -1,6 +1,7 @@
 // slide_text.h's sub- and superscripts.
 #include "slide_text.h"
 
+#include <cctype>
 #include <cstring>
 #include <vector>
 
@@ -21,16 +22,38 @@ std::vector<Run> runs(const std::string &s) {
         if (!cur.empty()) out.push_back({cur, scale, rise});
         cur.clear();
     };
+    // Where a sub- or superscript ends: a space, ',', '.', '(', ')', '=', ':',
+    // ';', '/', '|' or '·' (UTF-8 C2 B7: k_a·I_a).
+    auto ends_at = [&s](size_t i) {
+        return i >= s.size() || std::strchr(" ,.()=:;/|", s[i]) ||
+               (s[i] == '\xC2' && i + 1 < s.size() && s[i + 1] == '\xB7');
+    };
     for (size_t i = 0; i < s.size(); i++) {
         const char c = s[i];
-        const bool next_ok = i + 1 < s.size() && !std::strchr(" ,)=:;", s[i + 1]);
-        if ((c == '_' || c == '^') && next_ok) {
+        // "I_{l,spec}": a sub- or superscript in braces runs to the '}'.
+        if ((c == '_' || c == '^') && i + 1 < s.size() && s[i + 1] == '{' && s.find('}', i + 2) != std::string::npos) {
+            const size_t close = s.find('}', i + 2);
+            flush();
+            const double outer_scale = scale, outer_rise = rise;
+            rise += c == '^' ? 0.45 * scale : -0.25 * scale;
+            scale *= 0.7;
+            cur = s.substr(i + 2, close - i - 2);
+            flush();
+            scale = outer_scale, rise = outer_rise;
+            i = close;
+            continue;
+        }
+        const bool next_ok = !ends_at(i + 1);
+        // GL's names keep their underscores: GL_POSITION, GL_SPOT_CUTOFF.
+        const bool gl_name = c == '_' && i + 2 < s.size() && std::isupper(static_cast<unsigned char>(s[i + 1])) &&
+                             std::isupper(static_cast<unsigned char>(s[i + 2]));
+        if ((c == '_' || c == '^') && next_ok && !gl_name) {
             flush();
             rise += c == '^' ? 0.45 * scale : -0.25 * scale;
             scale *= 0.7;
             continue;
         }
-        if (scale != 1 && std::strchr(" ,)=:;", c)) {
+        if (scale != 1 && ends_at(i)) {
             flush();
             scale = 1, rise = 0;
         }

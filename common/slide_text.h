@@ -1,6 +1,8 @@
 // Text as the slides write it, drawn with cairo (DejaVu Sans): "k_d" has
 // its d lowered and smaller, "cos^n_s φ" its n_s raised; a sub- or
-// superscript runs to the next space, ',', ')', '=', ':' or ';'.
+// superscript runs to the next space, ',', '.', '(', ')', '=', ':', ';', '/',
+// '|' or '·', or in braces to the '}' ("I_{l,spec}"). An '_' before two
+// capitals is GL's own (GL_POSITION) and stays.
 // lightlab-sweep's headers and the plots' labels use it.
 #pragma once
 

@@ -228,6 +228,13 @@ add_dependencies(test_sweep ${LIGHTLAB_SWEEP_TARGETS} lightlab-sweep materials)
 add_test(NAME cli.sweep COMMAND $<TARGET_FILE:test_sweep>)
 set_tests_properties(cli.sweep PROPERTIES LABELS cli)
 
+# --- lightlab-figures with lists of its own: mistakes, diagrams, profiles ----
+add_executable(test_figures test_figures.cpp)
+target_link_libraries(test_figures PRIVATE lltest_support GTest::gtest_main)
+add_dependencies(test_figures lightlab-figures materials spotlight mach-bands)
+add_test(NAME cli.figures COMMAND $<TARGET_FILE:test_figures>)
+set_tests_properties(cli.figures PROPERTIES LABELS cli)
+
 
 
 # --- --explain: the numbers of every demo's explanations add up ----------------

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest docs.gallery: lightlab-figures into two folders gives byte-identical
-# files (PNG, SVG and PDF alike); manifest.json lists every figure, each file
-# there and an image, each plot also an SVG document and a whole PDF;
+# files (PNG, SVG and PDF alike); manifest.json lists 40 figures or more,
+# each file there and an image, each drawn one (plots, diagrams, profiles)
+# also an SVG document and a whole PDF;
 # the gallery (index.html) in headless Chromium loads every image with no
 # console message, and its screenshot is kept for a person to look at.
 #   tests/gallery.sh BUILD_DIR
@@ -29,16 +30,23 @@ for f in "${listed[@]}"; do
   fi
 done
 echo "ok: the manifest lists ${#listed[@]} figures, each an image"
-# The plots' vector files: an SVG document and a whole PDF each.
-vectors=0
-for f in "$work/a"/*.svg; do
-  [ -e "$f" ] || continue
-  grep -q "<svg" "$f" || { echo "FAIL: $f is not an SVG document"; fail=1; }
+# The lecture has about 55 figures; issue 9 asks for 40 or more of them.
+if [ "${#listed[@]}" -ge 40 ]; then echo "ok: ${#listed[@]} figures, 40 or more"
+else echo "FAIL: ${#listed[@]} figures in the manifest, wanted 40 or more"; fail=1; fi
+# The drawn figures' vector files (plots, diagrams, profiles), as the
+# manifest names them: an SVG document and a whole PDF each.
+mapfile -t svgs < <(grep -o '"vector": \["[^"]*\.svg"' "$work/a/manifest.json" | sed 's/"vector": \["//; s/"$//')
+for svg in "${svgs[@]}"; do
+  f=$work/a/$svg
+  grep -q "<svg" "$f" 2>/dev/null || { echo "FAIL: $svg is not an SVG document"; fail=1; }
   pdf=${f%.svg}.pdf
   { head -c 5 "$pdf" | grep -q "%PDF-" && tail -c 7 "$pdf" | grep -q "%%EOF"; } || { echo "FAIL: $pdf is not a whole PDF"; fail=1; }
-  vectors=$((vectors + 1))
 done
-if [ "$vectors" -ge 3 ]; then echo "ok: $vectors plots as SVG and PDF"; else echo "FAIL: $vectors plots as SVG and PDF, wanted 3 or more"; fail=1; fi
+if [ "${#svgs[@]}" -ge 20 ]; then echo "ok: ${#svgs[@]} drawn figures as SVG and PDF"
+else echo "FAIL: ${#svgs[@]} drawn figures as SVG and PDF, wanted 20 or more"; fail=1; fi
+# No hidden file (a pixel diagram's render, its explanation) stays behind.
+if ls -A "$work/a" | grep -q '^\.'; then echo "FAIL: files left behind: $(ls -A "$work/a" | grep '^\.' | tr '\n' ' ')"; fail=1
+else echo "ok: nothing left behind"; fi
 # In Chromium: the page's own script counts the images that loaded.
 export HOME=$work  # Chromium keeps a profile there
 loaded=$(timeout 90 chromium --headless=new --no-sandbox --disable-gpu --enable-logging=stderr --v=0 \

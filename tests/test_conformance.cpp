@@ -105,6 +105,12 @@ const Expected kExpected[] = {
     {"polyhedra", "osmesa-softpipe", 2002, 204,
      "the wire solids' lines cover other pixels on softpipe (see lines-points), and its edge rule gives rim "
      "pixels of the small faces to the neighbouring face or the background"},
+    {"facets", "osmesa-softpipe", 2, 102,
+     "2 edge pixels that softpipe's edge rule gives to the neighbouring flat face (a different constant "
+     "colour: 102 LSB)"},
+    {"mesh-shading", "osmesa-softpipe", 3924, 204,
+     "the wire sphere's lines cover other pixels on softpipe (see lines-points; line against background), "
+     "and a few edge pixels of the flat sphere go to the neighbouring triangle"},
     {"scissor-alpha", "osmesa-softpipe", 14, 204,
      "14 rim pixels of the scissored sphere that softpipe's edge rule gives to the background (up to 204 LSB); "
      "the scissor and alpha tests themselves agree"},

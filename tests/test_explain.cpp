@@ -11,7 +11,9 @@
 //  3. the last written fragment's `written` is `value`, which is the
 //     reference image's pixel;
 //  4. on Mesa, `mesa.value` is Mesa's own image's pixel and `mesa.equal`
-//     says whether it is the reference's.
+//     says whether it is the reference's;
+//  5. the vectors at the pixel (at_pixel, what lightlab-figures' diagrams
+//     are drawn from) are what their definitions make them (check_at_pixel).
 // Tolerances: the reference sums the terms in float, in Mesa's order; the
 // test sums the printed values (6 significant digits) in double: 2e-5 for
 // sums of values up to about 2. The weights are double barycentrics of the
@@ -21,6 +23,7 @@
 #include "probes.h"
 #include "support.h"
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,6 +47,58 @@ void check_vertex(const lltest::Json &v) {
         EXPECT_NEAR(sum, v["sum"].num(k), kTermTolerance) << "channel " << k << ": the terms do not add up";
         EXPECT_NEAR(std::fmin(1.0, std::fmax(0.0, sum)), v["colour"].num(k), kTermTolerance)
             << "channel " << k << ": the clamped sum is not the colour";
+    }
+}
+
+// at_pixel (the diagrams' vectors): the interpolated position is the
+// weights applied to the vertices' positions; N, L, V and H are unit; H is
+// L + V normalised, R is N(2N·L) − L, a positional light's L points from
+// the position to the light, and a spotlight's f_angatten is
+// (V_light·V_obj)^a_l inside the cone, 0 outside. Each recomputed here
+// from the printed values (6 significant digits: 1e-4 covers a few
+// roundings of numbers up to about 3 and a normalisation).
+constexpr double kVectorTolerance = 1e-4;
+
+glm::dvec3 v3(const lltest::Json &j) { return glm::dvec3(j.num(0), j.num(1), j.num(2)); }
+
+void expect_near(const glm::dvec3 &want, const glm::dvec3 &got, const char *what) {
+    for (int k = 0; k < 3; k++) EXPECT_NEAR(want[k], got[k], kVectorTolerance) << what << ", component " << k;
+}
+
+int g_at_pixel_checked = 0;
+
+void check_at_pixel(const lltest::Json &f) {
+    g_at_pixel_checked++;
+    const lltest::Json &a = f["at_pixel"];
+    const glm::dvec3 n = v3(a["normal"]), p = v3(a["position"]);
+    EXPECT_NEAR(glm::length(n), 1.0, kVectorTolerance) << "N is not unit";
+    bool positions = a["space"].string == "eye" && f["weights"].kind != lltest::Json::Null;
+    for (const lltest::Json &v : f["vertices"].array) positions &= v.has("eye");  // not one the clipper made
+    if (positions) {
+        glm::dvec3 interpolated(0);
+        for (size_t i = 0; i < f["vertices"].size(); i++) {
+            const lltest::Json &eye = f["vertices"][i]["eye"];
+            interpolated += f["weights"].num(i) * glm::dvec3(eye.num(0), eye.num(1), eye.num(2)) / eye.num(3);
+        }
+        expect_near(interpolated, p, "the position is not the weights' mean of the vertices'");
+    }
+    for (const lltest::Json &l : a["lights"].array) {
+        SCOPED_TRACE(l["light"].string);
+        const glm::dvec3 L = v3(l["L"]), V = v3(l["V"]), H = v3(l["H"]), R = v3(l["R"]);
+        EXPECT_NEAR(glm::length(L), 1.0, kVectorTolerance);
+        EXPECT_NEAR(glm::length(V), 1.0, kVectorTolerance);
+        expect_near(glm::normalize(L + V), H, "H is not (L + V)/|L + V|");
+        expect_near(2.0 * glm::dot(n, L) * n - L, R, "R is not N(2N·L) - L");
+        if (l["positional"].boolean)
+            expect_near(glm::normalize(v3(l["light_position"]) - p), L, "L does not point at the light");
+        if (l["spot"].kind == lltest::Json::Object) {
+            const lltest::Json &s = l["spot"];
+            const double cos_alpha = glm::dot(-L, glm::normalize(v3(s["direction"])));
+            const double want = cos_alpha >= std::cos(glm::radians(s["cutoff"].number))
+                                    ? std::pow(cos_alpha, s["exponent"].number)
+                                    : 0.0;
+            EXPECT_NEAR(want, s["f_angatten"].number, kVectorTolerance) << "f_angatten";
+        }
     }
 }
 
@@ -73,6 +128,7 @@ void check_explanation(const lltest::Json &e, const ll::Image &reference, const 
                 EXPECT_NEAR(weight_sum, 1.0, 1e-9);
             }
         }
+        if (f.has("at_pixel")) check_at_pixel(f);
         if (f["written"].kind != lltest::Json::Null) last_written = &f;
     }
     if (last_written)
@@ -130,6 +186,8 @@ TEST(Explain, TheNumbersAddUp) {
                 EXPECT_NE(r.out.find(std::string("on ") + backend + " the pixel is"), std::string::npos);
         }
     }
+    // Every demo lights its triangles: the vectors were there to check.
+    EXPECT_GT(g_at_pixel_checked, 0) << "no fragment had its vectors at the pixel (at_pixel)";
 }
 
 }  // namespace
