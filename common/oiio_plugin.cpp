@@ -6,6 +6,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,12 +33,55 @@ void set_why(char *why, size_t size, const std::string &text) {
     std::snprintf(why, size, "%s", line.c_str());
 }
 
-OIIO::ImageSpec rgb8_spec(int w, int h, const char *datetime) {
-    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+// What a file holds, said truthfully. lightlab's images are the
+// framebuffer's 8-bit values, which a display shows as sRGB (GL writes them
+// unchanged; the PNG says so with its sRGB chunk). Formats that hold light
+// as floats in linear light by convention (OpenEXR, Radiance HDR) get the
+// values decoded to linear light with the sRGB curve (IEC 61966-2-1) and
+// say "Linear"; every other format keeps the 8-bit values and says "sRGB"
+// in its description.
+// Reading does the inverse, so an EXR lightlab wrote reads back as the
+// very 8-bit values (half floats keep 11 bits, and the sRGB curve's
+// smallest step between two codes, at 254 to 255, is 0.9% in linear
+// light: far more than half's rounding, 0.05%).
+double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double linear_to_srgb(double v) {
+    v = std::min(std::max(v, 0.0), 1.0);
+    return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+bool linear_format(const std::string &format) { return format == "openexr" || format == "hdr"; }
+
+struct Truthful {
+    OIIO::ImageSpec spec;
+    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    const void *data = nullptr;
+    std::vector<float> linear;
+};
+
+Truthful truthful(const std::string &format, int w, int h, const unsigned char *rgb, const char *datetime) {
+    Truthful t;
+    t.spec = OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8);
     // TIFF and OpenEXR store a date; without one OpenImageIO takes the
     // clock's, and two runs differ.
-    if (datetime) spec.attribute("DateTime", datetime);
-    return spec;
+    if (datetime) t.spec.attribute("DateTime", datetime);
+    if (linear_format(format)) {
+        t.spec.set_format(format == "openexr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+        t.spec.attribute("oiio:ColorSpace", "Linear");
+        t.spec.attribute("ImageDescription",
+                         "lightlab: an 8-bit framebuffer (sRGB as displayed), decoded to linear light with the "
+                         "sRGB curve");
+        t.linear.resize(static_cast<size_t>(w) * h * 3);
+        for (size_t i = 0; i < t.linear.size(); i++) t.linear[i] = static_cast<float>(srgb_to_linear(rgb[i] / 255.0));
+        t.type = OIIO::TypeDesc::FLOAT;
+        t.data = t.linear.data();
+    } else {
+        // (Not oiio:ColorSpace "sRGB": OpenImageIO 2.4's TIFF writer then
+        // writes an EXIF block through the in-memory proxy that leaves the
+        // file without its ImageLength tag, unreadable.)
+        t.spec.attribute("ImageDescription", "lightlab: an 8-bit framebuffer, sRGB as displayed");
+        t.data = rgb;
+    }
+    return t;
 }
 
 // OpenImageIO's writers that cannot give a lightlab image back as a file,
@@ -103,9 +147,9 @@ int encode_rgb8(const char *format_path, int w, int h, const unsigned char *rgb,
         std::vector<unsigned char> buffer;
         OIIO::Filesystem::IOVecOutput memory(buffer);
         OIIO::Filesystem::IOProxy *proxy = &memory;
-        OIIO::ImageSpec spec = rgb8_spec(w, h, datetime);
-        spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        if (!(out->open(format_path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close())) {
+        Truthful t = truthful(out->format_name(), w, h, rgb, datetime);
+        t.spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        if (!(out->open(format_path, t.spec) && out->write_image(t.type, t.data) && out->close())) {
             const std::string message = out->geterror();
             set_why(why, why_size, message.empty() ? "OpenImageIO's writer failed" : message);
             return 0;
@@ -136,8 +180,8 @@ int write_rgb8(const char *path, const char *format_path, int w, int h, const un
             set_why(why, why_size, "OpenImageIO has no writer for it (" + OIIO::geterror() + ")");
             return 0;
         }
-        const OIIO::ImageSpec spec = rgb8_spec(w, h, datetime);
-        if (out->open(path, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close()) {
+        const Truthful t = truthful(out->format_name(), w, h, rgb, datetime);
+        if (out->open(path, t.spec) && out->write_image(t.type, t.data) && out->close()) {
             // A writer that fails without saying so leaves an empty file.
             struct stat st {};
             if (stat(path, &st) == 0 && st.st_size > 0) return 1;
@@ -165,7 +209,7 @@ int write_frames_rgb8(const char *path, const char *format_path, int w, int h, i
             set_why(why, why_size, std::string(out->format_name()) + " holds one image, not an animation");
             return 0;
         }
-        OIIO::ImageSpec spec = rgb8_spec(w, h, nullptr);
+        OIIO::ImageSpec spec = truthful(out->format_name(), w, h, rgb, nullptr).spec;
         // GIF keeps a frame's delay in hundredths of a second: 30 fps is 3/100.
         const int fps_num = static_cast<int>(std::lround(fps * 1000));
         spec.attribute("FramesPerSecond", OIIO::TypeRational, std::vector<int>{fps_num, 1000}.data());
@@ -214,7 +258,20 @@ int read_rgb8(const char *path, int *w, int *h, unsigned char **rgb, char *why, 
             set_why(why, why_size, "out of memory");
             return 0;
         }
-        if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels)) {
+        // Light in linear light (OpenEXR, HDR, or a file that says
+        // "Linear"): encoded with the sRGB curve, as a display shows it.
+        const bool linear = linear_format(in->format_name()) ||
+                            OIIO::Strutil::iequals(spec.get_string_attribute("oiio:ColorSpace"), "Linear");
+        bool ok = false;
+        if (linear) {
+            std::vector<float> light(bytes);
+            ok = in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, light.data());
+            for (size_t i = 0; ok && i < bytes; i++)
+                pixels[i] = static_cast<unsigned char>(std::lround(linear_to_srgb(light[i]) * 255.0));
+        } else {
+            ok = in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels);
+        }
+        if (!ok) {
             std::free(pixels);
             std::string message = in->geterror();
             set_why(why, why_size, message.empty() ? "cannot read its pixels" : message);

@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -169,6 +171,49 @@ TEST(Images, TwoRunsGiveTheSameBytes) {
         EXPECT_TRUE(a == b) << "two runs wrote different ." << e << " files";
     }
     EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size()) << "no temporary file may remain";
+}
+
+// Issue 9: an 8-bit render was written as half-float EXR holding the codes
+// /255, tagged linear. Now the EXR holds linear light, the sRGB curve
+// decoded (oiiotool --dumpdata's value against the PNG's code, decoded here
+// in double: half floats keep 11 bits, so 1e-3 relative), says Linear and
+// what it came from, and reads back as the very 8-bit values; the TIFF
+// keeps the 8-bit codes and says they are sRGB as displayed.
+TEST(Images, ExrAndTiffSayWhatTheyHold) {
+    const std::string dir = lltest::fresh_dir("images/truth");
+    for (const char *e : {"png", "exr", "tif"}) {
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--size", "32x32", "--output",
+                              dir + "/t." + e},
+                             dir);
+        ASSERT_EQ(r.exit_code, 0) << e << ": " << r.err;
+    }
+    const ll::Image png = lltest::load(dir + "/t.png");
+    EXPECT_TRUE(lltest::load(dir + "/t.exr").rgb == png.rgb) << "the EXR does not read back as the render";
+    EXPECT_TRUE(lltest::load(dir + "/t.tif").rgb == png.rgb) << "the TIFF does not read back as the render";
+    auto exr = lltest::run({"/usr/bin/oiiotool", "--info", "-v", "--dumpdata", dir + "/t.exr"}, dir);
+    ASSERT_EQ(exr.exit_code, 0) << exr.err;
+    EXPECT_NE(exr.out.find("half openexr"), std::string::npos) << exr.out.substr(0, 400);
+    EXPECT_NE(exr.out.find("oiio:ColorSpace: \"Linear\""), std::string::npos) << exr.out.substr(0, 400);
+    EXPECT_NE(exr.out.find("decoded to linear light with the sRGB curve"), std::string::npos);
+    int checked = 0;
+    for (const std::string &line : lltest::lines(exr.out)) {
+        int x = 0, y = 0;
+        float v[3];
+        if (std::sscanf(line.c_str(), " Pixel (%d, %d): %f %f %f", &x, &y, &v[0], &v[1], &v[2]) != 5) continue;
+        int code[3];
+        lltest::pixel(png, x, y, code);
+        for (int k = 0; k < 3; k++) {
+            const double c = code[k] / 255.0;
+            const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+            EXPECT_NEAR(v[k], linear, 1e-3 * linear + 1e-6) << "(" << x << "," << y << ") channel " << k;
+        }
+        checked++;
+    }
+    EXPECT_EQ(checked, 32 * 32) << "oiiotool --dumpdata gave no pixels";
+    auto tif = lltest::run({"/usr/bin/oiiotool", "--info", "-v", dir + "/t.tif"}, dir);
+    ASSERT_EQ(tif.exit_code, 0) << tif.err;
+    EXPECT_NE(tif.out.find("uint8 tiff"), std::string::npos) << tif.out;
+    EXPECT_NE(tif.out.find("an 8-bit framebuffer, sRGB as displayed"), std::string::npos) << tif.out;
 }
 
 TEST(Images, TiffStoresSourceDateEpoch) {
