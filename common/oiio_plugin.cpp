@@ -34,16 +34,15 @@ void set_why(char *why, size_t size, const std::string &text) {
 }
 
 // What a file holds, said truthfully. lightlab's images are the
-// framebuffer's 8-bit values, which a display shows as sRGB (GL writes them
-// unchanged; the PNG says so with its sRGB chunk). Formats that hold light
-// as floats in linear light by convention (OpenEXR, Radiance HDR) get the
-// values decoded to linear light with the sRGB curve (IEC 61966-2-1) and
-// say "Linear"; every other format keeps the 8-bit values and says "sRGB"
-// in its description.
-// Reading does the inverse, so an EXR lightlab wrote reads back as the
-// very 8-bit values (half floats keep 11 bits, and the sRGB curve's
-// smallest step between two codes, at 254 to 255, is 0.9% in linear
-// light: far more than half's rounding, 0.05%).
+// framebuffer's 8-bit values, which a display shows as sRGB (GL writes
+// them unchanged, and viewers take an untagged PNG as sRGB). Formats that
+// hold floats in linear light by convention (OpenEXR, Radiance HDR) get
+// the values decoded to linear light with the sRGB curve (IEC 61966-2-1)
+// and say "Linear"; every other format keeps the 8-bit values and says
+// "sRGB" in its description. Reading does the inverse, so an EXR lightlab
+// wrote reads back as the very 8-bit values (half floats keep 11 bits, and
+// the sRGB curve's smallest step between two codes, at 254 to 255, is 0.9%
+// in linear light: far more than half's rounding, 0.05%).
 double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double linear_to_srgb(double v) {
     v = std::min(std::max(v, 0.0), 1.0);
