@@ -53,6 +53,7 @@ struct Figure {
     std::string plot, values;  // a plot (plots.h) and its curves' parameters
     std::string diagram, pixel;  // a diagram (diagrams.h), and the pixel "X,Y" it is drawn from
     std::string shading;         // --shading (phong: on the reference)
+    std::string aspect;          // --aspect (pad: a square render, padded to size)
     int profile = -1;            // a program's figure: the row whose values are plotted under it
     std::vector<std::string> sets;
     int line = 0;
@@ -117,13 +118,16 @@ std::vector<Figure> read_list(const std::string &path) {
         } else if (key == "shading") {
             if (value != "phong" && value != "gouraud") bad("shading = gouraud or phong, not '" + value + "'");
             f.shading = value;
+        } else if (key == "aspect") {
+            if (value != "pad" && value != "stretch") bad("aspect = stretch or pad, not '" + value + "'");
+            f.aspect = value;
         } else if (key == "profile") {
             char *end = nullptr;
             const long row = std::strtol(value.c_str(), &end, 10);
             if (*end || row < 0 || row > 100000) bad("profile = a row of the image (a whole number, top row 0)");
             f.profile = static_cast<int>(row);
         } else bad("unknown key '" + key + "' (slide, shows, program, rows, cols, set, size, cell, title, backend, "
-                   "plot, values, diagram, pixel, shading, profile)");
+                   "plot, values, diagram, pixel, shading, profile, aspect)");
     }
     for (Figure &f : figures) {
         n = f.line;
@@ -152,6 +156,8 @@ std::vector<Figure> read_list(const std::string &path) {
         if (f.kind != "program" && (f.profile >= 0 || !f.shading.empty()))
             bad(name + "profile and shading are for a program's figure (no rows, cols, plot or diagram)");
         if (f.kind != "diagram" && !f.pixel.empty()) bad(name + "pixel is for a diagram drawn from a pixel");
+        if ((f.kind == "plot" || f.kind == "diagram") && !f.aspect.empty())
+            bad(name + "aspect is for a program's render or a sweep");
     }
     return figures;
 }
@@ -205,6 +211,7 @@ std::vector<std::string> command(const Figure &f, const std::string &out, std::s
             size = std::to_string(w * supersample) + "x" + std::to_string(h * supersample);
         c = {f.program, "--backend", backend, "--size", size, "--quiet"};
         if (!f.shading.empty()) c.insert(c.end(), {"--shading", f.shading});
+        if (!f.aspect.empty()) c.insert(c.end(), {"--aspect", f.aspect});
         for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});
         c.insert(c.end(), {"--output", out});
     } else if (f.kind == "diagram") {
@@ -216,6 +223,7 @@ std::vector<std::string> command(const Figure &f, const std::string &out, std::s
     } else {
         c = {"lightlab-sweep", f.program, "--backend", backend, "--cell", f.cell};
         if (supersample > 1) c.insert(c.end(), {"--supersample", std::to_string(supersample)});
+        if (!f.aspect.empty()) c.insert(c.end(), {"--aspect", f.aspect});
         if (!f.rows.empty()) c.insert(c.end(), {"--rows", f.rows});
         if (!f.cols.empty()) c.insert(c.end(), {"--cols", f.cols});
         for (const std::string &s : f.sets) c.insert(c.end(), {"--set", s});

@@ -44,6 +44,7 @@ struct Glut {
     // single-buffered program that never swaps, after display returns, and
     // written at once: the program may end itself right after its swap.
     bool want_capture = false;
+    int pad_width = 0, pad_height = 0;  // --aspect pad: the image's size (the window is square)
     bool captured = false;
     bool written = false;
     bool in_main_loop = false;
@@ -95,6 +96,28 @@ std::string choose_backend() {
     return "glfw";
 }
 
+// --aspect pad: the square frame in the middle of a width x height image,
+// the rest the frame's clear colour (as GL converts it: the nearest 8-bit
+// value).
+Image padded(const Image &square, int width, int height) {
+    GLfloat clear[4] = {0, 0, 0, 0};
+    gl.GetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    gl.GetError();
+    Image out;
+    out.width = width;
+    out.height = height;
+    out.rgb.resize(static_cast<size_t>(width) * height * 3);
+    for (size_t i = 0; i < out.rgb.size(); i++) {
+        const float c = std::fmin(std::fmax(clear[i % 3], 0.0f), 1.0f);
+        out.rgb[i] = static_cast<unsigned char>(std::lround(c * 255.0f));
+    }
+    const int x0 = (width - square.width) / 2, y0 = (height - square.height) / 2;
+    for (int y = 0; y < square.height; y++)
+        std::copy_n(&square.rgb[static_cast<size_t>(y) * square.width * 3], static_cast<size_t>(square.width) * 3,
+                    &out.rgb[(static_cast<size_t>(y + y0) * width + x0) * 3]);
+    return out;
+}
+
 void capture_frame(const char *where) {
     if (!g.want_capture || g.captured) return;
     if (inside_begin_end()) {
@@ -109,6 +132,7 @@ void capture_frame(const char *where) {
     int w = 0, h = 0;
     g.backend->size(&w, &h);
     g.frame = read_framebuffer(w, h);
+    if (g.pad_width > 0) g.frame = padded(g.frame, g.pad_width, g.pad_height);
     g.captured = true;
     if (g.animation) return;  // run_offscreen keeps it, and writes them all at the end
     write_image(g.frame, frame_file(g.options.output, g.frame_index));
@@ -372,8 +396,17 @@ int glutCreateWindow(const char *title) {
         if (g.options.width > 0) {
             r.width = g.options.width;
             r.height = g.options.height;
+            if (g.options.aspect == "pad" && r.width != r.height) {
+                // The program gets a square window; the image is padded.
+                g.pad_width = r.width;
+                g.pad_height = r.height;
+                r.width = r.height = std::min(g.pad_width, g.pad_height);
+            }
         }
         const std::string name = choose_backend();
+        if (g.pad_width > 0 && name == "glfw")
+            throw Error(kUsageError, "--aspect pad: for offscreen images (a window is the size its student makes "
+                                     "it): use --backend osmesa, egl or reference");
         auto backend = make_backend(name);
         if (backend->offscreen() && g.options.output.empty()) {
             g.options.output = program_name() + ".png";
@@ -383,6 +416,10 @@ int glutCreateWindow(const char *title) {
         // An animated GIF: every frame into one file (offscreen, more than one frame).
         g.animation = g.want_capture && backend->offscreen() && g.options.frames > 1 && !g.options.time &&
                       !has_frame_number(g.options.output) && image_extension(g.options.output) == "gif";
+        if (g.pad_width > 0 && !g.options.quiet)
+            std::fprintf(stderr, "%s: --aspect pad: rendered %dx%d, the program's square, and padded to %dx%d with "
+                                 "its clear colour\n",
+                         program_name().c_str(), r.width, r.height, g.pad_width, g.pad_height);
         if (g.options.shading == "phong" && name != "reference")
             throw Error(kUsageError, "--shading phong: only with --backend reference for now (on Mesa it needs a "
                                      "GLSL program made from the fixed-function state, which lightlab does not "

@@ -89,6 +89,10 @@ std::string usage_text() {
            "                  This build has: " + join(built_backends(), ", ") + ".\n"
            "  --size WxH      framebuffer size in pixels (default: the program's\n"
            "                  glutInitWindowSize)\n"
+           "  --aspect stretch|pad  at a non-square --size: stretch (the default) gives the\n"
+           "                  program that window, as a window would; pad renders it a\n"
+           "                  square of the smaller side and pads the image to WxH with\n"
+           "                  its clear colour (the slides' glOrtho assume a square)\n"
            "  --output FILE   write the first frame to FILE (.png .tif .exr .jpg ...,\n"
            "                  chosen by extension); offscreen the default is\n"
            "                  ./<program>.png, in a window the frame is saved and the\n"
@@ -205,6 +209,12 @@ Options parse_options(int *argcp, char **argv) {
                             "--size " + value + ": width and height must be at least 1");
             o.width = w;
             o.height = h;
+        } else if (key == "--aspect") {
+            take_value();
+            if (value != "stretch" && value != "pad")
+                throw Error(kUsageError, "--aspect " + value + ": stretch (the window --size asks for, the default) "
+                                         "or pad (a square, padded to --size)");
+            o.aspect = value;
         } else if (key == "--output") {
             take_value();
             if (value.empty())
@@ -281,6 +291,10 @@ Options parse_options(int *argcp, char **argv) {
     if (o.explain_x >= 0 && !o.compare_backend.empty())
         throw Error(kUsageError, "--explain: not with --compare (--explain on a Mesa backend compares its pixel "
                                  "with the reference's already)");
+    if (o.aspect == "pad" && (o.explain_x >= 0 || !o.compare_backend.empty()))
+        throw Error(kUsageError, std::string("--aspect pad: not with ") +
+                                     (o.explain_x >= 0 ? "--explain" : "--compare") +
+                                     " (their pixels are the program's own: leave out --aspect pad)");
     if (!o.diff_path.empty() && o.compare_backend.empty())
         throw Error(kUsageError, "--diff " + o.diff_path + ": only with --compare BACKEND");
     for (char *a : rest) o.program_args.push_back(a);

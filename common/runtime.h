@@ -192,6 +192,7 @@ void set_gl_table(const GlTable &table);
 struct Options {
     std::string backend;      // "" = choose: glfw with a display, else osmesa, else egl
     int width = 0, height = 0;  // 0 = the program's glutInitWindowSize
+    std::string aspect = "stretch";  // --aspect stretch|pad (pad: render square, pad to --size)
     std::string output;       // "" = <program>.png offscreen, none in a window
     bool info = false;
     bool quiet = false;       // --quiet: no warnings (GL errors are still reported)

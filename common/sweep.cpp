@@ -43,6 +43,8 @@ const char *kUsage =
     "  --set           a fixed override for every cell (repeatable)\n"
     "  --backend       where the cells render (default osmesa)\n"
     "  --cell WxH      each cell's size in pixels (default 300x300)\n"
+    "  --aspect pad    at a non-square cell, render each a square and pad it (the\n"
+    "                  program's --aspect; default stretch)\n"
     "  --supersample N render each cell N times larger and average each N x N block\n"
     "                  (antialiasing; default 1)\n"
     "  --output FILE   the grid (default sweep.png; any lightlab image format)\n"
@@ -137,6 +139,7 @@ int main(int argc, char **argv) {
         Axis rows, cols;
         bool have_rows = false, have_cols = false;
         int cw = 300, ch = 300, supersample = 1;
+        std::string aspect = "stretch";
         for (int i = 1; i < argc; i++) {
             const std::string a = argv[i];
             auto value = [&]() -> std::string {
@@ -166,6 +169,10 @@ int main(int argc, char **argv) {
                     throw Error(kUsageError, "--cell " + v + ": not WxH with sizes from 1 to 4096 (e.g. 300x300)");
             } else if (a == "--supersample") {
                 supersample = ll::parse_whole_number(a, value(), 1, 8);
+            } else if (a == "--aspect") {
+                aspect = value();
+                if (aspect != "stretch" && aspect != "pad")
+                    throw Error(kUsageError, "--aspect " + aspect + ": stretch or pad (the program's --aspect)");
             } else if (a == "--output") {
                 output = value();
             } else if (a == "--cells") {
@@ -214,7 +221,7 @@ int main(int argc, char **argv) {
                 std::vector<std::string> args = {
                     exe,   "--backend", backend, "--size",
                     std::to_string(cw * supersample) + "x" + std::to_string(ch * supersample), "--output", path,
-                    "--quiet"};
+                    "--quiet", "--aspect", aspect};
                 for (const std::string &s : sets) args.insert(args.end(), {"--set", s});
                 for (const Axis *axis : {have_rows ? &rows : nullptr, have_cols ? &cols : nullptr}) {
                     if (!axis) continue;

@@ -55,6 +55,14 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"size_oversized_egl", {"--backend", "egl", "--size", "100000x100"}, {}, 2,
              "larger than the egl backend allows"},
         Case{"backend_unknown", {"--backend", "vulkan"}, {}, 2, "unknown backend (valid: osmesa, egl, glfw, reference)"},
+        Case{"aspect_unknown", {"--backend", "osmesa", "--aspect", "crop"}, {}, 2,
+             "--aspect crop: stretch (the window --size asks for, the default) or pad"},
+        Case{"aspect_pad_explain", {"--backend", "reference", "--aspect", "pad", "--explain", "1,1"}, {}, 2,
+             "--aspect pad: not with --explain"},
+        Case{"aspect_pad_compare", {"--backend", "reference", "--aspect", "pad", "--compare", "osmesa"}, {}, 2,
+             "--aspect pad: not with --compare"},
+        Case{"aspect_pad_window", {"--backend", "glfw", "--aspect", "pad", "--size", "300x200"}, kNoDisplay, 2,
+             "--aspect pad: for offscreen images"},
         Case{"osmesa_library_missing", {"--backend", "osmesa"},
              {{"LIGHTLAB_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8"}}, 1, "install libosmesa6"},
         Case{"egl_library_missing", {"--backend", "egl"},
@@ -211,6 +219,52 @@ TEST(CliOutput, FormatsByExtension) {
         EXPECT_EQ(img.height, 48) << ext;
     }
     EXPECT_EQ(lltest::list_dir(dir).size(), 4u) << "no temporary files may remain";
+}
+
+// --aspect pad at 16:9: the program renders its square (the smaller side)
+// and the image is padded with its clear colour, the square in the middle;
+// the square is, pixel for pixel, the program's square render; one line on
+// stderr says so (none under --quiet). stretch, the default, gives the
+// program the wide window, as a window would (the sphere an ellipse: the
+// image differs from the padded one).
+TEST(CliOutput, AspectPadRendersTheSquareAndPadsIt) {
+    const std::string dir = lltest::fresh_dir("cli/aspect");
+    for (const std::string backend : {"osmesa", "reference"}) {
+        SCOPED_TRACE(backend);
+        auto pad = lltest::run({lltest::bin(kDemo), "--backend", backend, "--size", "320x180", "--aspect", "pad",
+                                "--output", dir + "/pad.png"});
+        ASSERT_EQ(pad.exit_code, 0) << pad.err;
+        lltest::expect_one_line(pad, kDemo, "--aspect pad: rendered 180x180, the program's square, and padded to "
+                                            "320x180 with its clear colour");
+        auto square = lltest::run({lltest::bin(kDemo), "--backend", backend, "--size", "180x180", "--output",
+                                   dir + "/square.png"});
+        ASSERT_EQ(square.exit_code, 0) << square.err;
+        auto quiet = lltest::run({lltest::bin(kDemo), "--backend", backend, "--size", "320x180", "--aspect", "pad",
+                                  "--quiet", "--output", dir + "/quiet.png"});
+        EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+        auto wide = lltest::run({lltest::bin(kDemo), "--backend", backend, "--size", "320x180", "--output",
+                                 dir + "/wide.png"});
+        ASSERT_EQ(wide.exit_code, 0) << wide.err;
+        const ll::Image p = lltest::load(dir + "/pad.png"), s = lltest::load(dir + "/square.png");
+        ASSERT_EQ(p.width, 320);
+        ASSERT_EQ(p.height, 180);
+        int clear[3];
+        lltest::pixel(s, 0, 0, clear);  // the demo's corner is its clear colour
+        long long middle_differs = 0, pad_differs = 0;
+        for (int y = 0; y < 180; y++)
+            for (int x = 0; x < 320; x++) {
+                int a[3], b[3];
+                lltest::pixel(p, x, y, a);
+                const bool inside = x >= 70 && x < 250;
+                if (inside) lltest::pixel(s, x - 70, y, b);
+                else std::copy(clear, clear + 3, b);
+                (inside ? middle_differs : pad_differs) += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+            }
+        EXPECT_EQ(middle_differs, 0) << "the middle is not the square render";
+        EXPECT_EQ(pad_differs, 0) << "the padding is not the clear colour";
+        EXPECT_EQ(lltest::load(dir + "/quiet.png").rgb, p.rgb);
+        EXPECT_NE(lltest::load(dir + "/wide.png").rgb, p.rgb) << "stretch gave the padded image";
+    }
 }
 
 TEST(CliOutput, FailedRunKeepsThePreviousImage) {
