@@ -75,35 +75,16 @@ message(STATUS "lightlab: backends: ${LIGHTLAB_BACKENDS}")
 add_subdirectory(common)
 
 # lightlab_add_demo(<name> <source.c>): one line registers a program for the
-# build (bin/<name>), the tests (every backend, freeglut) and the figures.
+# build (bin/<name>), the tests (every backend, freeglut) and the figures;
+# lightlab_figure_list(<file>) names the figure list (cmake/lightlab-registry.cmake).
 define_property(GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES BRIEF_DOCS "demos" FULL_DOCS "registered demos")
 define_property(GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES BRIEF_DOCS "sources" FULL_DOCS "their sources")
-function(lightlab_add_demo name source)
-  get_filename_component(src "${source}" ABSOLUTE)
-  add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE lightlab::runtime)
-  if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)  # a student's project: bin/ like lightlab's
-    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-  endif()
-  set_property(GLOBAL APPEND PROPERTY LIGHTLAB_DEMO_NAMES ${name})
-  set_property(GLOBAL APPEND PROPERTY LIGHTLAB_DEMO_SOURCES "${src}")
-endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/lightlab-registry.cmake)
 
 if(LIGHTLAB_DEMOS)
   add_subdirectory(demos)
 endif()
 
-# The list of demos, for scripts (ci/figures, ci/bench): one name a line.
-get_property(_names GLOBAL PROPERTY LIGHTLAB_DEMO_NAMES)
-string(REPLACE ";" "\n" _lines "${_names}")
-file(WRITE ${CMAKE_BINARY_DIR}/demos.txt "${_lines}\n")
-# The same with each program's source, for lightlab-figures: "name|source".
-get_property(_sources GLOBAL PROPERTY LIGHTLAB_DEMO_SOURCES)
-set(_registry "")
-foreach(_n _s IN ZIP_LISTS _names _sources)
-  string(APPEND _registry "${_n}|${_s}\n")
-endforeach()
-file(WRITE ${CMAKE_BINARY_DIR}/figure-programs.txt "${_registry}")
 string(REPLACE ";" " " _backends "${LIGHTLAB_BACKENDS}")
 file(WRITE ${CMAKE_BINARY_DIR}/backends.txt "${_backends}\n")
 

@@ -196,8 +196,9 @@ target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(lightlab-figures figures.cpp plots.cpp diagrams.cpp drawing.cpp slide_text.cpp)
 target_link_libraries(lightlab-figures PRIVATE lightlab_runtime PkgConfig::CAIRO)
 target_include_directories(lightlab-figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Its default --programs: the registry of the build it is part of (the
+# installed one takes --programs BUILD/figure-programs.txt).
 target_compile_definitions(lightlab-figures PRIVATE
-  LIGHTLAB_FIGURE_LIST="${PROJECT_SOURCE_DIR}/demos/figures.txt"
   LIGHTLAB_FIGURE_PROGRAMS="${CMAKE_BINARY_DIR}/figure-programs.txt")
 
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
@@ -215,7 +216,8 @@ target_include_directories(lightlab_runtime PUBLIC $<INSTALL_INTERFACE:${CMAKE_I
 install(TARGETS lightlab_runtime EXPORT lightlabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS lightlab-oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
 install(PROGRAMS lightlab-link-hint DESTINATION ${CMAKE_INSTALL_LIBDIR}/lightlab)
-install(TARGETS lightlab-diff lightlab-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lightlab-diff lightlab-sweep lightlab-figures RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/lightlab-registry.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)
 install(FILES include/lightlab/glut.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab)
 install(DIRECTORY include/lightlab/compat/GL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lightlab/compat)
 install(EXPORT lightlabTargets NAMESPACE lightlab:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightlab)

@@ -57,10 +57,15 @@ void text(cairo_t *cr, const std::string &s, double x, double y, double size, do
     draw_slide_text(cr, s, x - align * slide_text_width(cr, s, size), y, size);
 }
 
+// Where this page's arrow labels went (page() clears it): arrow() keeps a
+// new label off an old one.
+std::vector<dvec2> g_labels;
+
 // The canvas: white, the title on top and the caption below, each of its
 // paragraphs wrapped at words to the page's width (four lines at most
 // fit under the drawings).
 void page(cairo_t *cr, const std::string &title, const std::vector<std::string> &caption) {
+    g_labels.clear();
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -126,7 +131,12 @@ void arrow(const Frame &f, dvec2 a, dvec2 b, Colour c, const std::string &label 
     cairo_close_path(f.cr);
     cairo_fill(f.cr);
     if (!label.empty()) {
-        const dvec2 t = B + d * (size * 0.95);
+        dvec2 t = B + d * (size * 0.95);
+        // Two tips close together (V beside N): this label steps aside,
+        // across its arrow, away from the other.
+        for (const dvec2 &other : g_labels)
+            if (glm::length(other - t) < size * 1.1) t += n * (size * (glm::dot(t - other, n) >= 0 ? 0.9 : -0.9));
+        g_labels.push_back(t);
         text(f.cr, label, t.x, t.y + size * 0.35, size, 0.5, c);
     }
 }
@@ -261,18 +271,21 @@ void image_with_pixel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, dou
     const Image img = read_image(px.image);
     const double w = img.width, h = img.height, s = box / std::max(w, h);
     paint_image(cr, img, x, y, s);
+    // The mark: a ring and four ticks, white over black, seen on any colour.
     const double cx = x + (px.x + 0.5) * s, cy = y + (px.y + 0.5) * s;
-    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
-    cairo_set_line_width(cr, 2);
-    cairo_new_path(cr);
-    cairo_arc(cr, cx, cy, 9, 0, 2 * kPi);
-    cairo_stroke(cr);
-    for (int k = 0; k < 4; k++) {
-        const double dx = k == 0 ? 1 : k == 1 ? -1 : 0, dy = k == 2 ? 1 : k == 3 ? -1 : 0;
-        cairo_move_to(cr, cx + dx * 12, cy + dy * 12);
-        cairo_line_to(cr, cx + dx * 22, cy + dy * 22);
+    for (int pass = 0; pass < 2; pass++) {
+        cairo_set_source_rgb(cr, pass, pass, pass);
+        cairo_set_line_width(cr, pass ? 1.6 : 4);
+        cairo_new_path(cr);
+        cairo_arc(cr, cx, cy, 9, 0, 2 * kPi);
+        cairo_stroke(cr);
+        for (int k = 0; k < 4; k++) {
+            const double dx = k == 0 ? 1 : k == 1 ? -1 : 0, dy = k == 2 ? 1 : k == 3 ? -1 : 0;
+            cairo_move_to(cr, cx + dx * 12, cy + dy * 12);
+            cairo_line_to(cr, cx + dx * 22, cy + dy * 22);
+        }
+        cairo_stroke(cr);
     }
-    cairo_stroke(cr);
     text(cr, px.program + ", pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + "): " + a.call, x,
          y + h * s + 20, 14);
 }

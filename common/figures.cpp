@@ -43,9 +43,11 @@ const char *kUsage =
     "  --supersample N render N times larger and average each N x N block\n"
     "                  (antialiasing; plots are drawn antialiased already)\n"
     "  --backend       where the programs render (default osmesa)\n"
-    "  --list FILE     the figure list (default: this build's demos/figures.txt)\n"
-    "  --programs FILE the registered programs, one 'name|source.c' a line\n"
-    "                  (default: this build's)\n";
+    "  --list FILE     the figure list (default: the one the registry names:\n"
+    "                  lightlab_figure_list in CMake; lightlab's is demos/figures.txt)\n"
+    "  --programs FILE the registry: 'name|source.c|executable' a program and\n"
+    "                  'list|figures.txt' (default: this build's figure-programs.txt;\n"
+    "                  an installed lightlab-figures takes BUILD/figure-programs.txt)\n";
 
 struct Figure {
     std::string name, slide, shows, program, kind;  // kind: program, sweep, plot, diagram
@@ -242,8 +244,22 @@ std::string shell_quote(const std::string &s) {
     return q + "'";
 }
 
+// The registered programs' executables (the registry's third field): an
+// own project's programs are in its build, not beside lightlab-figures.
+std::map<std::string, std::string> g_executables;
+
+std::string program_path(const std::string &name) {
+    auto it = g_executables.find(name);
+    return it != g_executables.end() ? it->second : ll::beside_this_program(name);
+}
+
 void run(std::vector<std::string> argv, const std::string &what, const std::string &stdout_to = "") {
-    argv[0] = ll::beside_this_program(argv[0]);
+    if (argv[0] == "lightlab-sweep") {
+        argv[0] = ll::beside_this_program(argv[0]);
+        argv[1] = program_path(argv[1]);  // the program it sweeps
+    } else {
+        argv[0] = program_path(argv[0]);
+    }
     if (ll::run_and_wait(argv[0], argv, stdout_to) != 0)
         throw Error(kRuntimeFailure, what + ": " + argv[0] + " failed (its message is above)");
 }
@@ -268,7 +284,7 @@ std::string html(const std::string &s) {
 int main(int argc, char **argv) {
     ll::set_program_name(argv[0]);
     ll::guarded([&] {
-        std::string out = "figures", only, list = LIGHTLAB_FIGURE_LIST, programs = LIGHTLAB_FIGURE_PROGRAMS;
+        std::string out = "figures", only, list, programs = LIGHTLAB_FIGURE_PROGRAMS;
         std::string backend = "osmesa";
         int supersample = 1;
         for (int i = 1; i < argc; i++) {
@@ -296,12 +312,23 @@ int main(int argc, char **argv) {
         std::vector<Figure> figures;
         std::ifstream reg(programs);
         if (!reg) throw Error(kUsageError, "--programs " + programs + ": cannot read it");
+        std::string registered_list;
         for (std::string line; std::getline(reg, line);) {
-            const size_t bar = line.find('|');
-            if (bar == std::string::npos) continue;
-            figures.push_back(program_figure(line.substr(0, bar), line.substr(bar + 1)));
+            std::vector<std::string> field;
+            std::stringstream fields(line);
+            for (std::string f; std::getline(fields, f, '|');) field.push_back(f);
+            if (field.size() == 2 && field[0] == "list") {
+                registered_list = field[1];
+            } else if (field.size() == 2 || field.size() == 3) {
+                figures.push_back(program_figure(field[0], field[1]));
+                if (field.size() == 3) g_executables[field[0]] = field[2];
+            } else if (!line.empty()) {
+                throw Error(kUsageError, "--programs " + programs + ": '" + line +
+                                             "' is not 'name|source|executable' nor 'list|file'");
+            }
         }
-        for (const Figure &f : read_list(list)) {
+        if (list.empty()) list = registered_list;
+        for (const Figure &f : list.empty() ? std::vector<Figure>{} : read_list(list)) {
             for (const Figure &g : figures)
                 if (g.name == f.name)
                     throw Error(kUsageError, list + ":" + std::to_string(f.line) + ": [" + f.name +

@@ -10,6 +10,9 @@ lightlab_add_demo(materials materials.c)
 lightlab_add_demo(transparency transparency.c)
 lightlab_add_demo(flat-smooth flat-smooth.c)
 
+# The lecture's other figures (lightlab-figures; the file says its format).
+lightlab_figure_list(figures.txt)
+
 # Programs drawn for the lecture's figures where no slide program fits
 # (demos/figures.txt): built like the demos and checked against the
 # reference like them (tests/CMakeLists.txt), but no slide's own program.

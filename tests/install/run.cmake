@@ -4,7 +4,9 @@
 # build the README's red-cone example and unchanged.c (a freeglut program
 # that includes <GL/glut.h> and <GL/glu.h>, unedited), which must draw what
 # the in-tree builds of them draw (the same pixels, osmesa); and the
-# <GL/glut.h> the compiler takes must be the installed lightlab's.
+# <GL/glut.h> the compiler takes must be the installed lightlab's. The
+# find_package project names a figure list of its own, which the installed
+# lightlab-figures renders.
 #   cmake -DBUILD=<lightlab build> -DSRC=<lightlab source> -DWORK=<dir> -DCC=<cc> -P run.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -14,7 +16,8 @@ if(rc)
   message(FATAL_ERROR "cmake --install failed:\n${out}\n${err}")
 endif()
 foreach(f include/lightlab/glut.h lib/liblightlab.a lib/lightlab/liblightlab-oiio.so lib/pkgconfig/lightlab.pc
-          lib/cmake/lightlab/lightlabConfig.cmake bin/lightlab-diff)
+          lib/cmake/lightlab/lightlabConfig.cmake lib/cmake/lightlab/lightlab-registry.cmake bin/lightlab-diff
+          bin/lightlab-figures bin/lightlab-sweep)
   if(NOT EXISTS "${WORK}/prefix/${f}")
     message(FATAL_ERROR "cmake --install did not install ${f}")
   endif()
@@ -59,7 +62,8 @@ endforeach()
 file(WRITE "${WORK}/project/CMakeLists.txt"
 "cmake_minimum_required(VERSION 3.16)\nproject(my_lighting C)\nfind_package(lightlab REQUIRED)\n"
 "lightlab_add_demo(red-cone \"${SRC}/tests/student/red-cone.c\")\n"
-"lightlab_add_demo(unchanged \"${SRC}/tests/install/unchanged.c\")\n")
+"lightlab_add_demo(unchanged \"${SRC}/tests/install/unchanged.c\")\n"
+"lightlab_figure_list(\"${SRC}/tests/install/figures.txt\")\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK}/project" -B "${WORK}/project/build"
                         -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -91,5 +95,40 @@ foreach(name red-cone unchanged)
     endif()
   endforeach()
 endforeach()
+# 3: the project's figures, with the installed lightlab-figures and the
+# project's own registry (its programs and its list), and ci/render-figures
+# on the project's build.
+file(READ "${WORK}/project/build/figure-programs.txt" registry)
+foreach(want "red-cone|${SRC}/tests/student/red-cone.c|${WORK}/project/build/bin/red-cone"
+             "list|${SRC}/tests/install/figures.txt")
+  string(FIND "${registry}" "${want}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the project's figure-programs.txt lacks '${want}':\n${registry}")
+  endif()
+endforeach()
+execute_process(COMMAND "${WORK}/prefix/bin/lightlab-figures" --programs "${WORK}/project/build/figure-programs.txt"
+                        --out "${WORK}/figures"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "the installed lightlab-figures on the project failed (${rc}):\n${out}\n${err}")
+endif()
+foreach(f red-cone.png unchanged.png red-cone-lights.png red-cone-vectors.png red-cone-vectors.svg
+          red-cone-vectors.pdf snell.png snell.pdf manifest.json index.html)
+  if(NOT EXISTS "${WORK}/figures/${f}")
+    message(FATAL_ERROR "the installed lightlab-figures did not write ${f}:\n${out}")
+  endif()
+endforeach()
+file(READ "${WORK}/figures/manifest.json" manifest)
+string(REGEX MATCHALL "\"file\": " files "${manifest}")
+list(LENGTH files n)
+if(NOT n EQUAL 5)
+  message(FATAL_ERROR "the project's manifest lists ${n} figures, not its 2 programs and 3 list figures")
+endif()
+execute_process(COMMAND "${SRC}/ci/render-figures" "${WORK}/project/build" "${WORK}/render-figures"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT EXISTS "${WORK}/render-figures/contact-sheet.png")
+  message(FATAL_ERROR "ci/render-figures on the project's build failed (${rc}):\n${out}\n${err}")
+endif()
 message(STATUS "installed lightlab: gcc + pkg-config and find_package(lightlab) build red-cone and the "
-               "unchanged freeglut program, with the in-tree pixels")
+               "unchanged freeglut program, with the in-tree pixels; the installed lightlab-figures "
+               "renders the project's figures and ci/render-figures its programs")

@@ -43,4 +43,15 @@ execute_process(COMMAND ${OIIOTOOL} --info "${WORK}/red-cone.tif" OUTPUT_VARIABL
 if(NOT info MATCHES "400 x  ?400")
   message(FATAL_ERROR "red-cone.tif is not 400x400: ${info}")
 endif()
+# The project's registry is its own programs': written when CMake
+# generates, after the project's lightlab_add_demo lines (it was empty when
+# lightlab wrote it while add_subdirectory read lightlab).
+file(READ "${WORK}/build/demos.txt" demos)
+if(NOT demos STREQUAL "red-cone\n")
+  message(FATAL_ERROR "the student project's demos.txt is '${demos}', not its one program red-cone")
+endif()
+file(READ "${WORK}/build/figure-programs.txt" registry)
+if(NOT registry MATCHES "^red-cone\\|[^|]*/red-cone.c\\|${WORK}/build/bin/red-cone\n$")
+  message(FATAL_ERROR "the student project's figure-programs.txt is '${registry}'")
+endif()
 message(STATUS "student project: built and rendered red-cone.png (centre RGB ${CMAKE_MATCH_1} ${CMAKE_MATCH_2} ${CMAKE_MATCH_3})")
