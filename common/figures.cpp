@@ -1,4 +1,5 @@
-// lightlab-figures [--out DIR] [--only NAME] [--list FILE] [--programs FILE] [--backend B]
+// lightlab-figures [--out DIR] [--only NAME] [--backend B] [--size WxH] [--cell WxH]
+//                  [--supersample N] [--format F] [--list FILE] [--programs FILE]
 //
 // Every figure of the lecture that lightlab computes, into DIR (default
 // figures/): each registered program's own image (its slide title from
@@ -35,6 +36,7 @@ using ll::kUsageError;
 
 const char *kUsage =
     "usage: lightlab-figures [--out DIR] [--only NAME] [--backend osmesa|egl|reference]\n"
+    "                        [--size WxH] [--cell WxH] [--supersample N] [--format F]\n"
     "                        [--list FILE] [--programs FILE]\n"
     "\n"
     "Renders every figure of the lecture lightlab computes into DIR (default\n"
@@ -42,6 +44,11 @@ const char *kUsage =
     "  --only NAME     that figure alone (the manifest and gallery stay as they are)\n"
     "  --supersample N render N times larger and average each N x N block\n"
     "                  (antialiasing; plots are drawn antialiased already)\n"
+    "  --size WxH      every program's render at WxH (the list's size = otherwise;\n"
+    "                  a diagram drawn from a pixel keeps its own: the pixel is its)\n"
+    "  --cell WxH      every sweep's cells at WxH (the list's cell = otherwise)\n"
+    "  --format F      the drawn figures (plots, diagrams, profiles): png, svg, pdf\n"
+    "                  or all (the default); the PNG is always written, for the gallery\n"
     "  --backend       where the programs render (default osmesa)\n"
     "  --list FILE     the figure list (default: the one the registry names:\n"
     "                  lightlab_figure_list in CMake; lightlab's is demos/figures.txt)\n"
@@ -287,6 +294,8 @@ int main(int argc, char **argv) {
         std::string out = "figures", only, list, programs = LIGHTLAB_FIGURE_PROGRAMS;
         std::string backend = "osmesa";
         int supersample = 1;
+        std::string size, cell, options;  // options: the ones given, for each figure's command
+        std::vector<std::string> formats = {".png", ".svg", ".pdf"};
         for (int i = 1; i < argc; i++) {
             const std::string a = argv[i];
             auto value = [&]() -> std::string {
@@ -300,6 +309,22 @@ int main(int argc, char **argv) {
             else if (a == "--only") only = value();
             else if (a == "--supersample") {
                 supersample = ll::parse_whole_number(a, value(), 1, 8);
+                options += " --supersample " + std::to_string(supersample);
+            } else if (a == "--size" || a == "--cell") {
+                const std::string v = value();
+                int w = 0, h = 0;
+                char end = 0;
+                if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &end) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+                    throw Error(kUsageError, a + " " + v + ": not WxH with sizes from 1 to 16384 (e.g. 1200x1200)");
+                (a == "--size" ? size : cell) = v;
+                options += " " + a + " " + v;
+            } else if (a == "--format") {
+                const std::string v = value();
+                if (v == "all") formats = {".png", ".svg", ".pdf"};
+                else if (v == "png" || v == "svg" || v == "pdf") formats = v == "png" ? std::vector<std::string>{".png"}
+                                                                                   : std::vector<std::string>{".png", "." + v};
+                else throw Error(kUsageError, "--format " + v + ": png, svg, pdf or all (the drawn figures' files)");
+                if (v != "all") options += " --format " + v;
             }
             else if (a == "--list") list = value();
             else if (a == "--programs") programs = value();
@@ -307,6 +332,7 @@ int main(int argc, char **argv) {
                 backend = value();
                 if (backend != "osmesa" && backend != "egl" && backend != "reference")
                     throw Error(kUsageError, "--backend " + backend + ": one of osmesa, egl, reference");
+                options += " --backend " + backend;
             } else throw Error(kUsageError, a + ": unknown option (see --help)");
         }
         std::vector<Figure> figures;
@@ -328,12 +354,18 @@ int main(int argc, char **argv) {
             }
         }
         if (list.empty()) list = registered_list;
+        auto sized = [&](Figure f) {
+            if (!size.empty() && f.kind == "program") f.size = size;
+            if (!cell.empty() && f.kind == "sweep") f.cell = cell;
+            return f;
+        };
+        for (Figure &f : figures) f = sized(f);
         for (const Figure &f : list.empty() ? std::vector<Figure>{} : read_list(list)) {
             for (const Figure &g : figures)
                 if (g.name == f.name)
                     throw Error(kUsageError, list + ":" + std::to_string(f.line) + ": [" + f.name +
                                                  "]: a registered program has that name");
-            figures.push_back(f);
+            figures.push_back(sized(f));
         }
         if (!only.empty()) {
             std::vector<Figure> one;
@@ -362,13 +394,12 @@ int main(int argc, char **argv) {
                 for (const std::string &a : shown) line += (line.empty() ? "" : " ") + shell_quote(a);
                 return line;
             };
-            const char *const formats[] = {".png", ".svg", ".pdf"};
             if (f.kind == "plot") {
                 // Drawn here, as PNG for the gallery and as SVG and PDF.
-                for (const char *ext : formats) ll::draw_plot(f.plot, f.values, out + "/" + f.name + ext, what);
+                for (const std::string &ext : formats) ll::draw_plot(f.plot, f.values, out + "/" + f.name + ext, what);
                 cmd = "(drawn by lightlab-figures: plot " + f.plot + (f.values.empty() ? "" : " of " + f.values) + ")";
             } else if (f.kind == "diagram" && f.program.empty()) {
-                for (const char *ext : formats) ll::draw_diagram(f.diagram, {}, out + "/" + f.name + ext, what);
+                for (const std::string &ext : formats) ll::draw_diagram(f.diagram, {}, out + "/" + f.name + ext, what);
                 cmd = "(drawn by lightlab-figures: diagram " + f.diagram + ")";
             } else if (f.kind == "diagram") {
                 // The pixel's explanation, in hidden files beside the figure.
@@ -377,7 +408,7 @@ int main(int argc, char **argv) {
                 std::sscanf(f.pixel.c_str(), "%d,%d", &px.x, &px.y);
                 try {
                     run(command(f, render, backend, 1), what, "/dev/null");
-                    for (const char *ext : formats) ll::draw_diagram(f.diagram, px, out + "/" + f.name + ext, what);
+                    for (const std::string &ext : formats) ll::draw_diagram(f.diagram, px, out + "/" + f.name + ext, what);
                 } catch (...) {
                     std::remove(px.image.c_str());
                     std::remove(px.explain_json.c_str());
@@ -402,7 +433,7 @@ int main(int argc, char **argv) {
                         const std::string title = f.title.empty() ? "Intensidade ao longo da linha " +
                                                                         std::to_string(f.profile)
                                                                   : f.title;
-                        for (const char *ext : formats)
+                        for (const std::string &ext : formats)
                             ll::draw_profile(render, f.profile, title, out + "/" + f.name + ext, what);
                     } catch (...) {
                         std::remove(render.c_str());
@@ -413,9 +444,16 @@ int main(int argc, char **argv) {
                 }
             }
             const bool drawn = f.kind == "plot" || f.kind == "diagram" || f.profile >= 0;
-            if (drawn) vector = ", \"vector\": [" + json(f.name + ".svg") + ", " + json(f.name + ".pdf") + "]";
-            const std::string alone = "build/bin/lightlab-figures --only " + f.name +
-                                      (supersample > 1 ? " --supersample " + std::to_string(supersample) : "");
+            std::string links;
+            for (const std::string &ext : formats) {
+                if (ext == ".png" || !drawn) continue;
+                vector += std::string(vector.empty() ? ", \"vector\": [" : ", ") + json(f.name + ext);
+                links += std::string(links.empty() ? "<p>" : " · ") + "<a href=\"" + html(f.name + ext) + "\">" +
+                         (ext == ".svg" ? "SVG" : "PDF") + "</a>";
+            }
+            if (!vector.empty()) vector += "]";
+            if (!links.empty()) links += "</p>";
+            const std::string alone = "build/bin/lightlab-figures --only " + f.name + options;
             manifest += std::string(i ? "," : "") + "\n  {\"file\": " + json(file) + ", \"name\": " + json(f.name) +
                         ", \"slide\": " + json(f.slide) + ", \"kind\": " + json(f.kind) + ", \"shows\": " +
                         json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + vector + "}";
@@ -423,9 +461,7 @@ int main(int argc, char **argv) {
                        html(file) + "\" alt=\"" + html(f.slide) + "\"></a>\n<figcaption><h2>" +
                        html(f.slide) + "</h2>\n<p>" + html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
                        "<details><summary>what it runs</summary><pre>" + html(cmd) + "</pre></details>" +
-                       (drawn ? "<p><a href=\"" + html(f.name) + ".svg\">SVG</a> · <a href=\"" +
-                                               html(f.name) + ".pdf\">PDF</a></p>"
-                                         : "") +
+                       links +
                        "</figcaption>\n</figure>\n";
             std::printf("lightlab-figures: %s\n", (out + "/" + file).c_str());
         }

@@ -14,6 +14,8 @@
 
 namespace {
 
+// (Folders under test-output/lightlab-figures/: docs.contact-sheet empties
+// test-output/figures/ as it starts, and may run at the same time.)
 struct FiguresRun {
     lltest::Result result;
     std::string out;  // the --out folder
@@ -30,7 +32,7 @@ FiguresRun figures(const std::string &dir, const std::string &list_text) {
 }
 
 TEST(Figures, EveryMistakeInAListIsOneSentenceNamingItsLine) {
-    const std::string dir = lltest::fresh_dir("figures/bad-lists");
+    const std::string dir = lltest::fresh_dir("lightlab-figures/bad-lists");
     const std::string head = "[f]\nslide = S\nshows = W\n";
     const struct {
         std::string list, message;
@@ -65,7 +67,7 @@ TEST(Figures, EveryMistakeInAListIsOneSentenceNamingItsLine) {
 }
 
 TEST(Figures, APixelWithNoLitSurfaceSaysSoAndLeavesNothing) {
-    const std::string dir = lltest::fresh_dir("figures/background-pixel");
+    const std::string dir = lltest::fresh_dir("lightlab-figures/background-pixel");
     const FiguresRun r = figures(dir, "[v]\nslide = S\nshows = W\nprogram = materials\ndiagram = phong-vectors\n"
                                "pixel = 5,5\n");
     EXPECT_EQ(r.result.exit_code, 2);
@@ -75,7 +77,7 @@ TEST(Figures, APixelWithNoLitSurfaceSaysSoAndLeavesNothing) {
 }
 
 TEST(Figures, DiagramsAndProfilesAreDrawnInThreeFormats) {
-    const std::string dir = lltest::fresh_dir("figures/drawn");
+    const std::string dir = lltest::fresh_dir("lightlab-figures/drawn");
     const FiguresRun r = figures(dir,
                           "[cone]\nslide = Holofotes\nshows = o cone\nprogram = spotlight\n"
                           "diagram = spotlight-cone\npixel = 250,450\n\n"
@@ -102,6 +104,50 @@ TEST(Figures, DiagramsAndProfilesAreDrawnInThreeFormats) {
     const ll::Image bands = lltest::load(r.out + "/bands.png");
     EXPECT_EQ(bands.width, 900);
     EXPECT_GT(bands.height, 900);
+}
+
+// --size, --cell and --format: a program's render at --size, a sweep's
+// cells at --cell (the grid's cells as wide), a plot as PNG and SVG only
+// under --format svg, the manifest's vector files and each figure's
+// command saying so; bad values are one sentence.
+TEST(Figures, SizeCellAndFormatOptions) {
+    const std::string dir = lltest::fresh_dir("lightlab-figures/options");
+    std::ofstream(dir + "/list.txt") << "[render]\nslide = S\nshows = W\nprogram = materials\n\n"
+                                        "[grid]\nslide = S\nshows = W\nprogram = materials\n"
+                                        "cols = GL_FRONT.GL_SHININESS=5,65\n\n"
+                                        "[curves]\nslide = S\nshows = W\nplot = cos-ns\n";
+    std::ofstream(dir + "/programs.txt") << "";
+    const std::vector<std::string> base = {lltest::bin("lightlab-figures"), "--list", dir + "/list.txt",
+                                           "--programs", dir + "/programs.txt", "--out", dir + "/out"};
+    std::vector<std::string> argv = base;
+    argv.insert(argv.end(), {"--size", "200x150", "--cell", "120x100", "--format", "svg"});
+    auto r = lltest::run(argv, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ll::Image render = lltest::load(dir + "/out/render.png");
+    EXPECT_EQ(render.width, 200);
+    EXPECT_EQ(render.height, 150);
+    const ll::Image grid = lltest::load(dir + "/out/grid.png");
+    EXPECT_GE(grid.width, 2 * 120);
+    EXPECT_LT(grid.width, 2 * 120 + 200) << "the cells are not 120 wide";
+    EXPECT_FALSE(lltest::slurp(dir + "/out/curves.svg").empty());
+    EXPECT_TRUE(lltest::slurp(dir + "/out/curves.pdf").empty()) << "--format svg wrote a PDF";
+    const lltest::Json m = lltest::parse_json(lltest::slurp(dir + "/out/manifest.json"));
+    ASSERT_EQ(m.size(), 3u);
+    ASSERT_EQ(m[2]["vector"].size(), 1u);
+    EXPECT_EQ(m[2]["vector"][0].string, "curves.svg");
+    EXPECT_NE(m[0]["command"].string.find("--size 200x150 --cell 120x100 --format svg"), std::string::npos)
+        << m[0]["command"].string;
+    EXPECT_NE(m[0]["renders"].string.find("--size 200x150"), std::string::npos) << m[0]["renders"].string;
+    for (const auto &bad : std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{"--format", "tiff"}, "--format tiff: png, svg, pdf or all"},
+             {{"--size", "0x5"}, "--size 0x5: not WxH with sizes from 1 to 16384"},
+             {{"--cell", "big"}, "--cell big: not WxH"}}) {
+        std::vector<std::string> a = base;
+        a.insert(a.end(), bad.first.begin(), bad.first.end());
+        auto b = lltest::run(a, dir);
+        EXPECT_EQ(b.exit_code, 2);
+        lltest::expect_one_line(b, "lightlab-figures", bad.second);
+    }
 }
 
 }  // namespace
