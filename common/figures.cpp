@@ -13,6 +13,7 @@
 #include "image.h"
 #include "plots.h"
 #include "runtime.h"
+#include "slide_text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -459,7 +460,7 @@ int main(int argc, char **argv) {
                         json(f.shows) + ", \"command\": " + json(alone) + ", \"renders\": " + json(cmd) + vector + "}";
             gallery += "<figure id=\"" + html(f.name) + "\">\n<a href=\"" + html(file) + "\"><img src=\"" +
                        html(file) + "\" alt=\"" + html(f.slide) + "\"></a>\n<figcaption><h2>" +
-                       html(f.slide) + "</h2>\n<p>" + html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
+                       ll::slide_text_html(f.slide) + "</h2>\n<p>" + ll::slide_text_html(f.shows) + "</p>\n<pre>" + html(alone) + "</pre>\n" +
                        "<details><summary>what it runs</summary><pre>" + html(cmd) + "</pre></details>" +
                        links +
                        "</figcaption>\n</figure>\n";

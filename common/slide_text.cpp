@@ -12,14 +12,16 @@ namespace {
 struct Run {
     std::string text;
     double scale, rise;  // of the font size; rise > 0 is up
+    std::string marks;   // how it nests: "" on the line, "^" raised, "^_" lowered inside a raised one
 };
 
 std::vector<Run> runs(const std::string &s) {
     std::vector<Run> out;
     std::string cur;
     double scale = 1, rise = 0;
+    std::string marks;
     auto flush = [&] {
-        if (!cur.empty()) out.push_back({cur, scale, rise});
+        if (!cur.empty()) out.push_back({cur, scale, rise, marks});
         cur.clear();
     };
     // Where a sub- or superscript ends: a space, ',', '.', '(', ')', '=', ':',
@@ -35,11 +37,13 @@ std::vector<Run> runs(const std::string &s) {
             const size_t close = s.find('}', i + 2);
             flush();
             const double outer_scale = scale, outer_rise = rise;
+            const std::string outer_marks = marks;
             rise += c == '^' ? 0.45 * scale : -0.25 * scale;
             scale *= 0.7;
+            marks += c;
             cur = s.substr(i + 2, close - i - 2);
             flush();
-            scale = outer_scale, rise = outer_rise;
+            scale = outer_scale, rise = outer_rise, marks = outer_marks;
             i = close;
             continue;
         }
@@ -51,11 +55,13 @@ std::vector<Run> runs(const std::string &s) {
             flush();
             rise += c == '^' ? 0.45 * scale : -0.25 * scale;
             scale *= 0.7;
+            marks += c;
             continue;
         }
         if (scale != 1 && ends_at(i)) {
             flush();
             scale = 1, rise = 0;
+            marks.clear();
         }
         cur += c;
     }
@@ -85,6 +91,42 @@ void draw_slide_text(cairo_t *cr, const std::string &text, double x, double y, d
         cairo_text_extents(cr, r.text.c_str(), &e);
         x += e.x_advance;
     }
+}
+
+std::string slide_text_html(const std::string &text) {
+    auto escaped = [](const std::string &t) {
+        std::string out;
+        for (char c : t) {
+            if (c == '&') out += "&amp;";
+            else if (c == '<') out += "&lt;";
+            else if (c == '>') out += "&gt;";
+            else if (c == '"') out += "&quot;";
+            else out += c;
+        }
+        return out;
+    };
+    std::string out, open;  // open: the marks of the tags open now
+    auto tag = [](char mark, bool closing) {
+        return std::string(closing ? "</" : "<") + (mark == '^' ? "sup>" : "sub>");
+    };
+    for (const Run &r : runs(text)) {
+        size_t common = 0;
+        while (common < open.size() && common < r.marks.size() && open[common] == r.marks[common]) common++;
+        while (open.size() > common) {
+            out += tag(open.back(), true);
+            open.pop_back();
+        }
+        for (size_t k = common; k < r.marks.size(); k++) {
+            out += tag(r.marks[k], false);
+            open += r.marks[k];
+        }
+        out += escaped(r.text);
+    }
+    while (!open.empty()) {
+        out += tag(open.back(), true);
+        open.pop_back();
+    }
+    return out;
 }
 
 }  // namespace ll

@@ -3,7 +3,8 @@
 // superscript runs to the next space, ',', '.', '(', ')', '=', ':', ';', '/',
 // '|' or '·', or in braces to the '}' ("I_{l,spec}"). An '_' before two
 // capitals is GL's own (GL_POSITION) and stays.
-// lightlab-sweep's headers and the plots' labels use it.
+// lightlab-sweep's headers, the plots' and diagrams' labels and the gallery
+// use it.
 #pragma once
 
 #include <cairo.h>
@@ -15,5 +16,8 @@ namespace ll {
 double slide_text_width(cairo_t *cr, const std::string &text, double size);
 // Draws `text` with its baseline at y, starting at x.
 void draw_slide_text(cairo_t *cr, const std::string &text, double x, double y, double size);
+// The same text as HTML, escaped, its sub- and superscripts <sub> and <sup>
+// (lightlab-figures' gallery).
+std::string slide_text_html(const std::string &text);
 
 }  // namespace ll
