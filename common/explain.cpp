@@ -194,6 +194,10 @@ Explained explain(int x, int y, const Image &frame) {
         for (int i = 0; i < f.count; i++)
             t << "  window v" << i << ": " << vec(f.window[i], 3) << (i + 1 < f.count ? "" : "\n");
         glm::dvec3 interpolated(0), phong_V(0), phong_n(0);
+        // The material interpolated too: under GL_COLOR_MATERIAL with a
+        // colour per vertex each vertex has its own (reference/raster.cpp).
+        glm::dvec3 phong_emission(0), phong_ambient(0), phong_diffuse(0), phong_specular(0);
+        double phong_w = 0;
         double interpolated_alpha = 0;
         const ref::VertexRecord *first_lit = nullptr;
         for (int i = 0; i < f.count; i++) {
@@ -230,6 +234,11 @@ Explained explain(int x, int y, const Image &frame) {
             const glm::dvec3 V = lighting_position(v), n = d3(v.normal_used);
             phong_V += w * V;
             phong_n += w * n;
+            phong_emission += w * d3(face.emission);
+            phong_ambient += w * d3(face.material_ambient);
+            phong_diffuse += w * d3(face.material_diffuse);
+            phong_specular += w * d3(face.material_specular);
+            phong_w += w;
             const Exact exact = exact_face(face, V, n);
             t << "    normal as given " << vec(v.normal_given, 3) << ", as used " << vec(v.normal_used, 3)
               << (v.eye_space ? " (eye coordinates)" : " (object coordinates: Mesa lights there)")
@@ -305,7 +314,16 @@ Explained explain(int x, int y, const Image &frame) {
         j << "      \"interpolated\": " << json_vec(&interpolated[0], 3) << ",\n";
         if (first_lit && f.count > 1 && glm::length(phong_n) > 0) {
             const glm::dvec3 n = glm::normalize(phong_n);
-            const Exact phong = exact_face(first_lit->face[f.face], phong_V, n);
+            ref::FaceTerms at = first_lit->face[f.face];
+            if (phong_w > 0) phong_emission /= phong_w, phong_ambient /= phong_w, phong_diffuse /= phong_w,
+                             phong_specular /= phong_w;
+            for (int k = 0; k < 3; k++) {
+                at.emission[k] = static_cast<float>(phong_emission[k]);
+                at.material_ambient[k] = static_cast<float>(phong_ambient[k]);
+                at.material_diffuse[k] = static_cast<float>(phong_diffuse[k]);
+                at.material_specular[k] = static_cast<float>(phong_specular[k]);
+            }
+            const Exact phong = exact_face(at, phong_V, n);
             t << "  per-pixel (Phong) shading here, exact, from the interpolated position and normal: "
               << vec(phong.colour) << " = " << vec(&(glm::round(phong.colour * 255.0))[0], 3) << "/255\n";
             j << "      \"phong\": " << json_vec(phong.colour) << ",\n";

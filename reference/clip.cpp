@@ -68,6 +68,7 @@ ProcessedVertex interpolate(float t, const ProcessedVertex &out, const Processed
         r.lit_position[k] = out.lit_position[k] + t * (in.lit_position[k] - out.lit_position[k]);
         r.lit_normal[k] = out.lit_normal[k] + t * (in.lit_normal[k] - out.lit_normal[k]);
     }
+    r.lit_color = lerp(t, out.lit_color, in.lit_color);
     if (explaining()) {
         r.record = explain_new_vertex();
         VertexRecord &rec = explain_vertices()[r.record];

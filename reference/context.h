@@ -89,6 +89,9 @@ struct ProcessedVertex {
     // --shading phong: the vertex and its normal as lighting used them
     // (lighting space: eye coordinates, or object ones where Mesa lights there).
     float lit_position[3] = {0, 0, 0}, lit_normal[3] = {0, 0, 1};
+    // ... and its colour as given (unclamped), which GL_COLOR_MATERIAL's
+    // tracked properties take at each fragment (a GLSL program's gl_Color).
+    Vec4 lit_color{1, 1, 1, 1};
 };
 
 // Values derived from the state when a vertex needs them, recomputed after

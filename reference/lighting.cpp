@@ -27,8 +27,8 @@ void set_phong_shading(bool on) { g_phong = on; }
 bool phong_shading() { return g_phong; }
 
 void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
-                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms) {
-    const Material &m = ctx.material[face];
+                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms, const Material *material) {
+    const Material &m = material ? *material : ctx.material[face];
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
 

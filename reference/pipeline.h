@@ -22,10 +22,12 @@ const Derived &derive(Context &ctx);
 // normal already flipped for the back face; `secondary` receives the
 // specular term when GL_SEPARATE_SPECULAR_COLOR is on (else it is zero).
 // GL_COLOR_MATERIAL has already written the current colour into the material.
-// With `terms` (--explain), each term is kept there as it is computed.
+// With `terms` (--explain), each term is kept there as it is computed;
+// `material`, when given, stands for the face's material (--shading phong:
+// the one at a fragment, whose tracked properties are interpolated).
 struct FaceTerms;
 void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float normal[3], int face,
-                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms = nullptr);
+                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms = nullptr, const Material *material = nullptr);
 
 // primitive.cpp (§2.6.1): a glBegin/glEnd batch or a glDrawArrays/Elements
 // call, split into points, lines and triangles.
@@ -71,6 +73,7 @@ struct WindowVertex {
     float fog;         // the fog coordinate (§3.10)
     int record = -1;   // --explain: the vertex's record (explain.h)
     float lit_position[3], lit_normal[3];  // --shading phong (ProcessedVertex's)
+    Vec4 lit_color;
 };
 // --shading phong: each fragment of a lit, smooth-shaded triangle is lit by
 // light_vertex itself, at the perspective-correct interpolation of its

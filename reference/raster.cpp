@@ -113,13 +113,16 @@ struct ColorPlanes {
 
 // --shading phong: planes of the lighting-space position and normal (over
 // w, as the colours'), and the fragment's colour from light_vertex there.
+// Under GL_COLOR_MATERIAL the vertices' colours are interpolated too, and
+// take the place of the tracked properties (as a GLSL program's gl_Color:
+// common/phong_glsl.cpp), where Gouraud lights each vertex with its own.
 struct PhongPlanes {
     bool on = false;
     const Context *ctx = nullptr;
     int face = 0;
-    bool secondary = false;
+    bool secondary = false, color_material = false;
     Fog fog;
-    Plane w, p[3], n[3], f;
+    Plane w, p[3], n[3], c[4], f;
     Vec4 at(float fx, float fy) const {
         const float oow = 1.0f / w.at(fx, fy);
         Vec4 eye{p[0].at(fx, fy) * oow, p[1].at(fx, fy) * oow, p[2].at(fx, fy) * oow, 1.0f};
@@ -128,7 +131,19 @@ struct PhongPlanes {
         if (face == 1)
             for (float &c : normal) c = -c;  // §2.14.1: the back face's colour uses −n
         Vec4 primary, second;
-        light_vertex(*ctx, derive(const_cast<Context &>(*ctx)), eye, normal, face, primary, second);
+        Material m = ctx->material[face];
+        if (color_material) {
+            const Vec4 colour{c[0].at(fx, fy) * oow, c[1].at(fx, fy) * oow, c[2].at(fx, fy) * oow,
+                              c[3].at(fx, fy) * oow};
+            const GLenum tracks = ctx->color_material_face, mode = ctx->color_material_mode;
+            if (tracks == GL_FRONT_AND_BACK || (tracks == GL_BACK) == (face == 1)) {
+                if (mode == GL_EMISSION) m.emission = colour;
+                if (mode == GL_AMBIENT || mode == GL_AMBIENT_AND_DIFFUSE) m.ambient = colour;
+                if (mode == GL_DIFFUSE || mode == GL_AMBIENT_AND_DIFFUSE) m.diffuse = colour;
+                if (mode == GL_SPECULAR) m.specular = colour;
+            }
+        }
+        light_vertex(*ctx, derive(const_cast<Context &>(*ctx)), eye, normal, face, primary, second, nullptr, &m);
         Vec4 col = secondary ? color_sum(primary, second, !fog.on) : primary;
         return fog.on ? fog.apply(col, f.at(fx, fy) * oow) : col;
     }
@@ -149,6 +164,9 @@ PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int fac
         ph.p[k] = plane_of([&](const WindowVertex &v) { return v.lit_position[k] * v.inv_w; });
         ph.n[k] = plane_of([&](const WindowVertex &v) { return v.lit_normal[k] * v.inv_w; });
     }
+    ph.color_material = ctx.color_material;
+    for (int k = 0; k < 4 && ph.color_material; k++)
+        ph.c[k] = plane_of([&](const WindowVertex &v) { return v.lit_color[k] * v.inv_w; });
     return ph;
 }
 
@@ -216,6 +234,7 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
         out.lit_position[k] = v.lit_position[k];
         out.lit_normal[k] = v.lit_normal[k];
     }
+    out.lit_color = v.lit_color;
     return out;
 }
 

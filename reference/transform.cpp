@@ -161,6 +161,7 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
         out.lit_position[k] = eye[k];
         out.lit_normal[k] = n[k];
     }
+    out.lit_color = in.color;
     light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary, rec ? &rec->face[0] : nullptr);
     if (ctx.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.
