@@ -66,6 +66,7 @@ add_library(lightlab_runtime STATIC
   options.cpp
   explain.cpp
   parameters.cpp
+  phong_glsl.cpp
   process.cpp
   parameter_panel.cpp
   glut.cpp

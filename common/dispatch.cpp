@@ -74,6 +74,7 @@ void fill_gl_table(const std::string &backend,
     }
 #include "gl_entry_points.h"
 #undef LL_GL
+    load_shader_entries(backend, loader);
 }
 
 void set_gl_table(const GlTable &table) { gl = table; }

@@ -426,6 +426,7 @@ void explain_report_mesa(const Options &o, const char *backend, const Image &fra
         args.push_back(a);
     for (const std::string &set : o.sets) args.push_back("--set=" + set);
     if (o.fps != 30) args.push_back("--fps=" + num(o.fps));
+    if (o.shading != "gouraud") args.push_back("--shading=" + o.shading);
     const int status = run_and_wait("/proc/self/exe", args);
     auto cleanup = [&] {
         std::remove(ref_png.c_str());

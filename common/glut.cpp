@@ -160,6 +160,7 @@ int run_compare() {
         args.push_back(a);
     args.push_back(std::to_string(w) + "x" + std::to_string(h));
     for (const std::string &set : o.sets) args.push_back("--set=" + set);
+    args.push_back("--shading=" + o.shading);
     if (run_and_wait("/proc/self/exe", args) != 0)
         throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
                                          " failed (its message is above)");
@@ -383,10 +384,6 @@ int glutCreateWindow(const char *title) {
         // An animated GIF: every frame into one file (offscreen, more than one frame).
         g.animation = g.want_capture && backend->offscreen() && g.options.frames > 1 && !g.options.time &&
                       !has_frame_number(g.options.output) && image_extension(g.options.output) == "gif";
-        if (g.options.shading == "phong" && name != "reference")
-            throw Error(kUsageError, "--shading phong: only with --backend reference for now (on Mesa it needs a "
-                                     "GLSL program made from the fixed-function state, which lightlab does not "
-                                     "make yet)");
         if (g.options.explain_x >= 0) {
             if (name == "reference") ref::set_explain_pixel(g.options.explain_x, g.options.explain_y);
             if (g.options.output.empty()) {  // a window: its first frame, in a file of lightlab's own
@@ -400,6 +397,8 @@ int glutCreateWindow(const char *title) {
         }
         backend->create(r);
         g.backend = std::move(backend);
+        // --shading phong off the reference: lightlab's GLSL program (phong_glsl.cpp).
+        if (g.options.shading == "phong" && name != "reference") start_phong_shading(name);
         if (g.options.explain_x >= 0) {
             int w = 0, h = 0;
             g.backend->size(&w, &h);
@@ -422,6 +421,10 @@ int glutCreateWindow(const char *title) {
             std::fprintf(stderr, "%s: GL_VENDOR: %s\n", program_name().c_str(), str(GL_VENDOR));
             std::fprintf(stderr, "%s: GL_RENDERER: %s\n", program_name().c_str(), str(GL_RENDERER));
             std::fprintf(stderr, "%s: GL_VERSION: %s\n", program_name().c_str(), str(GL_VERSION));
+            if (g.options.shading == "phong")
+                std::fprintf(stderr, "%s: --shading phong: %s\n", program_name().c_str(),
+                             name == "reference" ? "the reference's per-fragment light_vertex"
+                                                 : ("lightlab's GLSL program, GLSL " + phong_shading_language()).c_str());
         }
     });
     return 1;

@@ -186,6 +186,17 @@ void fill_gl_table(const std::string &backend,
 // Installs an already-built table (the reference backend, test recorders).
 void set_gl_table(const GlTable &table);
 
+// --shading phong on a backend with GLSL (phong_glsl.cpp). fill_gl_table
+// also loads, from the same loader, the GL 2.0 shader entries into a table
+// of phong_glsl.cpp's own: programs never see them. start_phong_shading
+// builds the GLSL program and puts wrappers in front of the draw calls and
+// the state calls it depends on; it throws Error (a sentence with the
+// compiler's info log) when the backend has no GLSL or the program does not
+// build. phong_shading_language() is GL_SHADING_LANGUAGE_VERSION, for --info.
+void load_shader_entries(const std::string &backend, const std::function<void *(const char *)> &loader);
+void start_phong_shading(const std::string &backend);
+std::string phong_shading_language();
+
 // ---------------------------------------------------------------- options
 struct Options {
     std::string backend;      // "" = choose: glfw with a display, else osmesa, else egl
@@ -205,7 +216,7 @@ struct Options {
     std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
     int explain_x = -1, explain_y = -1;  // --explain X,Y (image coordinates, top row 0)
     std::string explain_json;            // --explain-json FILE
-    std::string shading = "gouraud";     // --shading gouraud|phong (phong: the reference only)
+    std::string shading = "gouraud";     // --shading gouraud|phong (phong: phong_glsl.cpp on Mesa)
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 

@@ -70,6 +70,7 @@ set_tests_properties(geometry.freeglut PROPERTIES LABELS unit)
 # --- bad input ----------------------------------------------------------------
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE lltest_support GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE LIGHTLAB_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_test(NAME cli COMMAND $<TARGET_FILE:test_cli>)
 set_tests_properties(cli PROPERTIES LABELS cli)
 
@@ -213,10 +214,10 @@ add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_T
 add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
 set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
 
-# --- --shading phong on the reference -------------------------------------------
+# --- --shading phong: the highlight on each backend, and GL's own where Phong does not apply ---
 add_executable(test_shading test_shading.cpp)
 target_link_libraries(test_shading PRIVATE lltest_support GTest::gtest_main)
-add_dependencies(test_shading materials flat-smooth)
+add_dependencies(test_shading materials flat-smooth lines-points unlit-constant)
 add_test(NAME cli.shading COMMAND $<TARGET_FILE:test_shading>)
 set_tests_properties(cli.shading PROPERTIES LABELS cli)
 

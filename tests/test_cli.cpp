@@ -114,8 +114,24 @@ INSTANTIATE_TEST_SUITE_P(
              "--explain-json e.json: only with --explain X,Y"},
         Case{"shading_unknown", {"--backend", "reference", "--shading", "blinn"}, {}, 2,
              "--shading blinn: gouraud (GL's, the default) or phong"},
-        Case{"shading_phong_on_mesa", {"--backend", "osmesa", "--shading", "phong"}, {}, 2,
-             "--shading phong: only with --backend reference for now"},
+        // --shading phong on Mesa: a fragment shader of one's own that does
+        // not build is one sentence with the compiler's log, exit 1.
+        Case{"phong_shader_does_not_compile", {"--backend", "osmesa", "--shading", "phong"},
+             {{"LIGHTLAB_PHONG_FRAGMENT_SHADER", LIGHTLAB_TEST_SOURCE_DIR "/phong/broken.frag"}}, 1,
+             "--shading phong: the fragment shader " LIGHTLAB_TEST_SOURCE_DIR "/phong/broken.frag does not compile: "
+             "0:5(18): error: `undeclared_variable' undeclared; 0:6(2): error: value of type vec3 cannot be "
+             "assigned to variable of type vec4"},
+        Case{"phong_shader_does_not_compile_egl", {"--backend", "egl", "--shading", "phong"},
+             {{"LIGHTLAB_PHONG_FRAGMENT_SHADER", LIGHTLAB_TEST_SOURCE_DIR "/phong/broken.frag"}}, 1,
+             "does not compile: 0:5(18): error: `undeclared_variable' undeclared; 0:6(2)"},
+        Case{"phong_shader_uniform_type", {"--backend", "osmesa", "--shading", "phong"},
+             {{"LIGHTLAB_PHONG_FRAGMENT_SHADER", LIGHTLAB_TEST_SOURCE_DIR "/phong/wrong-type.frag"}}, 1,
+             "--shading phong: the GLSL program's uniform ll_fog_exp_scale does not take lightlab's value (declare "
+             "it float)"},
+        Case{"phong_shader_missing", {"--backend", "osmesa", "--shading", "phong"},
+             {{"LIGHTLAB_PHONG_FRAGMENT_SHADER", "/nonexistent/phong.frag"}}, 1,
+             "LIGHTLAB_PHONG_FRAGMENT_SHADER=/nonexistent/phong.frag: cannot read it (unset it for lightlab's own "
+             "fragment shader)"},
         // --set: each kind of mistake names what is valid.
         Case{"set_missing_value", {"--backend", "reference", "--set"}, {}, 2, "--set: missing its value"},
         Case{"set_not_name_value", {"--backend", "reference", "--set", "light1"}, {}, 2,

@@ -1,14 +1,18 @@
-// --shading phong on the reference (issue 9, item 3, its reference half):
-// materials' highlight, Gouraud against Phong. Measured (900x900, the
-// 200x200 window around the brightest blue pixel; blue is the specular
-// term alone there, the material's diffuse blue being 0):
+// --shading phong (issue 9, item 3): materials' highlight, Gouraud against
+// Phong, on each backend: the reference (light_vertex per fragment) and
+// Mesa's osmesa and egl (lightlab's GLSL program, common/phong_glsl.cpp,
+// against GL's own Gouraud there). Measured (900x900, the 200x200 window
+// around the brightest blue pixel; blue is the specular term alone there,
+// the material's diffuse blue being 0), the same on all three:
 //   brightest blue     Gouraud 224, Phong 229
 //   pixels blue >= 200 Gouraud 126, Phong 444
 //   the blue >= 128 region's boundary, sd/mean of its radius: Gouraud
 //   0.059 (the triangles' corners show), Phong 0.020 (a disc)
+// The same numbers because llvmpipe's Gouraud and Phong are the reference's
+// bit for bit here (conformance.materials.*, conformance.phong.materials.*).
 // The test wants Phong brighter, its bright core larger, and its boundary at
 // least twice as round. A flat-shaded draw is the same with either (Phong
-// replaces Gouraud's interpolation only).
+// replaces Gouraud's interpolation only; on Mesa GL draws GL_FLAT itself).
 #include "support.h"
 
 #include <gtest/gtest.h>
@@ -59,29 +63,57 @@ Highlight measure(const ll::Image &img) {
     return h;
 }
 
-TEST(Shading, PhongsHighlightIsBrighterAndRounder) {
-    const std::string dir = lltest::fresh_dir("shading");
-    auto g = lltest::run({lltest::bin("materials"), "--backend", "reference", "--output", dir + "/gouraud.png"}, dir);
-    auto p = lltest::run({lltest::bin("materials"), "--backend", "reference", "--shading", "phong", "--output",
+class Shading : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(Shading, PhongsHighlightIsBrighterAndRounder) {
+    const std::string backend = GetParam();
+    const std::string dir = lltest::fresh_dir("shading-" + backend);
+    auto g = lltest::run({lltest::bin("materials"), "--backend", backend, "--output", dir + "/gouraud.png"}, dir);
+    auto p = lltest::run({lltest::bin("materials"), "--backend", backend, "--shading", "phong", "--output",
                           dir + "/phong.png"},
                          dir);
     ASSERT_EQ(g.exit_code, 0) << g.err;
     ASSERT_EQ(p.exit_code, 0) << p.err;
+    EXPECT_EQ(p.err, "") << "no warning: every draw of materials is Phong-shaded";
     const Highlight gh = measure(lltest::load(dir + "/gouraud.png")), ph = measure(lltest::load(dir + "/phong.png"));
     EXPECT_GT(ph.max_blue, gh.max_blue) << "Phong's highlight is not brighter";
     EXPECT_GT(ph.core, gh.core) << "Phong's bright core is not larger";
     EXPECT_LT(ph.roundness * 2, gh.roundness) << "Phong " << ph.roundness << ", Gouraud " << gh.roundness;
+    // The measured numbers themselves (above): the same on every backend.
+    EXPECT_EQ(gh.max_blue, 224);
+    EXPECT_EQ(ph.max_blue, 229);
+    EXPECT_EQ(gh.core, 126);
+    EXPECT_EQ(ph.core, 444);
 }
 
-TEST(Shading, FlatStaysFlat) {
-    const std::string dir = lltest::fresh_dir("shading-flat");
-    auto g = lltest::run({lltest::bin("flat-smooth"), "--backend", "reference", "--output", dir + "/g.png"}, dir);
+TEST_P(Shading, FlatStaysFlat) {
+    const std::string backend = GetParam();
+    const std::string dir = lltest::fresh_dir("shading-flat-" + backend);
+    auto g = lltest::run({lltest::bin("flat-smooth"), "--backend", backend, "--output", dir + "/g.png"}, dir);
     auto p = lltest::run(
-        {lltest::bin("flat-smooth"), "--backend", "reference", "--shading", "phong", "--output", dir + "/p.png"},
-        dir);
+        {lltest::bin("flat-smooth"), "--backend", backend, "--shading", "phong", "--output", dir + "/p.png"}, dir);
     ASSERT_EQ(g.exit_code, 0) << g.err;
     ASSERT_EQ(p.exit_code, 0) << p.err;
     EXPECT_EQ(lltest::load(dir + "/g.png").rgb, lltest::load(dir + "/p.png").rgb);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Shading, ::testing::Values("reference", "osmesa", "egl"));
+
+// Where Phong does not apply the Mesa image is GL's own, byte for byte: an
+// unlit program (lines and points, unlit-constant) and one whose lit draws
+// are all GL_FLAT are the same with --shading phong as without.
+TEST(ShadingOnMesa, UnlitAndFlatAreGlsOwn) {
+    const std::string dir = lltest::fresh_dir("shading-unlit");
+    for (const char *program : {"lines-points", "unlit-constant", "flat-smooth"})
+        for (const char *backend : {"osmesa", "egl"}) {
+            SCOPED_TRACE(std::string(program) + " on " + backend);
+            const std::string g = dir + "/" + program + "." + backend + ".png", p = dir + "/" + program + ".phong.png";
+            auto a = lltest::run({lltest::bin(program), "--backend", backend, "--output", g}, dir);
+            auto b = lltest::run({lltest::bin(program), "--backend", backend, "--shading", "phong", "--output", p}, dir);
+            ASSERT_EQ(a.exit_code, 0) << a.err;
+            ASSERT_EQ(b.exit_code, 0) << b.err;
+            EXPECT_EQ(lltest::load(g).rgb, lltest::load(p).rgb);
+        }
 }
 
 }  // namespace
