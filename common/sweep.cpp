@@ -38,8 +38,8 @@ const char *kUsage =
     "  --rows, --cols  a parameter and its values, separated by ',', or by ';' when\n"
     "                  they are vectors (GL_FRONT.GL_DIFFUSE=1,0,0;0,1,0); one number\n"
     "                  is a grey for a colour (GL_FRONT.GL_DIFFUSE=0,0.5,1)\n"
-    "                  shading=flat,gouraud,phong compares the shadings (phong: on\n"
-    "                  the reference's --shading phong)\n"
+    "                  shading=flat,gouraud,phong compares the shadings (phong:\n"
+    "                  --shading phong, on every backend)\n"
     "  --set           a fixed override for every cell (repeatable)\n"
     "  --backend       where the cells render (default osmesa)\n"
     "  --cell WxH      each cell's size in pixels (default 300x300)\n"
@@ -72,7 +72,7 @@ Axis parse_axis(const std::string &option, const std::string &text) {
             const std::string v = list.substr(start, at == std::string::npos ? std::string::npos : at - start);
             if (v != "flat" && v != "gouraud" && v != "phong")
                 throw Error(kUsageError, option + " shading=" + v + ": flat (GL_FLAT), gouraud (GL_SMOOTH) or phong "
-                                         "(GL_SMOOTH and --shading phong, on the reference)");
+                                         "(GL_SMOOTH and --shading phong)");
             a.values.push_back(v);
             if (at == std::string::npos) return a;
             start = at + 1;
@@ -183,10 +183,6 @@ int main(int argc, char **argv) {
             }
         }
         if (program.empty()) throw Error(kUsageError, "no program given (see --help)");
-        for (const Axis *a : {&rows, &cols})
-            for (const std::string &v : a->values)
-                if (a->name == "shading" && v == "phong" && backend != "reference")
-                    throw Error(kUsageError, "shading=phong: only with --backend reference for now");
         if (!have_rows && !have_cols)
             throw Error(kUsageError, "--rows NAME=V1,V2,... or --cols NAME=V1,V2,...: give at least one (see --help)");
         if (!have_rows) rows.values = {""};

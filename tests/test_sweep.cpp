@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace {
 
 const int kValues[] = {5, 10, 20, 65, 128};
@@ -91,6 +93,34 @@ TEST(Sweep, SupersampleAveragesALargerRender) {
             }
     EXPECT_EQ(differing, 0) << "the cell is not the average of the 2x render";
     EXPECT_GT(smoothed, 0) << "supersampling changed nothing";
+}
+
+// shading=flat,gouraud,phong on Mesa: the phong cell is the program run
+// with --shading phong there (lightlab's GLSL program), and, on llvmpipe,
+// the reference's Phong cell pixel for pixel (tests/test_conformance.cpp's
+// phong bounds: materials is bit-identical); the gouraud cell is not it.
+TEST(Sweep, ShadingAxisOnMesa) {
+    const std::string dir = lltest::fresh_dir("sweep-shading");
+    std::map<std::string, ll::Image> phong_cell;
+    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+        SCOPED_TRACE(backend);
+        const std::string cells = dir + "/cells-" + backend;
+        auto r = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols", "shading=flat,gouraud,phong",
+                              "--backend", backend, "--cell", "200x200", "--cells", cells, "--output",
+                              dir + "/grid-" + backend + ".png"},
+                             dir);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string alone = dir + "/alone-" + backend + ".png";
+        auto a = lltest::run({lltest::bin("materials"), "--backend", backend, "--size", "200x200", "--shading",
+                              "phong", "--output", alone},
+                             dir);
+        ASSERT_EQ(a.exit_code, 0) << a.err;
+        phong_cell[backend] = lltest::load(cells + "/cell-0-2.png");
+        EXPECT_EQ(phong_cell[backend].rgb, lltest::load(alone).rgb) << "the phong cell is not --shading phong";
+        EXPECT_NE(phong_cell[backend].rgb, lltest::load(cells + "/cell-0-1.png").rgb) << "phong is gouraud";
+    }
+    EXPECT_EQ(phong_cell["osmesa"].rgb, phong_cell["reference"].rgb);
+    EXPECT_EQ(phong_cell["egl"].rgb, phong_cell["reference"].rgb);
 }
 
 TEST(Sweep, BadInputIsASentence) {
