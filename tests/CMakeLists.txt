@@ -150,7 +150,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
   integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset fog polygon-offset-modes polygon-offset-depths)
+  polygon-offset fog polygon-offset-modes polygon-offset-depths phong-lists)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -271,6 +271,27 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
     set_tests_properties(conformance.${p}.${backend}-${driver} PROPERTIES LABELS conformance)
   endforeach()
 endforeach()
+# --shading phong: Mesa's per-pixel shading (lightlab's GLSL program) against
+# the reference's, every program on llvmpipe through osmesa and egl; on
+# softpipe the demos and the programs whose lighting terms the shader has
+# beyond them (bounds and reasons: test_conformance.cpp's kPhongExpected).
+set(LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS ${demo_names} ${figure_programs} local-viewer two-sided normalize-scale
+    spot-cutoffs colored-lights color-material separate-specular fog clip-plane list-quadrics teapots phong-lists)
+foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS} ${figure_programs})
+  if(p STREQUAL "gl-errors")
+    continue()
+  endif()
+  set(configs osmesa-llvmpipe egl-llvmpipe)
+  if(p IN_LIST LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS)
+    list(APPEND configs osmesa-softpipe)
+  endif()
+  foreach(config IN LISTS configs)
+    string(REPLACE "-" ";" backend_driver ${config})
+    add_test(NAME conformance.phong.${p}.${config}
+             COMMAND $<TARGET_FILE:test_conformance> phong ${p} ${backend_driver})
+    set_tests_properties(conformance.phong.${p}.${config} PROPERTIES LABELS conformance)
+  endforeach()
+endforeach()
 foreach(backend osmesa egl)
   add_test(NAME conformance.quirks-spec.${backend}-llvmpipe COMMAND $<TARGET_FILE:test_conformance> quirks-spec ${backend})
   set_tests_properties(conformance.quirks-spec.${backend}-llvmpipe PROPERTIES LABELS conformance)
@@ -361,6 +382,11 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
            COMMAND ${XVFB_PANEL} ${CMAKE_CURRENT_SOURCE_DIR}/window-panel.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-panel)
   set_tests_properties(window.panel PROPERTIES LABELS demo)
+  # --shading phong in a window: the GLSL program through GLFW's loader, the
+  # reference's pixels (as on osmesa and egl).
+  lightlab_xvfb(XVFB_PHONG)
+  add_test(NAME window.phong COMMAND ${XVFB_PHONG} $<TARGET_FILE:test_conformance> phong materials glfw llvmpipe)
+  set_tests_properties(window.phong PROPERTIES LABELS demo)
   lightlab_xvfb(XVFB_WARNINGS)
   add_test(NAME window.warnings
            COMMAND ${XVFB_WARNINGS} ${CMAKE_CURRENT_SOURCE_DIR}/window-warnings.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}

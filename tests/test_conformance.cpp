@@ -8,6 +8,11 @@
 //
 // test_conformance gl-errors: the GL errors program prints the same lines on
 // every backend, and those lines are tests/conformance/gl-errors.expected.
+//
+// test_conformance phong <program> <backend> <driver>: the same with
+// --shading phong on both sides: Mesa's per-pixel shading (lightlab's GLSL
+// program, common/phong_glsl.cpp) against the reference's (light_vertex at
+// every fragment, reference/raster.cpp); kPhongExpected holds its bounds.
 #include "../common/compare.h"
 #include "support.h"
 #include "../reference/quirks.h"
@@ -22,6 +27,7 @@
 namespace {
 
 std::string g_program, g_backend, g_driver;
+bool g_phong = false;  // --shading phong on both sides
 
 struct Expected {
     const char *program, *config;  // config: "<backend>-<driver>"
@@ -156,12 +162,96 @@ const Expected kExpected[] = {
      "the wire sphere: softpipe's lines cover other pixels than llvmpipe's and the reference's (see "
      "lines-points: line against background, up to 208 LSB), and 2 rim pixels of the cylinder by its edge rule; "
      "the filled quadrics are identical"},
+    {"phong-lists", "osmesa-softpipe", 860, 204,
+     "the wire spheres are lines, and softpipe's cover other pixels (see lines-points: line against background "
+     "or sphere); its edge rule moves a few rim pixels of the solid spheres"},
     {"state-queries", "osmesa-softpipe", 4, 237,
      "4 pixels on the spheres' rims: softpipe's edge rule gives 2 of them to the background (up to 237 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
 };
 
+// --shading phong. Measured (Mesa 22.3, LLVM 15): on llvmpipe, osmesa and egl
+// alike, every program bit-identical but four. The shader does the
+// reference's operations in the reference's order, and the reference copies
+// llvmpipe's arithmetic: the same pow (exp2(log2(x)·y), gallivm's
+// polynomials), RSQ (1/sqrt), DP3 order, and llvmpipe interpolates the
+// shader's varyings with the float plane equations, perspective-correct
+// through 1/w, that the reference's PhongPlanes build for the same values
+// (eye position, normal, colour). The four:
+#define PHONG_HALF_ULP                                                                                          \
+    "3 pixels of lit faces whose 255·c lies within an ulp of a half-integer: the reference's sum is a hair "  \
+    "over (polyhedra (335,90): green 143.500015) and the shader's a hair under, 1 LSB; not traced to one "   \
+    "operation (the fixed-function path has one such pixel in polyhedra)"
+#define PHONG_MATERIAL_IN_BEGIN                                                                                 \
+    "the lit triangle of list 21 sets glMaterial between its vertices: GLSL has no per-vertex material, so "   \
+    "the shader lights it with the material Mesa holds at the draw (gl_FrontMaterial) and the reference with " \
+    "the one it holds when it rasterizes (the last glMaterial): the whole triangle, up to 178 LSB (the "      \
+    "program warns)"
+#define PHONG_HALF_FILLED                                                                                        \
+    "draws with one face filled and the other as lines (glPolygonMode): lightlab leaves them to GL's "          \
+    "per-vertex lighting (it warns), the reference shades the filled faces per pixel: Gouraud against Phong " \
+    "inside those faces, up to 20 LSB"
+// softpipe: its rasterizer's differences from llvmpipe, as without Phong
+// (its edge rule, per-quad interpolation, float blending: the reasons of
+// kExpected), and 1 LSB where 255·c is near a half-integer, now at more
+// pixels of some programs, since its exp2 and log2 are not gallivm's.
+#define SOFTPIPE_PHONG "softpipe: 1 LSB where 255·c is near a half-integer (per-quad interpolation, its own exp2 and log2)"
+const Expected kPhongExpected[] = {
+    {"polyhedra", "osmesa-llvmpipe", 3, 1, PHONG_HALF_ULP},
+    {"polyhedra", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
+    {"clip-plane", "osmesa-llvmpipe", 3, 1, PHONG_HALF_ULP},
+    {"clip-plane", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
+    {"display-lists", "osmesa-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
+    {"display-lists", "egl-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
+    {"polygon-offset-modes", "osmesa-llvmpipe", 7997, 20, PHONG_HALF_FILLED},
+    {"polygon-offset-modes", "egl-llvmpipe", 7997, 20, PHONG_HALF_FILLED},
+    // ---- softpipe (the demos and the programs that exercise the shader's
+    // terms; tests/CMakeLists.txt)
+    {"light-position", "osmesa-softpipe", 2, 1, SOFTPIPE_PHONG},
+    {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_PHONG},
+    {"attenuation", "osmesa-softpipe", 1, 1, SOFTPIPE_PHONG},
+    {"spotlight", "osmesa-softpipe", 6, 1, SOFTPIPE_PHONG},
+    {"global-ambient", "osmesa-softpipe", 5, 1, SOFTPIPE_PHONG},
+    {"emission", "osmesa-softpipe", 2, 1, SOFTPIPE_PHONG},
+    {"materials", "osmesa-softpipe", 6, 1, SOFTPIPE_PHONG},
+    {"transparency", "osmesa-softpipe", 41901, 1,
+     "softpipe blends in float and rounds once; llvmpipe (and the reference) round each 8-bit product: "
+     "1 LSB on 5.2% of the pixels, all inside the blended spheres (as without Phong)"},
+    {"flat-smooth", "osmesa-softpipe", 13, 20,
+     "13 edge pixels of the GL_FLAT half: softpipe's edge rule gives them to the neighbouring flat triangle "
+     "(as without Phong: GL_FLAT is not Phong-shaded)"},
+    {"spot-floor", "osmesa-softpipe", 320, 214,
+     "the floor's far edge, one row of pixels against the white background, which softpipe's edge rule gives "
+     "to the other side (as without Phong)"},
+    {"local-viewer", "osmesa-softpipe", 9, 1, SOFTPIPE_PHONG},
+    {"normalize-scale", "osmesa-softpipe", 1, 1, SOFTPIPE_PHONG},
+    {"spot-cutoffs", "osmesa-softpipe", 6, 1, SOFTPIPE_PHONG},
+    {"colored-lights", "osmesa-softpipe", 3, 1, SOFTPIPE_PHONG},
+    {"color-material", "osmesa-softpipe", 25599, 255,
+     "softpipe splits the colour-array quad along the other diagonal (see alpha-blend): the colours "
+     "interpolated inside, and so the tracked material, differ (as without Phong)"},
+    {"fog", "osmesa-softpipe", 1432, 137,
+     "the fogged lines and points cover other pixels on softpipe (see lines-points), and its fog factor (its "
+     "own exp2) rounds the other way by 1 in the exp2 panel (as without Phong)"},
+    {"clip-plane", "osmesa-softpipe", 195, 210,
+     "the wire cube's lines cover other pixels on softpipe (see lines-points), and its edge rule moves rim "
+     "pixels of the cut surfaces (as without Phong)"},
+    {"list-quadrics", "osmesa-softpipe", 10, 225,
+     "10 edge pixels that softpipe's edge rule gives to the neighbouring quadric or the floor (as without Phong)"},
+    {"phong-lists", "osmesa-softpipe", 864, 204,
+     "the wire spheres' lines cover other pixels on softpipe (see lines-points), its edge rule moves rim pixels "
+     "of the solid ones, and 1 LSB near half-integers (as without Phong: 860 pixels)"},
+    {"teapots", "osmesa-softpipe", 416, 191,
+     "the wire teapot's lines cover other pixels on softpipe (see lines-points), and edge pixels of the solid "
+     "teapots' small triangles go to the neighbouring triangle (as without Phong)"},
+};
+
 const Expected *expected_for(const std::string &program, const std::string &config) {
+    if (g_phong) {
+        for (const Expected &e : kPhongExpected)
+            if (program == e.program && config == e.config) return &e;
+        return nullptr;
+    }
     for (const Expected &e : kExpected)
         if (program == e.program && config == e.config) return &e;
     return nullptr;
@@ -198,7 +288,9 @@ std::string render(const std::string &dir, const std::string &backend, const std
     const std::string out = dir + "/" + g_program + "." + backend + (driver.empty() ? "" : "-" + driver) + ".png";
     std::map<std::string, std::string> env;
     if (!driver.empty()) env["GALLIUM_DRIVER"] = driver;
-    auto r = lltest::run({lltest::bin(g_program), "--backend", backend, "--output", out}, ".", env);
+    std::vector<std::string> argv = {lltest::bin(g_program), "--backend", backend, "--output", out};
+    if (g_phong) argv.insert(argv.end(), {"--shading", "phong"});
+    auto r = lltest::run(argv, ".", env);
     EXPECT_EQ(r.exit_code, 0) << g_program << " --backend " << backend << " failed:\n" << r.err;
     if (quirks) *quirks = quirks_noted(r.err);
     return out;
@@ -206,7 +298,8 @@ std::string render(const std::string &dir, const std::string &backend, const std
 
 TEST(Conformance, MatchesTheReference) {
     const std::string config = g_backend + "-" + g_driver;
-    const std::string dir = lltest::fresh_dir("conformance/" + g_program + "." + config);
+    const std::string shading = g_phong ? " --shading phong" : "";
+    const std::string dir = lltest::fresh_dir("conformance/" + g_program + "." + config + (g_phong ? ".phong" : ""));
     const std::string mesa = render(dir, g_backend, g_driver);
     std::string quirks;
     const std::string ref = render(dir, "reference", "", &quirks);
@@ -221,7 +314,8 @@ TEST(Conformance, MatchesTheReference) {
     const long long allowed = e ? e->max_pixels : 0;
     const int allowed_lsb = e ? e->max_lsb : 0;
     const long long differing = r.pixels - r.identical;
-    std::printf("%s on %s vs reference:\n%s", g_program.c_str(), config.c_str(), ll::format_report(r).c_str());
+    std::printf("%s%s on %s vs reference:\n%s", g_program.c_str(), shading.c_str(), config.c_str(),
+                ll::format_report(r).c_str());
     std::printf("allowed: %lld pixels, %d LSB: %s\n", allowed, allowed_lsb, e ? e->reason : "bit-identical");
     const bool pass = differing <= allowed && r.max_error_lsb <= allowed_lsb;
     const std::string diff = dir + "/" + g_program + ".error.png";
@@ -233,22 +327,22 @@ TEST(Conformance, MatchesTheReference) {
     // pixel, the quirks the reference copied ("NAME §SECTION; ...", or "-").
     if (FILE *f = std::fopen((dir + "/result.tsv").c_str(), "w")) {
         std::fprintf(f, "%s\t%s\t%s\t%lld\t%lld\t%d\t%d\t%d\t%lld\t%d\t%s\t%s\t%s\t%s\t%s\t%s\n", g_program.c_str(),
-                     config.c_str(), pass ? "pass" : "FAIL", r.pixels, r.identical, r.max_error_lsb, r.max_x, r.max_y,
+                     (config + (g_phong ? "-phong" : "")).c_str(), pass ? "pass" : "FAIL", r.pixels, r.identical, r.max_error_lsb, r.max_x, r.max_y,
                      allowed, allowed_lsb, e ? e->reason : "bit-identical", mesa.c_str(), ref.c_str(),
                      differing > 0 ? diff.c_str() : "-",
-                     (lltest::bin(g_program) + " --backend reference --explain " + std::to_string(r.max_x) + "," +
-                      std::to_string(r.max_y))
+                     (lltest::bin(g_program) + " --backend reference" + shading + " --explain " +
+                      std::to_string(r.max_x) + "," + std::to_string(r.max_y))
                          .c_str(),
                      quirks.empty() ? "-" : quirks.c_str());
         std::fclose(f);
     }
     if (!pass) {
-        ADD_FAILURE() << g_program << " on " << config << ": " << differing << " pixels differ (allowed "
+        ADD_FAILURE() << g_program << shading << " on " << config << ": " << differing << " pixels differ (allowed "
                       << allowed << "), largest error " << r.max_error_lsb << " LSB (allowed " << allowed_lsb
                       << ") at (" << r.max_x << "," << r.max_y << ")\n  Mesa image:      " << mesa
                       << "\n  reference image: " << ref << "\n  error image:     " << diff
-                      << "\n  explain a pixel: " << lltest::bin(g_program) << " --backend reference --explain "
-                      << r.max_x << "," << r.max_y;
+                      << "\n  explain a pixel: " << lltest::bin(g_program) << " --backend reference" << shading
+                      << " --explain " << r.max_x << "," << r.max_y;
     }
 }
 
@@ -464,14 +558,15 @@ int main(int argc, char **argv) {
         std::printf("%d passed, %d failed\n", kPanels - failures, failures);
         return failures ? 1 : 0;
     }
-    if (argc != 4) {
-        std::fprintf(stderr, "usage: test_conformance <program> <backend> <driver> | gl-errors | "
+    g_phong = argc == 5 && std::string(argv[1]) == "phong";
+    if (argc != 4 && !g_phong) {
+        std::fprintf(stderr, "usage: test_conformance [phong] <program> <backend> <driver> | gl-errors | "
                              "same-output <program> <backend> | quirk-output <program> <backend> | "
                              "quirks-spec <backend>\n");
         return 2;
     }
-    g_program = argv[1];
-    g_backend = argv[2];
-    g_driver = argv[3];
+    g_program = argv[g_phong ? 2 : 1];
+    g_backend = argv[g_phong ? 3 : 2];
+    g_driver = argv[g_phong ? 4 : 3];
     return RUN_ALL_TESTS();
 }
