@@ -14,7 +14,7 @@
 // phong_planes: a filled triangle, GL_LIGHTING on, GL_SMOOTH): before each
 // draw (glBegin, glDrawArrays/Elements/RangeElements, glRect*, glCallList(s),
 // glEvalMesh2) the program is used, its uniforms set from GL's state; before
-// points, lines, unfilled polygons, glBitmap, glDrawPixels, glCopyPixels and
+// points, lines, polygons with no face filled, glBitmap, glDrawPixels, glCopyPixels and
 // glRasterPos (whose raster colour a vertex shader would make) the program
 // is put away: glUseProgram(0). So unlit, GL_FLAT, points and lines are
 // drawn by GL itself, as the reference draws them without Phong. GL's state
@@ -25,12 +25,14 @@
 // What the program does not do: texturing (the reference has no textures: a
 // lit textured draw keeps the fixed-function pipeline, with a warning), a
 // glMaterial per vertex between glBegin and glEnd (GLSL has no per-vertex
-// material: the draw takes gl_FrontMaterial, with a warning), and a draw
-// with one face filled and the other not (glPolygonMode: the
-// fixed-function pipeline draws it, with a warning). Fog is in the fragment
-// shader (GL_LINEAR, GL_EXP, GL_EXP2 as Mesa computes them), user clip planes
-// come from gl_ClipVertex; the alpha, scissor, stencil and depth tests and
-// blending follow the shader as they follow fixed-function fragments.
+// material: the draw takes gl_FrontMaterial, with a warning), and GL's
+// per-vertex colours on the lines or points of a draw whose other face is
+// filled (glPolygonMode: the program shades them per fragment, a warning
+// says so; per-vertex colours would need the lighting in the vertex shader
+// too). Fog is in the fragment shader (GL_LINEAR, GL_EXP, GL_EXP2 as Mesa
+// computes them), user clip planes come from gl_ClipVertex; the alpha,
+// scissor, stencil and depth tests and blending follow the shader as they
+// follow fixed-function fragments.
 //
 // Display lists: Mesa compiles glUseProgram and glUniform into a list being
 // compiled, so lightlab compiles its own choices there: glUseProgram(0)
@@ -50,8 +52,8 @@
 // pixels of polyhedra and of clip-plane, 1 LSB each (a sum within an ulp of
 // a half-integer, as the fixed-function path has at one pixel of
 // polyhedra), and the two departures above (display-lists' per-vertex
-// glMaterial, polygon-offset-modes' half-filled draw). That is because the
-// reference copies llvmpipe's arithmetic and the shader does the reference's
+// glMaterial, polygon-offset-modes' lines of half-filled draws). That is
+// because the reference copies llvmpipe's arithmetic and the shader does the reference's
 // operations, in its order: pow as exp2(log2(x)·y) with gallivm's
 // polynomials on both sides, RSQ as 1/sqrt, DP3 summed last to first, the
 // normalisations Mesa does on the CPU (the light's direction and half
@@ -339,11 +341,15 @@ bool float_item(int i) { return i == kFogExpScale || i == kFogExp2Scale; }
 
 using State = std::array<float, kItems>;
 
-// Phong applies (reference/raster.cpp phong_planes): lit, smooth, filled;
-// and lightlab's program does not texture.
+// Phong applies (reference/raster.cpp phong_planes): lit, smooth, a face
+// filled; and lightlab's program does not texture.
 bool phong_applies(const State &s) {
-    return s[kLighting] != 0 && s[kSmooth] != 0 && s[kFrontFill] != 0 && s[kBackFill] != 0 && s[kTexture1D] == 0 &&
+    return s[kLighting] != 0 && s[kSmooth] != 0 && (s[kFrontFill] != 0 || s[kBackFill] != 0) && s[kTexture1D] == 0 &&
            s[kTexture2D] == 0 && s[kTexture3D] == 0 && s[kTextureCube] == 0;
+    // One face filled is enough: the program shades the filled faces as the
+    // reference does, and the other face's lines or points per fragment
+    // too, where the reference lights them per vertex (refresh warns); GL
+    // itself would draw the filled faces by Gouraud, a far larger difference.
 }
 
 // GL_EXP and GL_EXP2's factor 2^−(c·scale) and 2^−(c·scale)²: the density
@@ -515,9 +521,9 @@ void refresh(bool lists = false) {
         }
         if (s[kLighting] != 0 && s[kSmooth] != 0 && !textured && s[kFrontFill] != s[kBackFill] && !p.said_mixed) {
             p.said_mixed = true;
-            warning("--shading phong: a lit draw with one face filled and the other not (glPolygonMode): GL's "
-                    "per-vertex lighting (Gouraud) draws all of it, where the reference shades the filled faces "
-                    "per pixel");
+            warning("--shading phong: a lit draw with one face filled and the other not (glPolygonMode): "
+                    "lightlab's program shades the filled faces per pixel, as the reference does, and the other "
+                    "face's lines or points per fragment too, where the reference lights them per vertex");
         }
     }
     if (!(lists || phong_applies(p.state)) || (p.uploaded_valid && p.uploaded == p.state)) return;
@@ -555,19 +561,28 @@ void compile_filled_draw() {
         *v = it->second;
         return true;
     };
+    // Each part of phong_applies: known false rules Phong out (the list
+    // itself does), unknown leaves it to the caller's state.
     bool all_known = true, only_lighting_unknown = true;
-    for (int item : {static_cast<int>(kLighting), static_cast<int>(kSmooth), static_cast<int>(kFrontFill),
-                     static_cast<int>(kBackFill), static_cast<int>(kTexture1D), static_cast<int>(kTexture2D),
-                     static_cast<int>(kTexture3D), static_cast<int>(kTextureCube)}) {
+    auto part = [&](int item, bool wanted) {
         float v = 0;
-        if (known(item, &v)) {
-            const bool wants = item == kLighting || item == kSmooth || item == kFrontFill || item == kBackFill;
-            if ((v != 0) != wants) return compile_binding(Binding::Fixed);  // the list itself rules Phong out
-        } else {
+        if (!known(item, &v)) {
             all_known = false;
             if (item != kLighting) only_lighting_unknown = false;
+            return true;
         }
+        return (v != 0) == wanted;
+    };
+    bool possible = part(kLighting, true) && part(kSmooth, true);
+    for (int t : {kTexture1D, kTexture2D, kTexture3D, kTextureCube}) possible = part(t, false) && possible;
+    float front = 0, back = 0;
+    const bool front_known = known(kFrontFill, &front), back_known = known(kBackFill, &back);
+    if (front_known && back_known && front == 0 && back == 0) possible = false;  // both faces lines or points
+    if (!((front_known && front != 0) || (back_known && back != 0) || (front_known && back_known))) {
+        all_known = false;  // whether a face is filled is the caller's
+        only_lighting_unknown = false;
     }
+    if (!possible) return compile_binding(Binding::Fixed);
     if (all_known) return compile_binding(Binding::Program);
     // Part of the decision is the caller's. Unchanged so far in the list,
     // the caller's binding is right; else ours, which draws unlit too.

@@ -188,9 +188,9 @@ const Expected kExpected[] = {
     "the one it holds when it rasterizes (the last glMaterial): the whole triangle, up to 178 LSB (the "      \
     "program warns)"
 #define PHONG_HALF_FILLED                                                                                        \
-    "draws with one face filled and the other as lines (glPolygonMode): lightlab leaves them to GL's "          \
-    "per-vertex lighting (it warns), the reference shades the filled faces per pixel: Gouraud against Phong " \
-    "inside those faces, up to 20 LSB"
+    "draws with one face filled and the other as lines or points (glPolygonMode): both shade the filled faces " \
+    "per pixel, but the shader lights the other face's lines per fragment too, where the reference lights " \
+    "them per vertex (the program warns): 66 line pixels, up to 7 LSB"
 // softpipe: its rasterizer's differences from llvmpipe, as without Phong
 // (its edge rule, per-quad interpolation, float blending: the reasons of
 // kExpected), and 1 LSB where 255·c is near a half-integer, now at more
@@ -203,8 +203,8 @@ const Expected kPhongExpected[] = {
     {"clip-plane", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
     {"display-lists", "osmesa-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
     {"display-lists", "egl-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
-    {"polygon-offset-modes", "osmesa-llvmpipe", 7997, 20, PHONG_HALF_FILLED},
-    {"polygon-offset-modes", "egl-llvmpipe", 7997, 20, PHONG_HALF_FILLED},
+    {"polygon-offset-modes", "osmesa-llvmpipe", 66, 7, PHONG_HALF_FILLED},
+    {"polygon-offset-modes", "egl-llvmpipe", 66, 7, PHONG_HALF_FILLED},
     // ---- softpipe (the demos and the programs that exercise the shader's
     // terms; tests/CMakeLists.txt)
     {"light-position", "osmesa-softpipe", 2, 1, SOFTPIPE_PHONG},
