@@ -463,6 +463,15 @@ set_tests_properties(fuzz.seeds-1-300 PROPERTIES LABELS fuzz COST 40)
 add_test(NAME fuzz.errors-1-300
          COMMAND $<TARGET_FILE:lightlab-fuzz> --errors --seeds 1-300 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-errors)
 set_tests_properties(fuzz.errors-1-300 PROPERTIES LABELS fuzz COST 40)
+# The same random programs under --shading phong (Mesa's GLSL program against
+# light_vertex per fragment): seeds 1-100 must all give the reference's
+# pixels (about 15 s). Of seeds 1-300, 3 differ, all known: 182 and 205 draw
+# one face filled and the other as lines or points (the lines shaded per
+# fragment on Mesa: 41 and 4 pixels), 199 one pixel by 1 LSB (a sum within
+# an ulp of a half-integer).
+add_test(NAME fuzz.phong-seeds-1-100
+         COMMAND $<TARGET_FILE:lightlab-fuzz> --shading phong --seeds 1-100 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-phong)
+set_tests_properties(fuzz.phong-seeds-1-100 PROPERTIES LABELS fuzz COST 15)
 # The fuzzer can fail: against --reference spec (no Mesa quirks) seeds 1-20
 # must differ somewhere (measured: 2 of them, seeds 1 and 12, shrunk to 3 and
 # 2 calls: a glMaterial before glEnable(GL_COLOR_MATERIAL), a glLightf of a

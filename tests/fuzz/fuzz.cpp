@@ -377,6 +377,7 @@ std::vector<Call> generate_with_errors(unsigned seed) {
 
 // ---- running both sides ------------------------------------------------------
 std::string g_out, g_backend = "osmesa", g_reference = "mesa";  // --reference: the reference's mode
+std::string g_shading = "gouraud";  // --shading: both sides' (phong: Mesa's GLSL program against light_vertex)
 bool g_errors = false;  // --errors
 std::map<std::string, long> g_answers;  // glGetError's answers on Mesa, counted: the fuzzing is not vacuous
 
@@ -449,8 +450,10 @@ Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
     const std::string mesa_log = dir + "/mesa.log", ref_log = dir + "/reference.log";
     write_calls(calls, file);
     const std::string player = std::string(LIGHTLAB_BIN_DIR) + "/fuzz-player";
-    const int a = run({player, file, "--backend", g_backend, "--output", mesa}, mesa_log);
-    const int b = run({player, file, "--backend", "reference", "--reference", g_reference, "--output", ref}, ref_log);
+    const int a = run({player, file, "--backend", g_backend, "--shading", g_shading, "--output", mesa}, mesa_log);
+    const int b = run({player, file, "--backend", "reference", "--reference", g_reference, "--shading", g_shading,
+                       "--output", ref},
+                      ref_log);
     if (a != 0 || b != 0) {
         o.differs = a != b;
         if (o.differs) o.kind = Outcome::kExit;
@@ -592,10 +595,16 @@ int main(int argc, char **argv) {
                 std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa or spec\n", g_reference.c_str());
                 return 2;
             }
+        } else if (a == "--shading") {
+            g_shading = value();
+            if (g_shading != "gouraud" && g_shading != "phong") {
+                std::fprintf(stderr, "lightlab-fuzz: --shading %s: gouraud or phong\n", g_shading.c_str());
+                return 2;
+            }
         } else {
             std::fprintf(stderr,
                          "usage: lightlab-fuzz [--seeds N|FIRST-LAST] [--out DIR] [--backend osmesa|egl] [--errors] "
-                         "[--reference mesa|spec]\n");
+                         "[--reference mesa|spec] [--shading gouraud|phong]\n");
             return a == "--help" ? 0 : 2;
         }
     }
@@ -630,9 +639,9 @@ int main(int argc, char **argv) {
                     calls.size(), small.size(), dir.c_str());
         std::fflush(stdout);
     }
-    std::printf("lightlab-fuzz: seeds %u-%u%s, reference%s against %s (llvmpipe)\n%d passed, %d failed", first, last,
-                g_errors ? " with invalid calls" : "", g_reference == "spec" ? " (--reference spec)" : "",
-                g_backend.c_str(), passed, failed);
+    std::printf("lightlab-fuzz: seeds %u-%u%s%s, reference%s against %s (llvmpipe)\n%d passed, %d failed", first,
+                last, g_errors ? " with invalid calls" : "", g_shading == "phong" ? " under --shading phong" : "",
+                g_reference == "spec" ? " (--reference spec)" : "", g_backend.c_str(), passed, failed);
     if (not_run) std::printf(", %d not compared (both sides failed to run)", not_run);
     std::printf("\n");
     if (g_errors) {
