@@ -13,10 +13,10 @@
 // Where Phong applies is the reference's rule (reference/raster.cpp,
 // phong_planes: a filled triangle, GL_LIGHTING on, GL_SMOOTH): before each
 // draw (glBegin, glDrawArrays/Elements/RangeElements, glRect*, glCallList(s),
-// glEvalMesh2) the program is used, its uniforms set from GL's state; before
-// points, lines, polygons with no face filled, glBitmap, glDrawPixels, glCopyPixels and
-// glRasterPos (whose raster colour a vertex shader would make) the program
-// is put away: glUseProgram(0). So unlit, GL_FLAT, points and lines are
+// glEvalMesh2) the program is used, its uniforms set from GL's state;
+// before points, lines, polygons with no face filled, glBitmap,
+// glDrawPixels, glCopyPixels and glRasterPos (whose raster colour a vertex
+// shader would make) the program is put away: glUseProgram(0). So unlit, GL_FLAT, points and lines are
 // drawn by GL itself, as the reference draws them without Phong. GL's state
 // is asked (glIsEnabled, glGet) only after a call that can change what the
 // program depends on, so that consecutive draws reach Mesa as they would
@@ -53,8 +53,8 @@
 // a half-integer, as the fixed-function path has at one pixel of
 // polyhedra), and the two departures above (display-lists' per-vertex
 // glMaterial, polygon-offset-modes' lines of half-filled draws). That is
-// because the reference copies llvmpipe's arithmetic and the shader does the reference's
-// operations, in its order: pow as exp2(log2(x)·y) with gallivm's
+// because the reference copies llvmpipe's arithmetic and the shader does
+// the reference's operations, in its order: pow as exp2(log2(x)·y) with gallivm's
 // polynomials on both sides, RSQ as 1/sqrt, DP3 summed last to first, the
 // normalisations Mesa does on the CPU (the light's direction and half
 // vector) done the same way here, and llvmpipe interpolates the position,
