@@ -71,6 +71,7 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   options.cpp
   explain.cpp
   parameters.cpp
+  phong_glsl.cpp
   process.cpp
   parameter_panel.cpp
   glut.cpp

@@ -820,7 +820,7 @@ void phong_normals(cairo_t *cr) {
     const dvec2 n1 = glm::normalize(dvec2(-0.55, 1)), n2 = glm::normalize(dvec2(0.75, 1));
     page(cr, "Rendering de Phong: as normais interpoladas",
          {"Ao longo da aresta de 1 a 2, N = (y − y_2)/(y_1 − y_2)·N_1 + (y_1 − y)/(y_1 − y_2)·N_2, normalizado; o modelo de",
-          "iluminação é calculado em cada pixel com a normal interpolada (lightlab: --shading phong, na referência)."});
+          "iluminação é calculado em cada pixel com a normal interpolada (lightlab: --shading phong)."});
     const Frame f{cr, 450, 330, 250};
     line(f, p1, p2, kInk, 3);
     arrow(f, p1, p1 + n1 * 0.5, kNormal, "N_1", 2.6);

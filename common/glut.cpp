@@ -184,6 +184,7 @@ int run_compare() {
         args.push_back(a);
     args.push_back(std::to_string(w) + "x" + std::to_string(h));
     for (const std::string &set : o.sets) args.push_back("--set=" + set);
+    args.push_back("--shading=" + o.shading);
     if (run_and_wait("/proc/self/exe", args) != 0)
         throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
                                          " failed (its message is above)");
@@ -420,10 +421,6 @@ int glutCreateWindow(const char *title) {
             std::fprintf(stderr, "%s: --aspect pad: rendered %dx%d, the program's square, and padded to %dx%d with "
                                  "its clear colour\n",
                          program_name().c_str(), r.width, r.height, g.pad_width, g.pad_height);
-        if (g.options.shading == "phong" && name != "reference")
-            throw Error(kUsageError, "--shading phong: only with --backend reference for now (on Mesa it needs a "
-                                     "GLSL program made from the fixed-function state, which lightlab does not "
-                                     "make yet)");
         if (g.options.explain_x >= 0) {
             if (name == "reference") ref::set_explain_pixel(g.options.explain_x, g.options.explain_y);
             if (g.options.output.empty()) {  // a window: its first frame, in a file of lightlab's own
@@ -437,6 +434,8 @@ int glutCreateWindow(const char *title) {
         }
         backend->create(r);
         g.backend = std::move(backend);
+        // --shading phong off the reference: lightlab's GLSL program (phong_glsl.cpp).
+        if (g.options.shading == "phong" && name != "reference") start_phong_shading(name);
         if (g.options.explain_x >= 0) {
             int w = 0, h = 0;
             g.backend->size(&w, &h);
@@ -459,6 +458,10 @@ int glutCreateWindow(const char *title) {
             std::fprintf(stderr, "%s: GL_VENDOR: %s\n", program_name().c_str(), str(GL_VENDOR));
             std::fprintf(stderr, "%s: GL_RENDERER: %s\n", program_name().c_str(), str(GL_RENDERER));
             std::fprintf(stderr, "%s: GL_VERSION: %s\n", program_name().c_str(), str(GL_VERSION));
+            if (g.options.shading == "phong")
+                std::fprintf(stderr, "%s: --shading phong: %s\n", program_name().c_str(),
+                             name == "reference" ? "the reference's per-fragment light_vertex"
+                                                 : ("lightlab's GLSL program, GLSL " + phong_shading_language()).c_str());
         }
     });
     return 1;

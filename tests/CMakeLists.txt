@@ -70,6 +70,7 @@ set_tests_properties(geometry.freeglut PROPERTIES LABELS unit)
 # --- bad input ----------------------------------------------------------------
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE lltest_support GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE LIGHTLAB_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_test(NAME cli COMMAND $<TARGET_FILE:test_cli>)
 set_tests_properties(cli PROPERTIES LABELS cli)
 
@@ -149,7 +150,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
   integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset fog polygon-offset-modes polygon-offset-depths)
+  polygon-offset fog polygon-offset-modes polygon-offset-depths phong-lists)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -213,10 +214,10 @@ add_dependencies(test_set ${LIGHTLAB_SET_TARGETS} ${set_demo_names} ${LIGHTLAB_T
 add_test(NAME cli.set COMMAND $<TARGET_FILE:test_set>)
 set_tests_properties(cli.set PROPERTIES LABELS cli COST 15)
 
-# --- --shading phong on the reference -------------------------------------------
+# --- --shading phong: the highlight on each backend, and GL's own where Phong does not apply ---
 add_executable(test_shading test_shading.cpp)
 target_link_libraries(test_shading PRIVATE lltest_support GTest::gtest_main)
-add_dependencies(test_shading materials flat-smooth)
+add_dependencies(test_shading materials flat-smooth lines-points unlit-constant)
 add_test(NAME cli.shading COMMAND $<TARGET_FILE:test_shading>)
 set_tests_properties(cli.shading PROPERTIES LABELS cli)
 
@@ -275,6 +276,27 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
     add_test(NAME conformance.${p}.${backend}-${driver}
              COMMAND $<TARGET_FILE:test_conformance> ${p} ${backend} ${driver})
     set_tests_properties(conformance.${p}.${backend}-${driver} PROPERTIES LABELS conformance)
+  endforeach()
+endforeach()
+# --shading phong: Mesa's per-pixel shading (lightlab's GLSL program) against
+# the reference's, every program on llvmpipe through osmesa and egl; on
+# softpipe the demos and the programs whose lighting terms the shader has
+# beyond them (bounds and reasons: test_conformance.cpp's kPhongExpected).
+set(LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS ${demo_names} ${figure_programs} local-viewer two-sided normalize-scale
+    spot-cutoffs colored-lights color-material separate-specular fog clip-plane list-quadrics teapots phong-lists)
+foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS} ${figure_programs})
+  if(p STREQUAL "gl-errors")
+    continue()
+  endif()
+  set(configs osmesa-llvmpipe egl-llvmpipe)
+  if(p IN_LIST LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS)
+    list(APPEND configs osmesa-softpipe)
+  endif()
+  foreach(config IN LISTS configs)
+    string(REPLACE "-" ";" backend_driver ${config})
+    add_test(NAME conformance.phong.${p}.${config}
+             COMMAND $<TARGET_FILE:test_conformance> phong ${p} ${backend_driver})
+    set_tests_properties(conformance.phong.${p}.${config} PROPERTIES LABELS conformance)
   endforeach()
 endforeach()
 foreach(backend osmesa egl)
@@ -367,6 +389,11 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
            COMMAND ${XVFB_PANEL} ${CMAKE_CURRENT_SOURCE_DIR}/window-panel.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${CMAKE_BINARY_DIR}/test-output/window-panel)
   set_tests_properties(window.panel PROPERTIES LABELS demo)
+  # --shading phong in a window: the GLSL program through GLFW's loader, the
+  # reference's pixels (as on osmesa and egl).
+  lightlab_xvfb(XVFB_PHONG)
+  add_test(NAME window.phong COMMAND ${XVFB_PHONG} $<TARGET_FILE:test_conformance> phong materials glfw llvmpipe)
+  set_tests_properties(window.phong PROPERTIES LABELS demo)
   lightlab_xvfb(XVFB_WARNINGS)
   add_test(NAME window.warnings
            COMMAND ${XVFB_WARNINGS} ${CMAKE_CURRENT_SOURCE_DIR}/window-warnings.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
@@ -443,6 +470,15 @@ set_tests_properties(fuzz.seeds-1-300 PROPERTIES LABELS fuzz COST 40)
 add_test(NAME fuzz.errors-1-300
          COMMAND $<TARGET_FILE:lightlab-fuzz> --errors --seeds 1-300 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-errors)
 set_tests_properties(fuzz.errors-1-300 PROPERTIES LABELS fuzz COST 40)
+# The same random programs under --shading phong (Mesa's GLSL program against
+# light_vertex per fragment): seeds 1-100 must all give the reference's
+# pixels (about 15 s). Of seeds 1-300, 3 differ, all known: 182 and 205 draw
+# one face filled and the other as lines or points (the lines shaded per
+# fragment on Mesa: 41 and 4 pixels), 199 one pixel by 1 LSB (a sum within
+# an ulp of a half-integer).
+add_test(NAME fuzz.phong-seeds-1-100
+         COMMAND $<TARGET_FILE:lightlab-fuzz> --shading phong --seeds 1-100 --out ${CMAKE_BINARY_DIR}/test-output/fuzz-phong)
+set_tests_properties(fuzz.phong-seeds-1-100 PROPERTIES LABELS fuzz COST 15)
 # The fuzzer can fail: against --reference spec (no Mesa quirks) seeds 1-20
 # must differ somewhere (measured: 2 of them, seeds 1 and 12, shrunk to 3 and
 # 2 calls: a glMaterial before glEnable(GL_COLOR_MATERIAL), a glLightf of a
