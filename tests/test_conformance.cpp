@@ -244,6 +244,12 @@ const Expected kPhongExpected[] = {
      "pixels of the cut surfaces (as without Phong)"},
     {"list-quadrics", "osmesa-softpipe", 10, 225,
      "10 edge pixels that softpipe's edge rule gives to the neighbouring quadric or the floor (as without Phong)"},
+    {"facets", "osmesa-softpipe", 2, 102,
+     "2 edge pixels that softpipe's edge rule gives to the neighbouring flat face (as without Phong: GL_FLAT "
+     "is not Phong-shaded)"},
+    {"mesh-shading", "osmesa-softpipe", 3920, 204,
+     "the wire sphere's lines cover other pixels on softpipe (see lines-points), and edge pixels of the flat "
+     "and the smooth sphere go to the neighbouring triangle (as without Phong: 3924 pixels)"},
     {"phong-lists", "osmesa-softpipe", 864, 204,
      "the wire spheres' lines cover other pixels on softpipe (see lines-points), its edge rule moves rim pixels "
      "of the solid ones, and 1 LSB near half-integers (as without Phong: 860 pixels)"},
