@@ -62,7 +62,7 @@ struct Figure {
     std::string rows, cols, title, size = "900x900", cell = "240x240", backend;
     std::string plot, values;  // a plot (plots.h) and its curves' parameters
     std::string diagram, pixel;  // a diagram (diagrams.h), and the pixel "X,Y" it is drawn from
-    std::string shading;         // --shading (phong: on the reference)
+    std::string shading;         // --shading (phong: per-pixel lighting)
     std::string aspect;          // --aspect (pad: a square render, padded to size)
     int profile = -1;            // a program's figure: the row whose values are plotted under it
     std::vector<std::string> sets;
