@@ -64,6 +64,7 @@
 // (edge pixels, per-quad interpolation: 1 LSB), and its own exp2 and log2.
 
 #include "runtime.h"
+#include "../reference/pipeline.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -728,29 +729,12 @@ void after_lists(const std::vector<GLuint> &names) {
     }
 }
 
-// glCallLists' names: GL 2.1 §5.4, each offset by glListBase.
+// glCallLists' names: GL 2.1 §5.4 (the reference's reading), each offset by
+// glListBase.
 std::vector<GLuint> list_names(GLsizei n, GLenum type, const void *lists) {
-    std::vector<GLuint> out;
-    if (n <= 0 || !lists) return out;
+    std::vector<GLuint> out = ref::call_lists_names(n, type, lists);
     const GLuint base = static_cast<GLuint>(integer(GL_LIST_BASE));
-    const auto *b = static_cast<const GLubyte *>(lists);
-    for (GLsizei i = 0; i < n; i++) {
-        GLuint v = 0;
-        switch (type) {
-            case GL_BYTE: v = static_cast<GLuint>(static_cast<const GLbyte *>(lists)[i]); break;
-            case GL_UNSIGNED_BYTE: v = b[i]; break;
-            case GL_SHORT: v = static_cast<GLuint>(static_cast<const GLshort *>(lists)[i]); break;
-            case GL_UNSIGNED_SHORT: v = static_cast<const GLushort *>(lists)[i]; break;
-            case GL_INT: v = static_cast<GLuint>(static_cast<const GLint *>(lists)[i]); break;
-            case GL_UNSIGNED_INT: v = static_cast<const GLuint *>(lists)[i]; break;
-            case GL_FLOAT: v = static_cast<GLuint>(static_cast<const GLfloat *>(lists)[i]); break;
-            case GL_2_BYTES: v = b[2 * i] * 256u + b[2 * i + 1]; break;
-            case GL_3_BYTES: v = (b[3 * i] * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; break;
-            case GL_4_BYTES: v = ((b[4 * i] * 256u + b[4 * i + 1]) * 256u + b[4 * i + 2]) * 256u + b[4 * i + 3]; break;
-            default: return {};  // GL_INVALID_ENUM: GL draws nothing
-        }
-        out.push_back(v + base);
-    }
+    for (GLuint &name : out) name += base;
     return out;
 }
 

@@ -59,28 +59,6 @@ bool valid_list_type(GLenum type) {
     }
 }
 
-// glCallLists' n names of a valid `type`, before the list base is added.
-std::vector<GLuint> list_names(GLsizei n, GLenum type, const GLvoid *lists) {
-    std::vector<GLuint> out;
-    const auto *b = static_cast<const GLubyte *>(lists);
-    for (GLsizei i = 0; i < n; i++) {
-        GLuint v;
-        switch (type) {
-        case GL_BYTE: v = static_cast<GLuint>(static_cast<const GLbyte *>(lists)[i]); break;
-        case GL_UNSIGNED_BYTE: v = b[i]; break;
-        case GL_SHORT: v = static_cast<GLuint>(static_cast<const GLshort *>(lists)[i]); break;
-        case GL_UNSIGNED_SHORT: v = static_cast<const GLushort *>(lists)[i]; break;
-        case GL_INT: v = static_cast<GLuint>(static_cast<const GLint *>(lists)[i]); break;
-        case GL_UNSIGNED_INT: v = static_cast<const GLuint *>(lists)[i]; break;
-        case GL_FLOAT: v = static_cast<GLuint>(static_cast<const GLfloat *>(lists)[i]); break;
-        case GL_2_BYTES: v = b[2 * i] * 256u + b[2 * i + 1]; break;
-        case GL_3_BYTES: v = (b[3 * i] * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; break;
-        default: v = ((b[4 * i] * 256u + b[4 * i + 1]) * 256u + b[4 * i + 2]) * 256u + b[4 * i + 3]; break;  // GL_4_BYTES
-        }
-        out.push_back(v);
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -114,6 +92,31 @@ size_t pointer_elements(std::string_view n, GLenum pname) {
         for (size_t i = n.size(); i-- > 0;)
             if (std::isdigit(static_cast<unsigned char>(n[i]))) return static_cast<size_t>(n[i] - '0');
     return 0;
+}
+
+// glCallLists' names (pipeline.h).
+std::vector<GLuint> call_lists_names(GLsizei n, GLenum type, const GLvoid *lists) {
+    std::vector<GLuint> out;
+    if (n <= 0 || !lists) return out;
+    const auto *b = static_cast<const GLubyte *>(lists);
+    for (GLsizei i = 0; i < n; i++) {
+        GLuint v;
+        switch (type) {
+        case GL_BYTE: v = static_cast<GLuint>(static_cast<const GLbyte *>(lists)[i]); break;
+        case GL_UNSIGNED_BYTE: v = b[i]; break;
+        case GL_SHORT: v = static_cast<GLuint>(static_cast<const GLshort *>(lists)[i]); break;
+        case GL_UNSIGNED_SHORT: v = static_cast<const GLushort *>(lists)[i]; break;
+        case GL_INT: v = static_cast<GLuint>(static_cast<const GLint *>(lists)[i]); break;
+        case GL_UNSIGNED_INT: v = static_cast<const GLuint *>(lists)[i]; break;
+        case GL_FLOAT: v = static_cast<GLuint>(static_cast<const GLfloat *>(lists)[i]); break;
+        case GL_2_BYTES: v = b[2 * i] * 256u + b[2 * i + 1]; break;
+        case GL_3_BYTES: v = (b[3 * i] * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; break;
+        case GL_4_BYTES: v = ((b[4 * i] * 256u + b[4 * i + 1]) * 256u + b[4 * i + 2]) * 256u + b[4 * i + 3]; break;
+        default: return {};  // GL_INVALID_ENUM: GL calls nothing
+        }
+        out.push_back(v);
+    }
+    return out;
 }
 
 namespace detail {
@@ -187,7 +190,7 @@ void APIENTRY CallLists(GLsizei n, GLenum type, const GLvoid *lists) {
     if (n < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_list_type(type)) return set_error(c, GL_INVALID_ENUM);
     if (!lists) return;
-    for (GLuint name : list_names(n, type, lists)) execute(c, c.list_base + name);  // the base at each call
+    for (GLuint name : call_lists_names(n, type, lists)) execute(c, c.list_base + name);  // the base at each call
 }
 
 void APIENTRY ListBase(GLuint base) {
@@ -214,7 +217,7 @@ void APIENTRY Compiled<&CallLists>::call(GLsizei n, GLenum type, const GLvoid *l
     const bool only = compiled_only(current(), vertex_data, [&]() -> std::function<void()> {
         if (n < 0 || !lists || !valid_list_type(type))
             return [n, type] { CallLists(n, type, nullptr); };  // the same error (or nothing), at execution
-        return [names = list_names(n, type, lists)] { CallLists(static_cast<GLsizei>(names.size()), GL_UNSIGNED_INT, names.data()); };
+        return [names = call_lists_names(n, type, lists)] { CallLists(static_cast<GLsizei>(names.size()), GL_UNSIGNED_INT, names.data()); };
     });
     if (!only) CallLists(n, type, lists);
 }
