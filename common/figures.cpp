@@ -274,17 +274,7 @@ void run(std::vector<std::string> argv, const std::string &what, const std::stri
 
 std::string json(const std::string &s) { return ll::json_quoted(s); }
 
-std::string html(const std::string &s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
-}
+std::string html(const std::string &s) { return ll::html_escaped(s); }
 
 
 }  // namespace

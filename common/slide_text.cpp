@@ -93,18 +93,19 @@ void draw_slide_text(cairo_t *cr, const std::string &text, double x, double y, d
     }
 }
 
+std::string html_escaped(const std::string &text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '&') out += "&amp;";
+        else if (c == '<') out += "&lt;";
+        else if (c == '>') out += "&gt;";
+        else if (c == '"') out += "&quot;";
+        else out += c;
+    }
+    return out;
+}
+
 std::string slide_text_html(const std::string &text) {
-    auto escaped = [](const std::string &t) {
-        std::string out;
-        for (char c : t) {
-            if (c == '&') out += "&amp;";
-            else if (c == '<') out += "&lt;";
-            else if (c == '>') out += "&gt;";
-            else if (c == '"') out += "&quot;";
-            else out += c;
-        }
-        return out;
-    };
     std::string out, open;  // open: the marks of the tags open now
     auto tag = [](char mark, bool closing) {
         return std::string(closing ? "</" : "<") + (mark == '^' ? "sup>" : "sub>");
@@ -120,7 +121,7 @@ std::string slide_text_html(const std::string &text) {
             out += tag(r.marks[k], false);
             open += r.marks[k];
         }
-        out += escaped(r.text);
+        out += html_escaped(r.text);
     }
     while (!open.empty()) {
         out += tag(open.back(), true);

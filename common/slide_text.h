@@ -19,5 +19,7 @@ void draw_slide_text(cairo_t *cr, const std::string &text, double x, double y, d
 // The same text as HTML, escaped, its sub- and superscripts <sub> and <sup>
 // (lightlab-figures' gallery).
 std::string slide_text_html(const std::string &text);
+// `text` with HTML's &, <, > and " escaped.
+std::string html_escaped(const std::string &text);
 
 }  // namespace ll
