@@ -269,8 +269,7 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
       # The known gap: softpipe's image of it is not the same in the ASan
       # build as in the normal one (the same Mesa library; measured 478 and
       # 1502 differing pixels), so it depends on memory GL never wrote, and
-      # no bound can hold. The osmesa llvmpipe run is the same in both builds;
-      # the egl one is not, and ci/test-sanitize leaves it out.
+      # no bound can hold. The llvmpipe runs are the same in both builds.
       continue()
     endif()
     add_test(NAME conformance.${p}.${backend}-${driver}
