@@ -265,13 +265,6 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
   foreach(config "osmesa;llvmpipe" "osmesa;softpipe" "egl;llvmpipe")
     list(GET config 0 backend)
     list(GET config 1 driver)
-    if(p STREQUAL "two-sided-color-material" AND driver STREQUAL "softpipe")
-      # The known gap: softpipe's image of it is not the same in the ASan
-      # build as in the normal one (the same Mesa library; measured 478 and
-      # 1502 differing pixels), so it depends on memory GL never wrote, and
-      # no bound can hold. The llvmpipe runs are the same in both builds.
-      continue()
-    endif()
     add_test(NAME conformance.${p}.${backend}-${driver}
              COMMAND $<TARGET_FILE:test_conformance> ${p} ${backend} ${driver})
     set_tests_properties(conformance.${p}.${backend}-${driver} PROPERTIES LABELS conformance)

@@ -52,6 +52,7 @@ const Expected kExpected[] = {
     "10000 seeds; see the program's header)"
     {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
+    {"two-sided-color-material", "osmesa-softpipe", 478, 231, TWO_SIDED_GAP " (softpipe too, the same 478 pixels)"},
 #define POLYHEDRA_GAP                                                                                          \
     "one pixel of the lit icosahedron (532,89), where the reference's green is 169.500015/255 and rounds up: "  \
     "llvmpipe's is a hair under the half and rounds down, the kind of 1-ulp lighting difference random "        \

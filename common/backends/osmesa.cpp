@@ -88,7 +88,7 @@ public:
         // the reference starts: depth 1, stencil 0.
         using ClearFn = void(APIENTRY *)(GLbitfield);
         if (auto clear = reinterpret_cast<ClearFn>(get_proc("glClear")))
-            clear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         fill_gl_table("osmesa", [&](const char *n) {
             return reinterpret_cast<void *>(get_proc(n));
         });

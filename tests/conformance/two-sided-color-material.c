@@ -9,10 +9,11 @@
  * 114), which is GL 2.1 §2.14.3's value (0.04 + d_cm * 1.31 per channel,
  * the normal unnormalised by the projective modelview); in seed 4577 Mesa
  * writes (33, 255, 255) for the reference's (33, 2, 11). No lighting of
- * these inputs gives 255 there, and softpipe's image of this program
- * changes between two builds of lightlab with the same Mesa library (478
- * and 1502 differing pixels): Mesa reads vertex data GL never wrote. The
- * reference keeps GL's value. Of seeds 1-10000, all but one of the
+ * these inputs gives 255 there. (softpipe's image of it once changed
+ * between two builds of lightlab, 478 and 1502 differing pixels: this
+ * program never clears, and Mesa left a new framebuffer as the allocator
+ * gave it; the backends clear it now, and both builds give 478 on
+ * llvmpipe and softpipe.) The reference keeps GL's value. Of seeds 1-10000, all but one of the
  * differing seeds combine these three (see README: Differential fuzzing).
  * tests/test_conformance.cpp holds the bound this program differs by
  * today: more fails, and a Mesa that fixes it shows as fewer pixels in the
