@@ -734,6 +734,41 @@ void transparency_blend(cairo_t *cr) {
     }
 }
 
+// Transparent and translucent: the same slab, light through it unbent in
+// one and scattered in all directions in the other (the lobe ∝ cos, as a
+// Lambertian surface reflects).
+void transparent_translucent(cairo_t *cr) {
+    page(cr, "Superfícies transparentes e translúcidas",
+         {"Transparentes (vidro): a luz atravessa sem se espalhar e os objetos de trás são vistos nítidos. "
+          "Translúcidos (plástico): a luz é transmitida e difundida em todas as direções, e o que está atrás "
+          "só se vê borrado.",
+          "GL faz o primeiro com blending (I = (1 − k_t)·I_refl + k_t·I_trans); o segundo, fixed-function GL não faz."});
+    for (int panel = 0; panel < 2; panel++) {
+        const Frame f{cr, 240 + 430.0 * panel, 300, 1};
+        cairo_set_source_rgba(cr, panel == 0 ? 0.75 : 0.92, panel == 0 ? 0.88 : 0.9, panel == 0 ? 0.98 : 0.85,
+                              panel == 0 ? 0.8 : 1.0);
+        const dvec2 corner = f.at({-160, 30});
+        cairo_rectangle(cr, corner.x, corner.y, 320, 60);
+        cairo_fill(cr);
+        line(f, {-160, 30}, {160, 30}, kInk, 2);
+        line(f, {-160, -30}, {160, -30}, kInk, 2);
+        label(f, panel == 0 ? "(a) transparente" : "(b) translúcido", {0, 220}, 17);
+        for (int k = -2; k <= 2; k++) {
+            const double x = 50.0 * k;
+            arrow(f, {x, 190}, {x, 32}, kToLight, "", 1.8);
+            if (panel == 0) {
+                arrow(f, {x, -32}, {x, -150}, kToLight, "", 1.8);
+            } else {
+                // Out of each point, rays in every direction, ∝ cos from the normal.
+                for (int j = -3; j <= 3; j++) {
+                    const double a = 22.5 * j, len = 70 * std::cos(rad(a));
+                    arrow(f, {x, -32}, dvec2(x, -32) + polar(-90 + a, len), {0.85, 0.6, 0.3}, "", 1.1);
+                }
+            }
+        }
+    }
+}
+
 // A profile of a curved surface (an arc) approximated by segments: the
 // polygons' normals N_k and the averaged vertex normals N_V.
 void gouraud_normals(cairo_t *cr) {
@@ -860,6 +895,7 @@ const std::map<std::string, Kind> &kinds() {
         {"refraction", {false, refraction, nullptr}},
         {"refraction-slab", {false, refraction_slab, nullptr}},
         {"transparency-blend", {false, transparency_blend, nullptr}},
+        {"transparent-translucent", {false, transparent_translucent, nullptr}},
         {"gouraud-normals", {false, gouraud_normals, nullptr}},
         {"gouraud-scanline", {false, gouraud_scanline, nullptr}},
         {"phong-normals", {false, phong_normals, nullptr}},

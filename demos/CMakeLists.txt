@@ -16,7 +16,7 @@ lightlab_figure_list(figures.txt)
 # Programs drawn for the lecture's figures where no slide program fits
 # (demos/figures.txt): built like the demos and checked against the
 # reference like them (tests/CMakeLists.txt), but no slide's own program.
-foreach(p spot-floor facets mesh-shading mach-bands)
+foreach(p spot-floor facets mesh-shading mach-bands combined-terms)
   add_executable(${p} figure-programs/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime)
   set_property(GLOBAL APPEND PROPERTY LIGHTLAB_FIGURE_PROGRAM_NAMES ${p})

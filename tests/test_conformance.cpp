@@ -115,6 +115,9 @@ const Expected kExpected[] = {
     {"facets", "osmesa-softpipe", 2, 102,
      "2 edge pixels that softpipe's edge rule gives to the neighbouring flat face (a different constant "
      "colour: 102 LSB)"},
+    {"combined-terms", "osmesa-softpipe", 5043, 179,
+     "the wire sphere's lines cover other pixels on softpipe (see lines-points; line against background), "
+     "and a few edge pixels of the lit spheres go to the neighbouring triangle"},
     {"mesh-shading", "osmesa-softpipe", 3924, 204,
      "the wire sphere's lines cover other pixels on softpipe (see lines-points; line against background), "
      "and a few edge pixels of the flat sphere go to the neighbouring triangle"},
@@ -189,6 +192,10 @@ const Expected kExpected[] = {
     "3 pixels of lit faces whose 255·c lies within an ulp of a half-integer: the reference's sum is a hair "  \
     "over (polyhedra (335,90): green 143.500015) and the shader's a hair under, 1 LSB; not traced to one "   \
     "operation (the fixed-function path has one such pixel in polyhedra)"
+#define PHONG_OBJECT_SPACE                                                                                      \
+    "4 highlight pixels, 1 LSB: the reference lights these spheres in object coordinates, as Mesa's fixed "   \
+    "function does for a distant light under a rotating modelview (transform.cpp), and the shader lights in " \
+    "eye coordinates: the same equation, rounded in other coordinates"
 #define PHONG_MATERIAL_IN_BEGIN                                                                                 \
     "the lit triangle of list 21 sets glMaterial between its vertices: GLSL has no per-vertex material, so "   \
     "the shader lights it with the material Mesa holds at the draw (gl_FrontMaterial) and the reference with " \
@@ -208,6 +215,8 @@ const Expected kPhongExpected[] = {
     {"polyhedra", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
     {"clip-plane", "osmesa-llvmpipe", 3, 1, PHONG_HALF_ULP},
     {"clip-plane", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
+    {"combined-terms", "osmesa-llvmpipe", 4, 1, PHONG_OBJECT_SPACE},
+    {"combined-terms", "egl-llvmpipe", 4, 1, PHONG_OBJECT_SPACE},
     {"display-lists", "osmesa-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
     {"display-lists", "egl-llvmpipe", 1452, 178, PHONG_MATERIAL_IN_BEGIN},
     {"polygon-offset-modes", "osmesa-llvmpipe", 66, 7, PHONG_HALF_FILLED},
@@ -248,6 +257,9 @@ const Expected kPhongExpected[] = {
     {"facets", "osmesa-softpipe", 2, 102,
      "2 edge pixels that softpipe's edge rule gives to the neighbouring flat face (as without Phong: GL_FLAT "
      "is not Phong-shaded)"},
+    {"combined-terms", "osmesa-softpipe", 5038, 179,
+     "the wire sphere's lines cover other pixels on softpipe (see lines-points), and edge pixels of the lit "
+     "spheres go to the neighbouring triangle (as without Phong: 5043 pixels)"},
     {"mesh-shading", "osmesa-softpipe", 3920, 204,
      "the wire sphere's lines cover other pixels on softpipe (see lines-points), and edge pixels of the flat "
      "and the smooth sphere go to the neighbouring triangle (as without Phong: 3924 pixels)"},
