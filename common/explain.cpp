@@ -90,7 +90,9 @@ Exact exact_face(const ref::FaceTerms &f, const glm::dvec3 &V, const glm::dvec3 
                          ? std::pow(std::max(c, 0.0), static_cast<double>(t.spot_exponent))
                          : 0.0;
         }
-        const glm::dvec3 eye_dir = f.local_viewer ? glm::normalize(-V) : glm::dvec3(0, 0, 1);
+        // Not local: eye z in the lighting space ((0, 0, 1) in eye
+        // coordinates; in object coordinates the modelview's third row).
+        const glm::dvec3 eye_dir = f.local_viewer ? glm::normalize(-V) : glm::normalize(d3(f.eye_direction));
         const glm::dvec3 h = glm::normalize(vp + eye_dir);
         x.half = h;
         x.to_light = vp;

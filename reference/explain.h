@@ -51,6 +51,9 @@ struct FaceTerms {
     float material_ambient[3] = {}, material_diffuse[3] = {}, material_specular[3] = {}, shininess = 0;
     float light_model_ambient[3] = {};  // a_cs
     bool local_viewer = false;
+    // The viewer's direction when it is not local: eye z, (0, 0, 1) in eye
+    // coordinates, M's third row in object coordinates (transform.cpp eye_z).
+    float eye_direction[3] = {0, 0, 1};
 };
 
 struct VertexRecord {

@@ -41,6 +41,7 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
         terms->lights.clear();
         terms->separate = separate;
         terms->local_viewer = ctx.light_model_local_viewer;
+        for (int k = 0; k < 3; k++) terms->eye_direction[k] = d.eye_z[k];
         terms->shininess = m.shininess;
         for (int k = 0; k < 3; k++) terms->light_model_ambient[k] = ctx.light_model_ambient[k];
         for (int k = 0; k < 3; k++) {

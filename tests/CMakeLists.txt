@@ -246,6 +246,12 @@ foreach(name ${demo_names})
   add_test(NAME explain.${name} COMMAND $<TARGET_FILE:test_explain> ${name})
   set_tests_properties(explain.${name} PROPERTIES LABELS demo)
 endforeach()
+# combined-terms (a figure's program) lights in object coordinates: a
+# distant light under a rotated modelview, where the exact column's viewer
+# direction is the modelview's third row, not (0, 0, 1).
+add_dependencies(test_explain combined-terms)
+add_test(NAME explain.combined-terms COMMAND $<TARGET_FILE:test_explain> combined-terms)
+set_tests_properties(explain.combined-terms PROPERTIES LABELS demo)
 # The same checks on fewer pixels, labelled cli so that ci/test-sanitize runs
 # --explain's code under AddressSanitizer and UndefinedBehaviorSanitizer.
 add_test(NAME cli.explain COMMAND $<TARGET_FILE:test_explain> transparency 2)

@@ -12,7 +12,9 @@
 //     reference image's pixel;
 //  4. on Mesa, `mesa.value` is Mesa's own image's pixel and `mesa.equal`
 //     says whether it is the reference's;
-//  5. the vectors at the pixel (at_pixel, what lightlab-figures' diagrams
+//  5. each lit vertex's exact colour (the same equation in double) is its
+//     colour within the rounding (kExactTolerance);
+//  6. the vectors at the pixel (at_pixel, what lightlab-figures' diagrams
 //     are drawn from) are what their definitions make them (check_at_pixel).
 // Tolerances: the reference sums the terms in float, in Mesa's order; the
 // test sums the printed values (6 significant digits) in double: 2e-5 for
@@ -35,6 +37,12 @@ std::string g_demo;
 size_t g_random_pixels = 20;  // the second argument, when given (cli.explain: fewer, under the sanitizers)
 constexpr double kTermTolerance = 2e-5;
 constexpr double kWeightTolerance = 2e-5;
+// The exact column (the equation in double, std::pow) against the
+// reference's floats (llvmpipe's pow polynomial): measured at most 4e-6 over
+// the demos and the figure programs; 1e-4 leaves room, and still catches a
+// wrong vector (object-space lighting with the eye's (0, 0, 1) moved a blue
+// highlight by 0.37).
+constexpr double kExactTolerance = 1e-4;
 
 void check_vertex(const lltest::Json &v) {
     if (!v.has("terms") || v["terms"].kind == lltest::Json::Null) return;  // unlit, or made by the clipper
@@ -47,6 +55,8 @@ void check_vertex(const lltest::Json &v) {
         EXPECT_NEAR(sum, v["sum"].num(k), kTermTolerance) << "channel " << k << ": the terms do not add up";
         EXPECT_NEAR(std::fmin(1.0, std::fmax(0.0, sum)), v["colour"].num(k), kTermTolerance)
             << "channel " << k << ": the clamped sum is not the colour";
+        EXPECT_NEAR(v["exact_colour"].num(k), v["colour"].num(k), kExactTolerance)
+            << "channel " << k << ": the exact equation is not the reference's colour";
     }
 }
 
