@@ -77,6 +77,10 @@ void fill_gl_table(const std::string &backend,
     load_shader_entries(backend, loader);
 }
 
+void clear_new_framebuffer() {
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 void set_gl_table(const GlTable &table) { gl = table; }
 
 // ---- what the exported functions note before they call the table

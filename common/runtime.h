@@ -184,6 +184,16 @@ const std::vector<const char *> &gl_entry_names();
 // entry is never a silent no-op.
 void fill_gl_table(const std::string &backend,
                    const std::function<void *(const char *)> &loader);
+// A new framebuffer's contents are undefined, and Mesa leaves them as its
+// allocator gave them (gallium's OSMesa draws into a renderbuffer of its
+// own, then copies it into the backend's buffer), so a program that never
+// clears would get other pixels from run to run: under ASan's allocator the
+// first 4096 bytes are 0xbe. The osmesa and egl backends call this right
+// after fill_gl_table, before the program's first call: Mesa's own glClear
+// (the table's entry, not the program's glClear) with GL's initial clear
+// values, so the frame starts where the reference's starts: colour 0,
+// depth 1, stencil 0.
+void clear_new_framebuffer();
 
 // Installs an already-built table (the reference backend, test recorders).
 void set_gl_table(const GlTable &table);
@@ -233,6 +243,9 @@ std::string usage_text();
 double parse_number(const std::string &opt, const std::string &text, double lo, double hi);
 // The same for a whole number.
 int parse_whole_number(const std::string &opt, const std::string &text, int lo, int hi);
+// Two whole numbers joined by `sep`: "900x900" (sizes), "450,609" (pixels);
+// digits only (no sign, space or suffix), at most `digits` each.
+bool parse_pair(const std::string &s, char sep, size_t digits, int *a, int *b);
 
 // --output with a frame number ("frame-%03d.png"): every frame to its own
 // file. frame_file() puts frame k's number in; a path without one is itself.

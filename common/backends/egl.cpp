@@ -163,18 +163,9 @@ public:
             throw Error(kRuntimeFailure, "--backend egl: eglCreateContext failed");
         if (!make_current_(dpy_, surface, surface, ctx))
             throw Error(kRuntimeFailure, "--backend egl: eglMakeCurrent failed");
-        // A new pbuffer's contents are undefined (EGL leaves them so), and Mesa
-        // leaves them as its allocator gave them: a program that never
-        // clears would get other pixels from run to run (under ASan's
-        // allocator its first 4096 bytes are 0xbe). Cleared here with GL's
-        // initial clear values, before the program's first call and through
-        // Mesa's own entry (not the program's table), it starts where the
-        // reference and osmesa start: colour 0, depth 1, stencil 0.
-        using ClearFn = void(APIENTRY *)(GLbitfield);
-        if (auto clear = reinterpret_cast<ClearFn>(get_proc("glClear")))
-            clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 
         fill_gl_table("egl", [&](const char *n) { return reinterpret_cast<void *>(get_proc(n)); });
+        clear_new_framebuffer();
     }
 
 private:

@@ -81,17 +81,10 @@ public:
         if (!make_current(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
             throw Error(kRuntimeFailure, "--backend osmesa: OSMesaMakeCurrent failed for " +
                                              std::to_string(width_) + "x" + std::to_string(height_));
-        // The colour buffer is ours, zeroed; the depth and stencil buffers
-        // are Mesa's, as its allocator gave them. Cleared with GL's initial
-        // clear values before the program's first call (egl.cpp does the
-        // same for its pbuffer), a program that never clears starts where
-        // the reference starts: depth 1, stencil 0.
-        using ClearFn = void(APIENTRY *)(GLbitfield);
-        if (auto clear = reinterpret_cast<ClearFn>(get_proc("glClear")))
-            clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         fill_gl_table("osmesa", [&](const char *n) {
             return reinterpret_cast<void *>(get_proc(n));
         });
+        clear_new_framebuffer();
     }
 
 private:
