@@ -121,8 +121,7 @@ std::vector<Figure> read_list(const std::string &path) {
         else if (key == "diagram") f.diagram = value;
         else if (key == "pixel") {
             int x = -1, y = -1;
-            char end = 0;
-            if (std::sscanf(value.c_str(), "%d,%d%c", &x, &y, &end) != 2 || x < 0 || y < 0)
+            if (!ll::parse_pair(value, ',', 6, &x, &y))
                 bad("pixel = X,Y: two whole numbers, image coordinates (the top row is 0), not '" + value + "'");
             f.pixel = value;
         } else if (key == "shading") {
@@ -217,7 +216,7 @@ std::vector<std::string> command(const Figure &f, const std::string &out, std::s
     if (f.kind == "program") {
         int w = 0, h = 0;
         std::string size = f.size;
-        if (supersample > 1 && std::sscanf(f.size.c_str(), "%dx%d", &w, &h) == 2)
+        if (supersample > 1 && ll::parse_pair(f.size, 'x', 9, &w, &h))
             size = std::to_string(w * supersample) + "x" + std::to_string(h * supersample);
         c = {f.program, "--backend", backend, "--size", size, "--quiet"};
         if (!f.shading.empty()) c.insert(c.end(), {"--shading", f.shading});
@@ -304,8 +303,7 @@ int main(int argc, char **argv) {
             } else if (a == "--size" || a == "--cell") {
                 const std::string v = value();
                 int w = 0, h = 0;
-                char end = 0;
-                if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &end) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+                if (!ll::parse_pair(v, 'x', 9, &w, &h) || w < 1 || h < 1 || w > 16384 || h > 16384)
                     throw Error(kUsageError, a + " " + v + ": not WxH with sizes from 1 to 16384 (e.g. 1200x1200)");
                 (a == "--size" ? size : cell) = v;
                 options += " " + a + " " + v;
@@ -396,7 +394,7 @@ int main(int argc, char **argv) {
                 // The pixel's explanation, in hidden files beside the figure.
                 const std::string render = out + "/." + f.name + ".render.png";
                 ll::DiagramPixel px{f.program, render, render + ".json", -1, -1};
-                std::sscanf(f.pixel.c_str(), "%d,%d", &px.x, &px.y);
+                ll::parse_pair(f.pixel, ',', 6, &px.x, &px.y);  // read_list checked it
                 try {
                     run(command(f, render, backend, 1), what, "/dev/null");
                     for (const std::string &ext : formats) ll::draw_diagram(f.diagram, px, out + "/" + f.name + ext, what);

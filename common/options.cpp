@@ -21,21 +21,20 @@ std::string join(const std::vector<std::string> &v, const char *sep) {
     return out;
 }
 
-// "900x900" -> 900, 900. Digits only: no sign, no spaces, no suffix.
-bool parse_size(const std::string &s, int *w, int *h) {
-    const size_t x = s.find('x');
-    if (x == std::string::npos || x == 0 || x + 1 == s.size()) return false;
-    auto number = [](const std::string &t, int *out) {
-        if (t.empty() || t.size() > 9) return false;
+}  // namespace
+
+bool parse_pair(const std::string &s, char sep, size_t digits, int *a, int *b) {
+    const size_t at = s.find(sep);
+    if (at == std::string::npos) return false;
+    auto number = [digits](const std::string &t, int *out) {
+        if (t.empty() || t.size() > digits) return false;
         for (char c : t)
             if (c < '0' || c > '9') return false;
         *out = std::atoi(t.c_str());
         return true;
     };
-    return number(s.substr(0, x), w) && number(s.substr(x + 1), h);
+    return number(s.substr(0, at), a) && number(s.substr(at + 1), b);
 }
-
-}  // namespace
 
 const std::string &program_name() { return g_program; }
 
@@ -203,7 +202,7 @@ Options parse_options(int *argcp, char **argv) {
         } else if (key == "--size") {
             take_value();
             int w = 0, h = 0;
-            if (!parse_size(value, &w, &h))
+            if (!parse_pair(value, 'x', 9, &w, &h))
                 throw Error(kUsageError, "--size " + value +
                                              ": not of the form WxH with positive whole numbers "
                                              "(e.g. --size 900x900)");
@@ -248,18 +247,11 @@ Options parse_options(int *argcp, char **argv) {
             o.reference = value;
         } else if (key == "--explain") {
             take_value();
-            const size_t comma = value.find(',');
-            auto whole = [](const std::string &t) {
-                if (t.empty() || t.size() > 6) return false;
-                for (char c : t)
-                    if (c < '0' || c > '9') return false;
-                return true;
-            };
-            if (comma == std::string::npos || !whole(value.substr(0, comma)) || !whole(value.substr(comma + 1)))
+            if (!parse_pair(value, ',', 6, &o.explain_x, &o.explain_y)) {
+                o.explain_x = o.explain_y = -1;
                 throw Error(kUsageError, "--explain " + value + ": not X,Y in image coordinates (whole numbers, "
                                          "the top row is 0; e.g. --explain 450,609)");
-            o.explain_x = std::atoi(value.substr(0, comma).c_str());
-            o.explain_y = std::atoi(value.substr(comma + 1).c_str());
+            }
         } else if (key == "--shading") {
             take_value();
             if (value != "gouraud" && value != "phong")

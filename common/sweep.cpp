@@ -165,7 +165,7 @@ int main(int argc, char **argv) {
                     throw Error(kUsageError, "--backend " + backend + ": one of osmesa, egl, reference");
             } else if (a == "--cell") {
                 const std::string v = value();
-                if (std::sscanf(v.c_str(), "%dx%d", &cw, &ch) != 2 || cw < 1 || ch < 1 || cw > 4096 || ch > 4096)
+                if (!ll::parse_pair(v, 'x', 9, &cw, &ch) || cw < 1 || ch < 1 || cw > 4096 || ch > 4096)
                     throw Error(kUsageError, "--cell " + v + ": not WxH with sizes from 1 to 4096 (e.g. 300x300)");
             } else if (a == "--supersample") {
                 supersample = ll::parse_whole_number(a, value(), 1, 8);
