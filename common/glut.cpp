@@ -363,7 +363,6 @@ void glutInit(int *argcp, char **argv) {
         for (const std::string &text : g.options.sets)
             for (const Setting &s : parse_setting(text)) settings.push_back(s);
         set_overrides(settings);
-        ref::set_follow_mesa(g.options.reference == "mesa");
         ref::set_phong_shading(g.options.shading == "phong");
         if (!g.options.output.empty()) check_output_path(frame_file(g.options.output, 0));
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
@@ -432,6 +431,8 @@ int glutCreateWindow(const char *title) {
                 g.explain_temp_output = path;
             }
         }
+        std::string reference_target;  // --info's line: which Mesa's quirks the reference copies
+        if (name == "reference") reference_target = resolve_reference_target(g.options.reference, g.options.quiet);
         backend->create(r);
         g.backend = std::move(backend);
         // --shading phong off the reference: lightlab's GLSL program (phong_glsl.cpp).
@@ -458,6 +459,15 @@ int glutCreateWindow(const char *title) {
             std::fprintf(stderr, "%s: GL_VENDOR: %s\n", program_name().c_str(), str(GL_VENDOR));
             std::fprintf(stderr, "%s: GL_RENDERER: %s\n", program_name().c_str(), str(GL_RENDERER));
             std::fprintf(stderr, "%s: GL_VERSION: %s\n", program_name().c_str(), str(GL_VERSION));
+            if (name == "reference") {
+                std::fprintf(stderr, "%s: quirks: %s (--reference %s)\n", program_name().c_str(),
+                             reference_target.c_str(), g.options.reference.c_str());
+            } else {
+                bool measured = false;
+                const std::string set = quirk_set_for(str(GL_VERSION), &measured);
+                std::fprintf(stderr, "%s: quirks: the reference copies %s for this Mesa%s\n", program_name().c_str(),
+                             set.c_str(), measured ? "" : " (not a measured release: the newest measured one's)");
+            }
             if (g.options.shading == "phong")
                 std::fprintf(stderr, "%s: --shading phong: %s\n", program_name().c_str(),
                              name == "reference" ? "the reference's per-fragment light_vertex"

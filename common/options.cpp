@@ -1,6 +1,8 @@
 // lightlab's command-line options, taken out of argv by glutInit.
 #include "runtime.h"
 
+#include "../reference/quirks.h"
+
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -113,9 +115,10 @@ std::string usage_text() {
            "  --fps F         the virtual frame rate of --frames (default 30)\n"
            "  --time          display every frame and print the median time of a frame\n"
            "                  (the first is a warm-up)\n"
-           "  --reference mesa|spec  the reference backend copies where Mesa departs from\n"
-           "                  GL 2.1 (mesa, the default: the quirk table in the README)\n"
-           "                  or follows the specification there (spec)\n"
+           "  --reference mesa|mesa-X.Y|spec  the reference backend copies where Mesa\n"
+           "                  departs from GL 2.1: the Mesa on this machine (mesa, the\n"
+           "                  default), one release of the quirk table in the README\n"
+           "                  (mesa-22.3, mesa-25.0, mesa-26.2), or none (spec)\n"
            "  --set NAME=VALUE  override GL state the program sets (repeatable), e.g.\n"
            "                  GL_LIGHT1.GL_SPOT_CUTOFF=30, GL_FRONT.GL_SHININESS=10,\n"
            "                  GL_LIGHT0.GL_DIFFUSE=1,0,0,1, GL_LIGHT_MODEL_AMBIENT=0.5,0.5,0.5,1,\n"
@@ -241,9 +244,16 @@ Options parse_options(int *argcp, char **argv) {
             o.fail_percent = parse_number(key, value, 0, 100);
         } else if (key == "--reference") {
             take_value();
-            if (value != "mesa" && value != "spec")
+            bool measured = value == "mesa" || value == "spec";
+            std::string releases;
+            for (const ref::MesaVersion &m : ref::kMeasuredMesa) {
+                releases += ", mesa-" + m.text();
+                measured = measured || value == "mesa-" + m.text();
+            }
+            if (!measured)
                 throw Error(kUsageError, "--reference " + value +
-                                             ": mesa (copy Mesa's departures from GL 2.1) or spec (follow GL 2.1)");
+                                             ": mesa (copy the departures from GL 2.1 of the Mesa on this machine)" +
+                                             releases + " (those of that release) or spec (follow GL 2.1)");
             o.reference = value;
         } else if (key == "--explain") {
             take_value();

@@ -225,7 +225,7 @@ struct Options {
     int frames = 1;            // --frames N: offscreen, N frames of virtual time
     double fps = 30;           // --fps F: the virtual frame rate of --frames
     bool time = false;         // --time: display every frame and print the median frame time
-    std::string reference = "mesa";  // --reference mesa|spec: the reference's quirks on or off
+    std::string reference = "mesa";  // --reference mesa|mesa-X.Y|spec: which Mesa's quirks the reference copies
     std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
     int explain_x = -1, explain_y = -1;  // --explain X,Y (image coordinates, top row 0)
     std::string explain_json;            // --explain-json FILE
@@ -336,6 +336,17 @@ std::unique_ptr<Backend> make_osmesa_backend();
 std::unique_ptr<Backend> make_egl_backend();
 std::unique_ptr<Backend> make_glfw_backend();
 std::unique_ptr<Backend> make_reference_backend();  // always built
+// What the reference copies for --reference MODE (mesa, mesa-X.Y or spec),
+// set in the reference before its context is made (backends/reference.cpp):
+// `mesa` and `spec` look up the Mesa on this machine (LIGHTLAB_MESA_VERSION,
+// else GL_VERSION of a 1x1 egl or osmesa context, which then sets
+// LIGHTLAB_MESA_VERSION for the programs this one starts); a release the
+// quirk table has not measured gets the newest measured one's, said once
+// on stderr. Returns "mesa-25.0" or "spec (Mesa 25.0's rasterization)", for --info.
+std::string resolve_reference_target(const std::string &mode, bool quiet);
+// "mesa-25.0", the quirk set the reference copies for the Mesa whose
+// GL_VERSION this is (and whether the table measured that release).
+std::string quirk_set_for(const std::string &gl_version, bool *measured);
 
 // The backends this build has, in the default order of preference.
 std::vector<std::string> built_backends();

@@ -12,18 +12,27 @@
 
 namespace ll::ref {
 
+const MesaVersion kMeasuredMesa[kMeasuredReleases] = {{22, 3}, {25, 0}, {26, 2}};
+const char *const kMeasuredOn[kMeasuredReleases] = {"Debian 12", "Debian 13", "Debian unstable"};
+
 namespace {
-bool g_follow_mesa = true;
+Target g_target = {true, kMeasuredMesa[kMeasuredReleases - 1]};
 std::vector<bool> g_applied;  // by QuirkId
+
+int release_index(MesaVersion v) {
+    for (int i = 0; i < kMeasuredReleases; i++)
+        if (kMeasuredMesa[i] == v) return i;
+    return kMeasuredReleases - 1;
+}
 
 void print_applied() {
     const auto &table = quirk_table();
     for (size_t i = 0; i < g_applied.size(); i++)
         if (g_applied[i])
             std::fprintf(stderr,
-                         "%s: note: Mesa departs from GL 2.1 §%s here, and the reference copied it (quirk %s); "
+                         "%s: note: Mesa %s departs from GL 2.1 §%s here, and the reference copied it (quirk %s); "
                          "--reference spec follows GL 2.1\n",
-                         program_name().c_str(), table[i].section, table[i].name);
+                         program_name().c_str(), g_target.mesa.text().c_str(), table[i].section, table[i].name);
 }
 }  // namespace
 
@@ -36,7 +45,7 @@ const std::vector<Quirk> &quirk_table() {
          "draw, over a glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in between; glGetMaterialfv "
          "and glGet(GL_CURRENT_COLOR) apply it first, and a glColor read back with GL_CURRENT_COLOR is then "
          "lost to the material",
-         "22.3 (Debian 12)"},
+         {true, false, false}, ""},
         {QuirkId::ScalarCallVectorPname, "scalar-call-vector-pname", "2.14.1, 2.14.2, 3.10",
          "glLightf, glMaterialf, glLightModelf and glFogf take only the scalar parameters (Table 2.10, §3.10); a "
          "vector one, such as GL_POSITION or GL_FOG_COLOR, is GL_INVALID_ENUM and changes nothing",
@@ -44,56 +53,93 @@ const std::vector<Quirk> &quirk_table() {
          "directional from +x, glFogf(GL_FOG_COLOR, 0.5) makes the fog colour (0.5, 0, 0, 0); glLighti, "
          "glLightModeli and glFogi convert a colour as an integer colour; glMaterialf "
          "and glMateriali read three floats past their argument (stack memory; the reference takes 0)",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::LineLoopLosesVertex, "line-loop-loses-vertex", "2.6.1",
          "a GL_LINE_LOOP joins each vertex to the next, and the last to the first",
          "two attributes new to the vertex format one after the other inside a GL_LINE_LOOP (glNormal, then "
          "glColor, after a vertex) lose that vertex: the next segment starts at the loop's first vertex, or, "
          "at glEnd, the closing segment is not drawn",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::RectAsQuads, "rect-as-quads", "2.10",
          "glRect(x1, y1, x2, y2) is glBegin(GL_POLYGON) with the four corners: under GL_FLAT its colour is "
          "the first corner's, (x1, y1)",
          "draws it as glBegin(GL_QUADS): under GL_FLAT its colour is the last corner's, (x1, y2), and it "
          "joins a GL_QUADS draw before or after it",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::SignedArrayNormalization, "signed-array-normalization", "2.8, Table 2.9",
          "a colour or normal array of GL_BYTE, GL_SHORT or GL_INT maps c to (2c + 1) / (2^b - 1)",
          "maps it to max(c / (2^(b-1) - 1), -1), GL 4.2's rule (a GL_BYTE colour of 33 is 66/255, not 67/255), "
          "while glColor3b and glNormal3b keep GL 2.1's",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::BitmapCache, "bitmap-cache", "3.7",
          "glBitmap's fragments go through the per-fragment operations at once, with the state at the call",
          "keeps bitmaps of one raster colour and depth that fit a 512x32 window together, and draws them at the "
          "next draw, glClear, glReadPixels or glFlush (or bitmap of another colour, depth or place) with the "
          "state of then: text drawn with blending on and then turned off is drawn opaque, overlapping bits "
          "once",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::BitmapFogAtEye, "bitmap-fog-at-eye", "3.10",
          "glBitmap's fragments are fogged with the current raster distance, the raster position's distance "
          "from the eye",
          "fogs them as if they were at the eye (fog coordinate 0): under GL_EXP and GL_EXP2 bitmap text is never "
          "fogged, under GL_LINEAR it takes the factor of distance 0 (the bitmap's quad feeds no fog coordinate to "
          "the fragment program, which reads 0)",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
         {QuirkId::OffsetAnyEnable, "polygon-offset-any-enable", "3.5.5",
          "a filled polygon is offset when GL_POLYGON_OFFSET_FILL is enabled; GL_POLYGON_OFFSET_LINE and "
          "GL_POLYGON_OFFSET_POINT offset only polygons drawn as lines or points",
          "offsets filled polygons when any of the three is enabled (llvmpipe's setup takes the offset without its "
          "enable): a solid drawn while GL_POLYGON_OFFSET_LINE is on for its wireframe moves too",
-         "22.3 (Debian 12), llvmpipe (softpipe follows GL 2.1 here)"},
+         {true, true, true}, "llvmpipe only: softpipe follows GL 2.1 here"},
         {QuirkId::OffsetFirstTriangle, "polygon-offset-first-triangle", "3.5.5",
          "each polygon is offset by the enable of the mode it is drawn in (GL_FILL, GL_LINE or GL_POINT, by its "
          "facing)",
          "in a draw with a face not filled, the first triangle's mode decides for every triangle of the draw "
          "(everything drawn at once since the last flush): front faces filled with GL_POLYGON_OFFSET_FILL after a "
          "back face as lines without GL_POLYGON_OFFSET_LINE are not offset, and the other way round the lines are",
-         "22.3 (Debian 12)"},
+         {true, true, true}, ""},
     };
     return table;
 }
 
-bool quirk(QuirkId) { return g_follow_mesa; }
+std::string releases_text(const Quirk &q) {
+    std::string yes, no;
+    for (int i = 0; i < kMeasuredReleases; i++) {
+        std::string &list = q.present[i] ? yes : no;
+        list += (list.empty() ? "" : ", ") + kMeasuredMesa[i].text() + " (" + kMeasuredOn[i] + ")";
+    }
+    std::string out = yes.empty() ? "none measured" : yes;
+    if (!no.empty()) out += "; not " + no;
+    if (*q.note) out += "; " + std::string(q.note);
+    return out;
+}
+
+bool quirk(QuirkId id) {
+    return g_target.follow_mesa && quirk_table()[static_cast<size_t>(id)].present[release_index(g_target.mesa)];
+}
+
+MesaVersion parse_mesa_version(const std::string &gl_version) {
+    const size_t at = gl_version.find("Mesa ");
+    MesaVersion v;
+    if (at == std::string::npos ||
+        std::sscanf(gl_version.c_str() + at + 5, "%d.%d", &v.major, &v.minor) != 2 || v.major <= 0 || v.minor < 0)
+        return {};
+    return v;
+}
+
+MesaVersion measured_release_for(MesaVersion v, bool *exact) {
+    for (const MesaVersion &m : kMeasuredMesa)
+        if (m == v) {
+            *exact = true;
+            return m;
+        }
+    *exact = false;
+    return kMeasuredMesa[kMeasuredReleases - 1];
+}
+
+void set_target(const Target &t) { g_target = t; }
+const Target &target() { return g_target; }
+bool llvmpipe_at_least(MesaVersion v) { return g_target.mesa >= v; }
 
 void quirk_applied(QuirkId id) {
     const size_t i = static_cast<size_t>(id);
@@ -103,6 +149,5 @@ void quirk_applied(QuirkId id) {
     }
     g_applied[i] = true;
 }
-void set_follow_mesa(bool follow) { g_follow_mesa = follow; }
 
 }  // namespace ll::ref

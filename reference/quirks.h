@@ -1,14 +1,53 @@
 // Where Mesa departs from GL 2.1, and the reference copies it so that it
 // stays bit-identical with Mesa: each departure is a named quirk in one
-// table (quirks.cpp). `--reference spec` turns them all off, so that a run
-// shows where Mesa is wrong. What the specification leaves to the
-// implementation (how a quad becomes triangles, say) is not a quirk: there
-// the reference follows llvmpipe, always.
+// table (quirks.cpp), with the Mesa releases it was measured in. The
+// reference copies the quirks of one Mesa release, its target: by default
+// the Mesa installed on the machine (the one it is compared with),
+// `--reference mesa-25.0` names one, and `--reference spec` turns them all
+// off, so that a run shows where Mesa is wrong. What the specification
+// leaves to the implementation (how a quad becomes triangles, how wide a
+// wide point is drawn) is not a quirk: there the reference follows the
+// target release's llvmpipe, always.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace ll::ref {
+
+// A Mesa release, as GL_VERSION names it ("4.5 (Compatibility Profile)
+// Mesa 25.0.7" is 25.0).
+struct MesaVersion {
+    int major = 0, minor = 0;
+    bool operator<(const MesaVersion &o) const { return major != o.major ? major < o.major : minor < o.minor; }
+    bool operator==(const MesaVersion &o) const { return major == o.major && minor == o.minor; }
+    bool operator>=(const MesaVersion &o) const { return !(*this < o); }
+    std::string text() const { return std::to_string(major) + "." + std::to_string(minor); }
+};
+
+// The releases the table was measured in, oldest first: Debian 12's,
+// Debian 13's and Debian unstable's Mesa (README: the quirk table).
+constexpr int kMeasuredReleases = 3;
+extern const MesaVersion kMeasuredMesa[kMeasuredReleases];
+extern const char *const kMeasuredOn[kMeasuredReleases];  // "Debian 12", ...
+
+// "Mesa 25.0.7" anywhere in a GL_VERSION string; {0, 0} when there is none.
+MesaVersion parse_mesa_version(const std::string &gl_version);
+
+// What the reference copies: the departures of one Mesa release (or none,
+// `spec`), and that release's llvmpipe where GL leaves a choice.
+struct Target {
+    bool follow_mesa = true;  // false: --reference spec
+    MesaVersion mesa;         // a measured release (kMeasuredMesa)
+};
+// The measured release whose quirks a Mesa of version v gets: v itself when
+// measured; else the newest measured (*exact is then false: the host says so).
+MesaVersion measured_release_for(MesaVersion v, bool *exact);
+void set_target(const Target &t);
+const Target &target();
+// Whether the target's llvmpipe is of release v or newer (for what
+// llvmpipe itself changed between releases, such as wide points).
+bool llvmpipe_at_least(MesaVersion v);
 
 enum class QuirkId {
     MaterialAtNextDraw,      // glMaterial applied again at the next draw
@@ -28,14 +67,18 @@ struct Quirk {
     const char *section;   // the GL 2.1 section Mesa departs from
     const char *spec;      // what GL 2.1 says
     const char *mesa;      // what Mesa does instead
-    const char *versions;  // the Mesa versions measured to do it
+    bool present[kMeasuredReleases];  // measured: does this release of Mesa do it? (kMeasuredMesa's order)
+    const char *note;      // on which driver, when not all ("" when llvmpipe and softpipe alike)
 };
 
 const std::vector<Quirk> &quirk_table();
+// "22.3 (Debian 12); not 25.0, 26.2": the measured releases that do it and
+// those that do not, for the report and the README's table.
+std::string releases_text(const Quirk &q);
 
-// Whether the reference copies this departure (true unless --reference spec).
+// Whether the reference copies this departure: the target release has it
+// (never under --reference spec).
 bool quirk(QuirkId id);
-void set_follow_mesa(bool follow);
 
 // The reference calls this where copying the departure made a difference
 // (a value GL 2.1 would not have): at exit, the program then says so on

@@ -305,7 +305,7 @@ void write_quirk_evidence(FILE *f, const std::string &backend, const std::string
                           const std::string &evidence, const std::string &mesa_png, const std::string &spec_png) {
     if (!f) return;
     std::fprintf(f, "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", backend.c_str(), program.c_str(), q.name, q.section,
-                 q.spec, q.mesa, q.versions, evidence.c_str(), mesa_png.c_str(), spec_png.c_str());
+                 q.spec, q.mesa, ll::ref::releases_text(q).c_str(), evidence.c_str(), mesa_png.c_str(), spec_png.c_str());
 }
 
 std::string render(const std::string &dir, const std::string &backend, const std::string &driver,

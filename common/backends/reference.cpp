@@ -4,9 +4,31 @@
 
 #include "../../reference/api.h"
 #include "../../reference/context.h"
+#include "../../reference/quirks.h"
+
+#include <cstdlib>
 
 namespace ll {
 namespace {
+
+// GL_VERSION of the Mesa on this machine, from a 1x1 context of the first
+// Mesa backend that starts (about 80 ms with llvmpipe); "" when none does.
+std::string installed_mesa_gl_version() {
+    for (auto make : {make_egl_backend, make_osmesa_backend}) {
+        try {
+            std::unique_ptr<Backend> b = make();
+            if (!b) continue;
+            WindowRequest r;
+            r.width = r.height = 1;
+            b->create(r);
+            const GLubyte *s = gl.GetString(GL_VERSION);
+            if (s) return reinterpret_cast<const char *>(s);
+        } catch (const Error &) {
+            // this backend cannot start here: try the next
+        }
+    }
+    return "";
+}
 
 constexpr int kMaxSize = 16384;
 
@@ -39,5 +61,48 @@ private:
 }  // namespace
 
 std::unique_ptr<Backend> make_reference_backend() { return std::make_unique<ReferenceBackend>(); }
+
+std::string quirk_set_for(const std::string &gl_version, bool *measured) {
+    const ref::MesaVersion v = ref::parse_mesa_version(gl_version);
+    return "mesa-" + ref::measured_release_for(v, measured).text();
+}
+
+std::string resolve_reference_target(const std::string &mode, bool quiet) {
+    ref::Target t;
+    t.follow_mesa = mode != "spec";
+    if (mode.rfind("mesa-", 0) == 0) {
+        bool exact = false;
+        t.mesa = ref::measured_release_for(ref::parse_mesa_version("Mesa " + mode.substr(5)), &exact);
+        if (!exact) {  // options.cpp accepts only measured releases
+            throw Error(kUsageError, "--reference " + mode + ": not a Mesa release the quirk table has measured");
+        }
+        ref::set_target(t);
+        return mode;
+    }
+    // The Mesa on this machine: named by the environment (as this runtime
+    // names it for the programs it starts), or asked.
+    const char *env = std::getenv("LIGHTLAB_MESA_VERSION");
+    std::string version = env && *env ? std::string(env) : "";
+    if (version.empty()) {
+        const ref::MesaVersion v = ref::parse_mesa_version(installed_mesa_gl_version());
+        version = v.major ? v.text() : "none";
+        setenv("LIGHTLAB_MESA_VERSION", version.c_str(), 1);
+    }
+    const ref::MesaVersion v = ref::parse_mesa_version("Mesa " + version);
+    bool exact = false;
+    t.mesa = ref::measured_release_for(v, &exact);
+    ref::set_target(t);
+    if (!exact && !quiet) {
+        std::string measured;
+        for (const ref::MesaVersion &m : ref::kMeasuredMesa) measured += (measured.empty() ? "" : ", ") + m.text();
+        std::fprintf(stderr, "%s: note: %s; the reference follows the newest Mesa it was measured against, %s "
+                             "(measured: %s; --reference mesa-X.Y names one)\n",
+                     program_name().c_str(),
+                     v.major ? ("the quirk table has not measured Mesa " + version).c_str()
+                             : "no Mesa answers on this machine (egl and osmesa)",
+                     t.mesa.text().c_str(), measured.c_str());
+    }
+    return t.follow_mesa ? "mesa-" + t.mesa.text() : "spec (Mesa " + t.mesa.text() + "'s rasterization)";
+}
 
 }  // namespace ll

@@ -591,8 +591,8 @@ int main(int argc, char **argv) {
             // spec: the reference without its Mesa quirks, which then must
             // differ wherever a program meets one (the fuzzer's own test).
             g_reference = value();
-            if (g_reference != "mesa" && g_reference != "spec") {
-                std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa or spec\n", g_reference.c_str());
+            if (g_reference != "mesa" && g_reference != "spec" && g_reference.rfind("mesa-", 0) != 0) {
+                std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa, mesa-X.Y or spec\n", g_reference.c_str());
                 return 2;
             }
         } else if (a == "--shading") {
