@@ -15,6 +15,17 @@ if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
+# Warnings: -Wall -Wextra on every file lightlab compiles (GCC 12 to 16 and
+# clang); LIGHTLAB_WERROR makes them errors, as ci/build does, so a new
+# compiler's first warning is a red build rather than a surprise.
+option(LIGHTLAB_WERROR "Make compiler warnings errors" OFF)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra)
+  if(LIGHTLAB_WERROR)
+    add_compile_options(-Werror)
+  endif()
+endif()
+
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(LIGHTLAB_TOP_LEVEL ON)
 else()
