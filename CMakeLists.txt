@@ -21,6 +21,10 @@ endif()
 option(LIGHTLAB_WERROR "Make compiler warnings errors" OFF)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra)
+  # The C files are GLUT programs (the slides', textbooks', tests'): a
+  # callback has GLUT's signature, keyboard(key, x, y), whether it reads
+  # the mouse position or not.
+  add_compile_options($<$<COMPILE_LANGUAGE:C>:-Wno-unused-parameter>)
   if(LIGHTLAB_WERROR)
     add_compile_options(-Werror)
   endif()

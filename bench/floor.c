@@ -79,7 +79,7 @@ int main(int argc, char **argv)
     png_infop info;
     FILE *f;
     int y;
-    int level = -1, filter = -1;
+    volatile int level = -1, filter = -1; /* read after png's setjmp */
     if (argc == 4) {
         const char *names[] = {"none", "sub", "up", "avg", "paeth"};
         const int masks[] = {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, PNG_FILTER_AVG, PNG_FILTER_PAETH};

@@ -45,11 +45,15 @@ enum EntryIndex {
     k_count
 };
 
+// A stub has its entry's signature and uses none of its arguments.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-parameter"
 // One stub per entry, with the entry's own signature.
 #define LL_GL(ret, name, params, args) \
     ret APIENTRY missing_##name params { missing(k_##name, "gl" #name); }
 #include "gl_entry_points.h"
 #undef LL_GL
+#pragma GCC diagnostic pop
 
 struct InitTable {
     InitTable() {

@@ -9,6 +9,8 @@
 #include <OpenImageIO/strutil.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -196,6 +198,65 @@ int write_rgb8(const char *path, const char *format_path, int w, int h, const un
     }
 }
 
+// Sets every frame's delay in a GIF file, in hundredths of a second, where
+// the file keeps it: the Graphic Control Extension before each image (GIF89a
+// specification, section 23). OpenImageIO's GIF writer computes the delay
+// from FramesPerSecond, but from 2.5 until the fix in 3.2 it reads the
+// attribute from the spec of the previous open instead of the one given
+// (gifoutput.cpp, GIFOutput::open), so every file got 100 (1 s a frame).
+// Walking the blocks (never searching the bytes, which the LZW data could
+// contain) makes the delay what was asked on every OpenImageIO.
+bool set_gif_delays(const char *path, int hundredths, std::string *why) {
+    FILE *f = std::fopen(path, "r+b");
+    if (!f) {
+        *why = std::strerror(errno);
+        return false;
+    }
+    std::vector<unsigned char> b;
+    unsigned char chunk[65536];
+    for (size_t n; (n = std::fread(chunk, 1, sizeof chunk, f)) > 0;) b.insert(b.end(), chunk, chunk + n);
+    auto fail = [&](const std::string &what) {
+        std::fclose(f);
+        *why = what;
+        return false;
+    };
+    if (b.size() < 13 || std::memcmp(b.data(), "GIF89a", 6) != 0) return fail("OpenImageIO wrote no GIF89a header");
+    size_t at = 13;
+    if (b[10] & 0x80) at += 3u << ((b[10] & 7) + 1);  // the global colour table
+    auto skip_sub_blocks = [&]() {
+        while (at < b.size() && b[at] != 0) at += 1 + b[at];
+        at++;  // the terminator
+    };
+    int frames = 0;
+    while (at < b.size() && b[at] != 0x3B) {  // 0x3B: the trailer
+        if (b[at] == 0x21 && at + 1 < b.size()) {  // an extension
+            if (b[at + 1] == 0xF9 && at + 7 < b.size() && b[at + 2] == 4) {
+                b[at + 4] = static_cast<unsigned char>(hundredths & 0xFF);
+                b[at + 5] = static_cast<unsigned char>(hundredths >> 8);
+                frames++;
+            }
+            at += 2;
+            skip_sub_blocks();
+        } else if (b[at] == 0x2C && at + 10 < b.size()) {  // an image descriptor
+            const unsigned char packed = b[at + 9];
+            at += 10;
+            if (packed & 0x80) at += 3u << ((packed & 7) + 1);  // a local colour table
+            at++;                                               // the LZW minimum code size
+            skip_sub_blocks();
+        } else {
+            return fail("an unknown GIF block at byte " + std::to_string(at));
+        }
+    }
+    if (frames == 0) return fail("the GIF has no frame delays to set");
+    if (std::fseek(f, 0, SEEK_SET) != 0 || std::fwrite(b.data(), 1, b.size(), f) != b.size() || std::fflush(f) != 0)
+        return fail(std::strerror(errno));
+    if (std::fclose(f) != 0) {
+        *why = std::strerror(errno);
+        return false;
+    }
+    return true;
+}
+
 int write_frames_rgb8(const char *path, const char *format_path, int w, int h, int frames, const unsigned char *rgb,
                       double fps, char *why, size_t why_size) {
     try {
@@ -209,7 +270,8 @@ int write_frames_rgb8(const char *path, const char *format_path, int w, int h, i
             return 0;
         }
         OIIO::ImageSpec spec = truthful(out->format_name(), w, h, rgb, nullptr).spec;
-        // GIF keeps a frame's delay in hundredths of a second: 30 fps is 3/100.
+        // GIF keeps a frame's delay in hundredths of a second: 30 fps is 3/100
+        // (set_gif_delays makes sure of it).
         const int fps_num = static_cast<int>(std::lround(fps * 1000));
         spec.attribute("FramesPerSecond", OIIO::TypeRational, std::vector<int>{fps_num, 1000}.data());
         spec.attribute("oiio:LoopCount", 0);  // for ever
@@ -226,6 +288,12 @@ int write_frames_rgb8(const char *path, const char *format_path, int w, int h, i
         if (!out->close()) {
             const std::string message = out->geterror();
             set_why(why, why_size, message.empty() ? std::string(std::strerror(errno)) : message);
+            return 0;
+        }
+        std::string gif_why;
+        if (std::string(out->format_name()) == "gif" &&
+            !set_gif_delays(path, std::max(1, static_cast<int>(std::lround(100.0 / fps))), &gif_why)) {
+            set_why(why, why_size, "cannot set the GIF's frame delay: " + gif_why);
             return 0;
         }
         return 1;

@@ -68,12 +68,16 @@ void set_error(Context &ctx, GLenum error) {
 
 // Every entry the reference does not implement (implemented.h lists those
 // it does) refuses by name, with its entry's own signature.
+// A stub has its entry's signature and uses none of its arguments.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-parameter"
 namespace refuse {
 #define LL_GL(ret, name, params, args) \
     ret APIENTRY name params { unsupported("gl" #name); }
 #include "gl_entry_points.h"
 #undef LL_GL
 }  // namespace refuse
+#pragma GCC diagnostic pop
 
 // glDrawArrays and glDrawElements in a list copy the array elements they
 // reach (display_list.cpp).

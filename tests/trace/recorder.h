@@ -41,7 +41,7 @@ void APIENTRY rec_Other(const char *name);
  * of 1 side); the tea set in several sizes in a row, since freeglut keeps the
  * first call's normals (a case name repeated is the same call again). */
 /* The sponge's offset: not at the origin, so the arithmetic on it shows. */
-static double sponge_offset[3] = {0.25, -0.5, 0.125};
+static double sponge_offset[3] __attribute__((unused)) = {0.25, -0.5, 0.125};  /* not every includer traces it */
 
 #define LL_TRACE_CASES(X)                       \
     X(glutSolidSphere(1.0, 40, 40))             \
