@@ -50,7 +50,7 @@ const char *kUsage =
     "  --cell WxH      every sweep's cells at WxH (the list's cell = otherwise)\n"
     "  --format F      the drawn figures (plots, diagrams, profiles): png, svg, pdf\n"
     "                  or all (the default); the PNG is always written, for the gallery\n"
-    "  --backend       where the programs render (default osmesa)\n"
+    "  --backend       where the programs render (default osmesa, egl without OSMesa)\n"
     "  --list FILE     the figure list (default: the one the registry names:\n"
     "                  lightlab_figure_list in CMake; lightlab's is demos/figures.txt)\n"
     "  --programs FILE the registry: 'name|source.c|executable' a program and\n"
@@ -282,7 +282,7 @@ int main(int argc, char **argv) {
     ll::set_program_name(argv[0]);
     ll::guarded([&] {
         std::string out = "figures", only, list, programs = LIGHTLAB_FIGURE_PROGRAMS;
-        std::string backend = "osmesa";
+        std::string backend = ll::default_mesa_backend();
         int supersample = 1;
         std::string size, cell, options;  // options: the ones given, for each figure's command
         std::vector<std::string> formats = {".png", ".svg", ".pdf"};

@@ -350,6 +350,9 @@ std::string quirk_set_for(const std::string &gl_version, bool *measured);
 
 // The backends this build has, in the default order of preference.
 std::vector<std::string> built_backends();
+// The headless Mesa backend a tool renders with by default: osmesa where
+// this build has it, else egl (Mesa 25.1 removed OSMesa).
+std::string default_mesa_backend();
 // True when glfw is built and a display answers (used for the default).
 bool display_reachable();
 

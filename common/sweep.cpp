@@ -41,7 +41,7 @@ const char *kUsage =
     "                  shading=flat,gouraud,phong compares the shadings (phong:\n"
     "                  --shading phong, on every backend)\n"
     "  --set           a fixed override for every cell (repeatable)\n"
-    "  --backend       where the cells render (default osmesa)\n"
+    "  --backend       where the cells render (default osmesa, egl without OSMesa)\n"
     "  --cell WxH      each cell's size in pixels (default 300x300)\n"
     "  --aspect pad    at a non-square cell, render each a square and pad it (the\n"
     "                  program's --aspect; default stretch)\n"
@@ -134,7 +134,7 @@ void run_cell(const std::vector<std::string> &argv, const std::string &what) {
 int main(int argc, char **argv) {
     ll::set_program_name(argv[0]);
     ll::guarded([&] {
-        std::string program, output = "sweep.png", cells_dir, layout_path, title, backend = "osmesa";
+        std::string program, output = "sweep.png", cells_dir, layout_path, title, backend = ll::default_mesa_backend();
         std::vector<std::string> sets;
         Axis rows, cols;
         bool have_rows = false, have_cols = false;

@@ -14,11 +14,28 @@ macro(lightlab_xvfb out)
   math(EXPR LIGHTLAB_NEXT_DISPLAY "${LIGHTLAB_NEXT_DISPLAY} + 1")
 endmacro()
 
-foreach(b osmesa egl glfw)
+foreach(b egl glfw)
   if(NOT b IN_LIST LIGHTLAB_BACKENDS)
     message(FATAL_ERROR "lightlab's tests compare every backend: the ${b} backend is missing (see the messages above)")
   endif()
 endforeach()
+# The headless Mesa backends: osmesa and egl, or egl alone where Mesa has no
+# OSMesa (Mesa 25.1 removed it). Every test of osmesa then runs on egl
+# instead, softpipe included (GALLIUM_DRIVER picks it under EGL as under
+# OSMesa), and the report says which backends this machine has.
+set(LIGHTLAB_MESA_BACKENDS "")
+foreach(b osmesa egl)
+  if(b IN_LIST LIGHTLAB_BACKENDS)
+    list(APPEND LIGHTLAB_MESA_BACKENDS ${b})
+  endif()
+endforeach()
+list(GET LIGHTLAB_MESA_BACKENDS 0 LIGHTLAB_HEADLESS)
+if(osmesa IN_LIST LIGHTLAB_BACKENDS)
+  set(LIGHTLAB_MESA_CONFIGS "osmesa;llvmpipe" "osmesa;softpipe" "egl;llvmpipe")
+else()
+  set(LIGHTLAB_MESA_CONFIGS "egl;llvmpipe" "egl;softpipe")
+  message(STATUS "lightlab: tests: no osmesa backend on this machine: its tests run on egl (llvmpipe and softpipe)")
+endif()
 
 pkg_check_modules(FREEGLUT glut)
 find_library(LIBGL GL)
@@ -121,7 +138,7 @@ endforeach()
 find_program(OIIOTOOL oiiotool REQUIRED)
 add_test(NAME student.add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DLIGHTLAB_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK=${CMAKE_BINARY_DIR}/test-output/student -DOIIOTOOL=${OIIOTOOL}
+                 -DWORK=${CMAKE_BINARY_DIR}/test-output/student -DOIIOTOOL=${OIIOTOOL} -DHEADLESS=${LIGHTLAB_HEADLESS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/student/run.cmake)
 set_tests_properties(student.add_subdirectory PROPERTIES LABELS cli COST 30)
 # --- the same program against an installed lightlab (cmake --install): gcc
@@ -132,7 +149,7 @@ add_executable(unchanged-intree install/unchanged.c)
 target_link_libraries(unchanged-intree PRIVATE lightlab::runtime m)
 add_test(NAME student.installed
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
-                 -DWORK=${CMAKE_BINARY_DIR}/test-output/installed -DCC=${CMAKE_C_COMPILER}
+                 -DWORK=${CMAKE_BINARY_DIR}/test-output/installed -DCC=${CMAKE_C_COMPILER} -DHEADLESS=${LIGHTLAB_HEADLESS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
 set_tests_properties(student.installed PROPERTIES LABELS cli COST 20)
 
@@ -268,7 +285,7 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
   if(p STREQUAL "gl-errors")
     continue()
   endif()
-  foreach(config "osmesa;llvmpipe" "osmesa;softpipe" "egl;llvmpipe")
+  foreach(config IN LISTS LIGHTLAB_MESA_CONFIGS)
     list(GET config 0 backend)
     list(GET config 1 driver)
     add_test(NAME conformance.${p}.${backend}-${driver}
@@ -286,9 +303,12 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
   if(p STREQUAL "gl-errors")
     continue()
   endif()
-  set(configs osmesa-llvmpipe egl-llvmpipe)
+  set(configs "")
+  foreach(b ${LIGHTLAB_MESA_BACKENDS})
+    list(APPEND configs ${b}-llvmpipe)
+  endforeach()
   if(p IN_LIST LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS)
-    list(APPEND configs osmesa-softpipe)
+    list(APPEND configs ${LIGHTLAB_HEADLESS}-softpipe)
   endif()
   foreach(config IN LISTS configs)
     string(REPLACE "-" ";" backend_driver ${config})
@@ -297,25 +317,25 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
     set_tests_properties(conformance.phong.${p}.${config} PROPERTIES LABELS conformance)
   endforeach()
 endforeach()
-foreach(backend osmesa egl)
+foreach(backend ${LIGHTLAB_MESA_BACKENDS})
   add_test(NAME conformance.quirks-spec.${backend}-llvmpipe COMMAND $<TARGET_FILE:test_conformance> quirks-spec ${backend})
   set_tests_properties(conformance.quirks-spec.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 # polygon-offset-depths prints a hash of the depths each case leaves: Mesa's
 # lines, and --reference spec's other than Mesa's on the quirks' lines.
-foreach(backend osmesa egl)
+foreach(backend ${LIGHTLAB_MESA_BACKENDS})
   add_test(NAME conformance.polygon-offset-depths-output.${backend}-llvmpipe
            COMMAND $<TARGET_FILE:test_conformance> quirk-output polygon-offset-depths ${backend})
   set_tests_properties(conformance.polygon-offset-depths-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
-foreach(backend osmesa egl)
+foreach(backend ${LIGHTLAB_MESA_BACKENDS})
   add_test(NAME conformance.state-queries-output.${backend}-llvmpipe
            COMMAND $<TARGET_FILE:test_conformance> quirk-output state-queries ${backend})
   set_tests_properties(conformance.state-queries-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 # vertex-forms prints the current colour and normal after each form: Mesa's
 # lines, every bit.
-foreach(backend osmesa egl)
+foreach(backend ${LIGHTLAB_MESA_BACKENDS})
   add_test(NAME conformance.vertex-forms-output.${backend}-llvmpipe
            COMMAND $<TARGET_FILE:test_conformance> same-output vertex-forms ${backend})
   set_tests_properties(conformance.vertex-forms-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
@@ -419,9 +439,18 @@ foreach(p ${LIGHTLAB_ABSURD_SAME} ${LIGHTLAB_ABSURD_SURVIVE})
   add_dependencies(test_conformance absurd-${p})
 endforeach()
 foreach(p ${LIGHTLAB_ABSURD_SAME})
-  add_test(NAME conformance.absurd-${p}.osmesa-llvmpipe
-           COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} osmesa)
-  set_tests_properties(conformance.absurd-${p}.osmesa-llvmpipe PROPERTIES LABELS conformance)
+  if(osmesa IN_LIST LIGHTLAB_BACKENDS)
+    add_test(NAME conformance.absurd-${p}.osmesa-llvmpipe
+             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} osmesa)
+    set_tests_properties(conformance.absurd-${p}.osmesa-llvmpipe PROPERTIES LABELS conformance)
+  elseif(p STREQUAL "huge" OR p STREQUAL "far-lines")
+    # Without OSMesa nothing can check these two: CTest lists them as
+    # skipped, with the reason, rather than as passed.
+    add_test(NAME conformance.absurd-${p}.osmesa-llvmpipe
+             COMMAND ${CMAKE_COMMAND} -E echo "not run: absurd-${p} compares the reference with OSMesa, which flushes denormals as the reference does; this Mesa has no OSMesa, and llvmpipe through EGL keeps them")
+    set_tests_properties(conformance.absurd-${p}.osmesa-llvmpipe PROPERTIES LABELS conformance
+                         SKIP_REGULAR_EXPRESSION "not run: ")
+  endif()
   # Through EGL, llvmpipe keeps denormals where OSMesa flushes them: a clip
   # parameter of 1.5/1.6e38 survives and the huge triangles draw (measured,
   # Mesa 22.3). The reference follows OSMesa; those two are osmesa-only.

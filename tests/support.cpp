@@ -34,8 +34,29 @@ std::string slurp(const std::string &path) {
     return s.str();
 }
 
+std::vector<std::string> mesa_backends() {
+    std::vector<std::string> out;
+    for (const std::string &b : ll::built_backends())
+        if (b == "osmesa" || b == "egl") out.push_back(b);
+    return out;
+}
+
+std::string headless() { return ll::default_mesa_backend(); }
+
+std::vector<std::string> backends(const std::vector<std::string> &before, const std::vector<std::string> &after) {
+    std::vector<std::string> out = before;
+    for (const std::string &b : mesa_backends()) out.push_back(b);
+    out.insert(out.end(), after.begin(), after.end());
+    return out;
+}
+
 Result run(const std::vector<std::string> &argv, const std::string &cwd,
            const std::map<std::string, std::string> &env, int timeout_s) {
+    // The reference copies the quirks of the Mesa on this machine, which
+    // each reference run would ask Mesa for (a context, ~80 ms); asked once
+    // here, LIGHTLAB_MESA_VERSION tells every program this test starts.
+    static const bool asked = (ll::resolve_reference_target("mesa", true), true);
+    (void)asked;
     Result r;
     static int counter = 0;
     const std::string base = std::string(LIGHTLAB_TEST_OUTPUT) + "/.run-" +

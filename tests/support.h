@@ -45,4 +45,13 @@ std::vector<std::string> lines(const std::string &text);
 // The build's bin/ directory (set by CMake).
 std::string bin(const std::string &program);
 
+// The headless Mesa backends this build has, osmesa first: {"osmesa",
+// "egl"}, or {"egl"} where Mesa has no OSMesa (25.1 and later). headless()
+// is the first, the one a test that needs one Mesa render uses.
+std::vector<std::string> mesa_backends();
+std::string headless();
+// `before`, then mesa_backends(), then `after`: {"reference"} gives
+// {"reference", "osmesa", "egl"}, or {"reference", "egl"} without OSMesa.
+std::vector<std::string> backends(const std::vector<std::string> &before, const std::vector<std::string> &after = {});
+
 }  // namespace lltest

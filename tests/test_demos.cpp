@@ -53,23 +53,24 @@ void expect_identical(const std::string &a, const std::string &b, const std::str
 
 TEST(Demo, BackendsGiveIdenticalImagesOfTheRightSize) {
     const std::string dir = lltest::fresh_dir("demos/" + g_demo);
-    const std::string os = render("osmesa", dir), egl = render("egl", dir), glfw = render("glfw", dir);
+    std::vector<std::string> files;
+    for (const std::string &b : lltest::mesa_backends()) files.push_back(render(b, dir));
+    files.push_back(render("glfw", dir));
     // Every slide program asks for glutInitWindowSize(900, 900); the
     // textbook programs for their own sizes, which the backends share.
-    const ll::Image first = lltest::load(os);
+    const ll::Image first = lltest::load(files[0]);
     const int width = g_textbook ? first.width : 900, height = g_textbook ? first.height : 900;
-    for (const auto &f : {os, egl, glfw}) {
+    for (const auto &f : files) {
         auto img = lltest::load(f);
         EXPECT_EQ(img.width, width) << f;
         EXPECT_EQ(img.height, height) << f;
     }
-    expect_identical(os, egl, dir);
-    expect_identical(os, glfw, dir);
+    for (size_t i = 1; i < files.size(); i++) expect_identical(files[0], files[i], dir);
 }
 
 TEST(Demo, SizeOptionSetsTheFramebuffer) {
     const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-size");
-    for (const std::string backend : {"osmesa", "egl"}) {
+    for (const std::string &backend : lltest::mesa_backends()) {
         auto img = lltest::load(render(backend, dir, {"--size", "320x200"}));
         EXPECT_EQ(img.width, 320) << backend;
         EXPECT_EQ(img.height, 200) << backend;
@@ -80,7 +81,9 @@ TEST(Demo, ProbesMatchTheLightingEquation) {
     const auto &probes = probes_for(g_demo);
     ASSERT_FALSE(probes.empty()) << g_demo << " has no probes: add them to tests/probes.h";
     const std::string dir = lltest::fresh_dir("demos/" + g_demo + "-probes");
-    for (const std::string backend : {"osmesa", "egl", "glfw"}) {
+    std::vector<std::string> backends = lltest::mesa_backends();
+    backends.push_back("glfw");
+    for (const std::string &backend : backends) {
         const std::string file = render(backend, dir);
         auto img = lltest::load(file);
         for (const Probe &p : probes) {
@@ -104,7 +107,7 @@ TEST(Demo, IdenticalToTheProgramOnFreeglut) {
     ASSERT_EQ(r.exit_code, 0) << "freeglut-" << g_demo
                               << " failed (it needs an X display: ctest runs it under xvfb-run):\n"
                               << r.err;
-    expect_identical(fg, render("osmesa", dir), dir);
+    expect_identical(fg, render(lltest::headless(), dir), dir);
 }
 #endif
 

@@ -175,7 +175,7 @@ TEST(Explain, TheNumbersAddUp) {
         if (rgb[0] != background[0] || rgb[1] != background[1] || rgb[2] != background[2]) pixels.push_back({x, y});
     }
     ASSERT_EQ(pixels.size(), probes_for(g_demo).size() + g_random_pixels);
-    for (const std::string backend : {"reference", "osmesa", "egl"}) {
+    for (const std::string &backend : lltest::backends({"reference"})) {
         for (const auto &[x, y] : pixels) {
             SCOPED_TRACE(backend + " at " + std::to_string(x) + "," + std::to_string(y));
             const std::string json = dir + "/explain.json", out = dir + "/" + backend + ".png";

@@ -38,7 +38,7 @@ protected:
         ASSERT_EQ(fg.exit_code, 0) << "freeglut-trace failed (needs an X display; ctest runs it "
                                       "under xvfb-run): "
                                    << fg.err;
-        auto ll = lltest::run({lltest::bin("lightlab-trace"), "--backend", "osmesa", "--output",
+        auto ll = lltest::run({lltest::bin("lightlab-trace"), "--backend", lltest::headless(), "--output",
                                std::string(LIGHTLAB_TEST_OUTPUT) + "/lightlab-trace.png"});
         ASSERT_EQ(ll.exit_code, 0) << "lightlab-trace failed: " << ll.err;
         freeglut_ = split(fg.out, &order_);
@@ -149,7 +149,7 @@ TEST(StrokeFonts, BothAreFreeglutsCallForCall) {
     // and glutStrokeString's newline.
     auto fg = lltest::run({lltest::bin("freeglut-stroke-trace")});
     ASSERT_EQ(fg.exit_code, 0) << "freeglut-stroke-trace failed (needs an X display): " << fg.err;
-    auto ll = lltest::run({lltest::bin("lightlab-stroke-trace"), "--backend", "osmesa", "--output",
+    auto ll = lltest::run({lltest::bin("lightlab-stroke-trace"), "--backend", lltest::headless(), "--output",
                            std::string(LIGHTLAB_TEST_OUTPUT) + "/lightlab-stroke-trace.png"});
     ASSERT_EQ(ll.exit_code, 0) << ll.err;
     const auto a = lltest::lines(fg.out), b = lltest::lines(ll.out);
@@ -222,7 +222,7 @@ TEST(Glu, QuadricsSendLibGlusCalls) {
     // they change with what ran before), so there only the normals' values
     // are not compared (their number and place are).
     auto glu = lltest::run({lltest::bin("glu-trace")});
-    auto ll = lltest::run({lltest::bin("lightlab-glu-trace"), "--backend", "osmesa", "--output",
+    auto ll = lltest::run({lltest::bin("lightlab-glu-trace"), "--backend", lltest::headless(), "--output",
                            std::string(LIGHTLAB_TEST_OUTPUT) + "/lightlab-glu-trace.png"});
     ASSERT_EQ(glu.exit_code, 0) << glu.err;
     ASSERT_EQ(ll.exit_code, 0) << ll.err;

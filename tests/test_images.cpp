@@ -63,7 +63,7 @@ bool any_contains(const std::vector<std::string> &libs, const std::string &part)
 
 TEST(Images, APngRunDoesNotLoadOpenImageIO) {
     const std::string dir = lltest::fresh_dir("images/no-oiio");
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         auto r = lltest::run({lltest::bin(kDemo), "--backend", backend, "--output", dir + "/f.png"}, dir,
                              {{"LD_DEBUG", "files"}});
         ASSERT_EQ(r.exit_code, 0) << backend << ": " << without_loader_lines(r.err);
@@ -233,7 +233,7 @@ TEST(Images, CompareAndDiffMeasureDifferences) {
     const std::string dir = lltest::fresh_dir("images/compare");
     // llvmpipe and the reference agree bit for bit (the conformance tests),
     // softpipe differs from both on a few pixels of this demo by 1 LSB.
-    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--compare", "osmesa", "--output",
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--compare", lltest::headless(), "--output",
                           dir + "/c.png"},
                          dir, {{"GALLIUM_DRIVER", "softpipe"}, {"LD_DEBUG", "files"}});
     EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
@@ -244,7 +244,7 @@ TEST(Images, CompareAndDiffMeasureDifferences) {
     EXPECT_TRUE(any_contains(loaded_libraries(r), "libOpenImageIO")) << "the metrics are OpenImageIO's";
 
     // lightlab-diff: identical, different within --fail, different beyond, and a TIFF against a PNG.
-    const std::string ref = dir + "/c.png", soft = dir + "/c.osmesa.png";
+    const std::string ref = dir + "/c.png", soft = dir + "/c." + lltest::headless() + ".png";
     auto same = lltest::run({lltest::bin("lightlab-diff"), ref, ref});
     EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
     EXPECT_NE(same.out.find("pixels identical:    810000 of 810000"), std::string::npos) << same.out;

@@ -118,7 +118,9 @@ TEST(Clip, TriangleThroughTheNearPlaneBecomesAQuadrilateral) {
     for (const auto &v : poly) {
         EXPECT_GE(v.clip[2], -v.clip[3] - 1e-6f);
         // Colour is interpolated with the position: t = 0.5 on both cut edges.
-        if (v.from_clipping) EXPECT_FLOAT_EQ(v.front[0], 0.5f);
+        if (v.from_clipping) {
+            EXPECT_FLOAT_EQ(v.front[0], 0.5f);
+        }
     }
 }
 

@@ -58,7 +58,7 @@ TEST(Set, ChangesTheImageAsTheSameChangeInTheSource) {
     const std::vector<Case> cases = read_cases();
     ASSERT_GE(cases.size(), 10u) << "cases.txt lost its cases";
     const std::string dir = lltest::fresh_dir("set");
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         std::map<std::string, ll::Image> unchanged;
         for (const Case &c : cases) {
             SCOPED_TRACE(c.name + " on " + backend);

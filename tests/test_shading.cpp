@@ -97,7 +97,7 @@ TEST_P(Shading, FlatStaysFlat) {
     EXPECT_EQ(lltest::load(dir + "/g.png").rgb, lltest::load(dir + "/p.png").rgb);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, Shading, ::testing::Values("reference", "osmesa", "egl"));
+INSTANTIATE_TEST_SUITE_P(Backends, Shading, ::testing::ValuesIn(lltest::backends({"reference"})));
 
 // Where Phong does not apply the Mesa image is GL's own, byte for byte: an
 // unlit program (lines and points, unlit-constant) and one whose lit draws
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, Shading, ::testing::Values("reference", "osme
 TEST(ShadingOnMesa, UnlitAndFlatAreGlsOwn) {
     const std::string dir = lltest::fresh_dir("shading-unlit");
     for (const char *program : {"lines-points", "unlit-constant", "flat-smooth"})
-        for (const char *backend : {"osmesa", "egl"}) {
+        for (const std::string &backend : lltest::mesa_backends()) {
             SCOPED_TRACE(std::string(program) + " on " + backend);
             const std::string g = dir + "/" + program + "." + backend + ".png", p = dir + "/" + program + ".phong.png";
             auto a = lltest::run({lltest::bin(program), "--backend", backend, "--output", g}, dir);

@@ -18,7 +18,7 @@ const int kValues[] = {5, 10, 20, 65, 128};
 
 TEST(Sweep, CellsAreTheChangedSourcesAndTheGridHoldsThem) {
     const std::string dir = lltest::fresh_dir("sweep");
-    for (const std::string backend : {"osmesa", "reference"}) {
+    for (const std::string &backend : {lltest::headless(), std::string("reference")}) {
         SCOPED_TRACE(backend);
         const std::string cells = dir + "/cells-" + backend, grid = dir + "/grid-" + backend + ".png";
         auto r = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols",
@@ -102,7 +102,7 @@ TEST(Sweep, SupersampleAveragesALargerRender) {
 TEST(Sweep, ShadingAxisOnMesa) {
     const std::string dir = lltest::fresh_dir("sweep-shading");
     std::map<std::string, ll::Image> phong_cell;
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         const std::string cells = dir + "/cells-" + backend;
         auto r = lltest::run({lltest::bin("lightlab-sweep"), "materials", "--cols", "shading=flat,gouraud,phong",
@@ -119,7 +119,7 @@ TEST(Sweep, ShadingAxisOnMesa) {
         EXPECT_EQ(phong_cell[backend].rgb, lltest::load(alone).rgb) << "the phong cell is not --shading phong";
         EXPECT_NE(phong_cell[backend].rgb, lltest::load(cells + "/cell-0-1.png").rgb) << "phong is gouraud";
     }
-    EXPECT_EQ(phong_cell["osmesa"].rgb, phong_cell["reference"].rgb);
+    EXPECT_EQ(phong_cell[lltest::headless()].rgb, phong_cell["reference"].rgb);
     EXPECT_EQ(phong_cell["egl"].rgb, phong_cell["reference"].rgb);
 }
 

@@ -4,7 +4,7 @@
 #   1. materials: F1 opens the panel; Down, Right raises GL_LIGHT0's ambient
 #      green by one step; Up, Up wraps to the last row (GL_LIGHT0) and Left
 #      turns the light off; P prints the --set line; F1 closes the panel.
-#      The window then equals the headless (osmesa) render of the printed
+#      The window then equals the headless (osmesa, or egl) render of the printed
 #      line, pixel for pixel; F1, R, F1 restores the first image byte for byte.
 #   2. flat-smooth: with the panel open, `s` is the panel's (the image stays
 #      flat); closed, `s` is the program's (smooth, as --set
@@ -12,6 +12,9 @@
 #   tests/window-panel.sh BIN_DIR WORK_DIR   (run under xvfb-run)
 set -euo pipefail
 bin=$1 work=$2
+# The headless render: osmesa where this build has it, else egl.
+headless=osmesa
+grep -qw osmesa "$bin/../backends.txt" 2>/dev/null || headless=egl
 rm -rf "$work" && mkdir -p "$work"
 fail=0
 pid=
@@ -49,9 +52,9 @@ line=$(cat "$work/materials.out")
 expected="materials --set GL_LIGHT0.GL_AMBIENT=0,0.05,0,1 --set GL_LIGHT0=off"
 if [ "$line" = "$expected" ]; then echo "ok: P printed: $line"
 else echo "FAIL: P printed '$line', not '$expected'"; fail=1; fi
-"$bin/materials" --backend osmesa --size "${WIDTH}x$HEIGHT" --output "$work/start-headless.png"
+"$bin/materials" --backend "$headless" --size "${WIDTH}x$HEIGHT" --output "$work/start-headless.png"
 read -ra sets <<<"${line#materials }"
-"$bin/materials" --backend osmesa --size "${WIDTH}x$HEIGHT" --quiet "${sets[@]}" --output "$work/changed-headless.png"
+"$bin/materials" --backend "$headless" --size "${WIDTH}x$HEIGHT" --quiet "${sets[@]}" --output "$work/changed-headless.png"
 same "the window before the panel is the headless image" start start-headless
 same "the changed window is the headless render of the printed --set line" changed changed-headless
 differ "the panel changed the image" start changed
@@ -75,7 +78,7 @@ keys s
 shot smooth
 kill $pid; wait $pid 2>/dev/null || true
 pid=
-"$bin/flat-smooth" --backend osmesa --size "${WIDTH}x$HEIGHT" --set GL_SHADE_MODEL=GL_SMOOTH --output "$work/smooth-headless.png"
+"$bin/flat-smooth" --backend "$headless" --size "${WIDTH}x$HEIGHT" --set GL_SHADE_MODEL=GL_SMOOTH --output "$work/smooth-headless.png"
 same "s with the panel open is the panel's, not the program's" flat panel-s
 same "s with the panel closed is the program's: smooth" smooth smooth-headless
 if [ -s "$work/flat-smooth.err" ]; then echo "FAIL: flat-smooth wrote on stderr:"; cat "$work/flat-smooth.err"; fail=1; fi

@@ -43,4 +43,10 @@ std::vector<std::string> built_backends() {
     return names;
 }
 
+std::string default_mesa_backend() {
+    for (const std::string &b : built_backends())
+        if (b == "osmesa" || b == "egl") return b;
+    return "reference";
+}
+
 }  // namespace ll

@@ -13,7 +13,7 @@
 #define H 64
 static unsigned char px_[W * H * 4];
 /* count pixels that differ from the clear colour (0,0,0,255 -> black) */
-static void summary(const char *tag) {
+static void __attribute__((unused)) summary(const char *tag) {
     memset(px_, 0, sizeof px_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, px_);
@@ -25,19 +25,22 @@ static void summary(const char *tag) {
             for (int k = 0; k < 4; k++) hash = hash * 33 + p[k];
             if (p[0] || p[1] || p[2]) {
                 n++;
-                if (x < x0) x0 = x; if (y < y0) y0 = y; if (x > x1) x1 = x; if (y > y1) y1 = y;
+                if (x < x0) x0 = x;
+                if (y < y0) y0 = y;
+                if (x > x1) x1 = x;
+                if (y > y1) y1 = y;
             }
         }
     unsigned char *c = px_ + 4 * ((H / 2) * W + W / 2);
     printf("%-34s lit=%4d bbox=[%d,%d..%d,%d] centre=(%d,%d,%d) hash=%08lx err=0x%04X\n", tag, n, x0, y0, x1, y1,
            c[0], c[1], c[2], hash & 0xffffffffUL, glGetError());
 }
-static void clear_all(void) {
+static void __attribute__((unused)) clear_all(void) {
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     while (glGetError() != GL_NO_ERROR) {}
 }
-static void tri(void) {
+static void __attribute__((unused)) tri(void) {
     glBegin(GL_TRIANGLES);
     glColor3f(1, 0, 0); glVertex3f(-0.8f, -0.8f, 0);
     glColor3f(0, 1, 0); glVertex3f(0.8f, -0.8f, 0);

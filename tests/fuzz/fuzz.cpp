@@ -20,6 +20,7 @@
 #include "calls.h"
 
 #include "../../common/image.h"
+#include "../../common/runtime.h"
 
 #include <algorithm>
 #include <cmath>
@@ -273,7 +274,6 @@ std::vector<Call> generate(unsigned seed) {
 // glBegin/glEnd out of order. Some are valid calls: put inside glBegin/glEnd
 // by the caller, they are INVALID_OPERATION there (§2.6.3).
 std::vector<Call> invalid_calls(Gen &g) {
-    using S = std::vector<std::string>;
     const std::string L = "GL_LIGHT" + g.integer(0, 2);
     const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"});
     const std::string four[] = {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"};
@@ -376,7 +376,7 @@ std::vector<Call> generate_with_errors(unsigned seed) {
 }
 
 // ---- running both sides ------------------------------------------------------
-std::string g_out, g_backend = "osmesa", g_reference = "mesa";  // --reference: the reference's mode
+std::string g_out, g_backend = ll::default_mesa_backend(), g_reference = "mesa";  // --reference: the reference's mode
 std::string g_shading = "gouraud";  // --shading: both sides' (phong: Mesa's GLSL program against light_vertex)
 bool g_errors = false;  // --errors
 std::map<std::string, long> g_answers;  // glGetError's answers on Mesa, counted: the fuzzing is not vacuous
@@ -551,6 +551,9 @@ void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o
 }  // namespace
 
 int main(int argc, char **argv) {
+    // Which Mesa's quirks the reference copies: asked of Mesa once here
+    // (LIGHTLAB_MESA_VERSION then tells every player), not once a seed.
+    ll::resolve_reference_target("mesa", true);
     unsigned first = 1, last = 100;
     g_out = "fuzz";
     for (int i = 1; i < argc; i++) {

@@ -78,13 +78,13 @@ endif()
 
 # Each draws the in-tree program's pixels; the installed lightlab-diff says so.
 foreach(name red-cone unchanged)
-  execute_process(COMMAND "${BUILD}/bin/${name}-intree" --backend osmesa --output "${WORK}/intree.png"
+  execute_process(COMMAND "${BUILD}/bin/${name}-intree" --backend ${HEADLESS} --output "${WORK}/intree.png"
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(rc)
     message(FATAL_ERROR "the in-tree ${name} failed: ${err}")
   endif()
   foreach(p "${WORK}/${name}-gcc" "${WORK}/project/build/bin/${name}")
-    execute_process(COMMAND "${p}" --backend osmesa --output "${WORK}/out.png" RESULT_VARIABLE rc ERROR_VARIABLE err)
+    execute_process(COMMAND "${p}" --backend ${HEADLESS} --output "${WORK}/out.png" RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(rc)
       message(FATAL_ERROR "${p} failed (${rc}): ${err}")
     endif()

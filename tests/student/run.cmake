@@ -14,7 +14,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/build" --target red-co
 if(rc)
   message(FATAL_ERROR "building red-cone failed:\n${out}\n${err}")
 endif()
-execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend osmesa --output "${WORK}/red-cone.png"
+execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend ${HEADLESS} --output "${WORK}/red-cone.png"
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc)
   message(FATAL_ERROR "red-cone failed (${rc}): ${err}")
@@ -34,7 +34,7 @@ if(NOT m OR CMAKE_MATCH_1 LESS_EQUAL CMAKE_MATCH_2)
 endif()
 # Other formats go through the OpenImageIO plugin, built in the student's
 # own tree beside the program: a TIFF is written and is 400x400 too.
-execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend osmesa --output "${WORK}/red-cone.tif"
+execute_process(COMMAND "${WORK}/build/bin/red-cone" --backend ${HEADLESS} --output "${WORK}/red-cone.tif"
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc)
   message(FATAL_ERROR "red-cone --output red-cone.tif failed (${rc}): ${err}")
