@@ -266,8 +266,7 @@ AtPixel read_pixel(const DiagramPixel &px, const std::string &what) {
 }
 
 // The program's image in a box at (x, y), with the pixel marked.
-void image_with_pixel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, double x, double y, double box,
-                      const std::string &what) {
+void image_with_pixel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, double x, double y, double box) {
     const Image img = read_image(px.image);
     const double w = img.width, h = img.height, s = box / std::max(w, h);
     paint_image(cr, img, x, y, s);
@@ -293,9 +292,9 @@ void image_with_pixel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, dou
 // A pixel diagram's two halves: the image with the pixel on the left; on
 // the right the surface at the pixel, seen edge on, and the frame (N up)
 // its vectors are drawn in.
-Frame pixel_panel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string &what,
+Frame pixel_panel(cairo_t *cr, const DiagramPixel &px, const AtPixel &a,
                   double scale = 200) {
-    image_with_pixel(cr, px, a, 30, 60, 340, what);
+    image_with_pixel(cr, px, a, 30, 60, 340);
     const Frame f{cr, 650, 390, scale};
     surface(f, {-1.0, 0}, {1.0, 0}, {0, -1});
     return f;
@@ -329,7 +328,7 @@ std::string space_note(const AtPixel &a) {
 
 // ---- the diagrams drawn from a pixel.
 
-void phong_vectors(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string &what) {
+void phong_vectors(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string & /*what: the table's signature*/) {
     const AtPixel::Light &l = a.lights[0];
     const Plane pl(a.normal, l.L, l.V);
     const double theta = angle_between(a.normal, l.L), phi = angle_between(l.V, l.R);
@@ -340,7 +339,7 @@ void phong_vectors(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const 
           "R = N(2N·L) − L está no plano de N e L, o do desenho; V, " + fixed(pl.out_of_plane_degrees(l.V), 1) +
               "° fora dele, aparece projetado (os ângulos são os verdadeiros).",
           "I_{l,spec} = k_s·I_l·(V·R)^n_s; GL usa (N·H)^n_s (o vetor intermediário H)."});
-    const Frame f = pixel_panel(cr, px, a, what);
+    const Frame f = pixel_panel(cr, px, a);
     arrow(f, {0, 0}, pl(a.normal), kNormal, "N");
     arrow(f, {0, 0}, pl(l.L), kToLight, "L");
     arrow(f, {0, 0}, pl(l.R), kReflected, "R");
@@ -350,7 +349,7 @@ void phong_vectors(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const 
     angle(f, {0, 0}, pl(l.R), pl(l.V), 110, kToEye, "φ");
 }
 
-void halfway_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string &what) {
+void halfway_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string & /*what: the table's signature*/) {
     const AtPixel::Light &l = a.lights[0];
     const Plane pl(a.normal, l.L, l.V);
     const double alpha = angle_between(a.normal, l.H), phi = angle_between(l.V, l.R);
@@ -361,7 +360,7 @@ void halfway_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const
           "α = φ/2 só quando V é coplanar a L e R; aqui V está " + fixed(pl.out_of_plane_degrees(l.V), 1) +
               "° fora do plano de N e L (desenhado projetado, como H).",
           "GL calcula o brilho especular com (N·H)^n_s: H, não R (GL 2.1 §2.14.1)."});
-    const Frame f = pixel_panel(cr, px, a, what);
+    const Frame f = pixel_panel(cr, px, a);
     arrow(f, {0, 0}, pl(a.normal), kNormal, "N");
     arrow(f, {0, 0}, pl(l.L), kToLight, "L");
     arrow(f, {0, 0}, pl(l.V), kToEye, "V");
@@ -371,7 +370,7 @@ void halfway_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const
     angle(f, {0, 0}, pl(a.normal), pl(l.H), 60, kHalfway, "α");
 }
 
-void reflection_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string &what) {
+void reflection_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const std::string & /*what: the table's signature*/) {
     const AtPixel::Light &l = a.lights[0];
     const Plane pl(a.normal, l.L, l.V);
     const double cos_theta = glm::dot(a.normal, l.L);
@@ -382,7 +381,7 @@ void reflection_vector(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, co
           "R = (" + fixed(l.R.x, 3) + ", " + fixed(l.R.y, 3) + ", " + fixed(l.R.z, 3) +
               "), unitário: |R| = " + fixed(glm::length(l.R), 3) + "; L, N e R estão num plano, o do desenho.",
           "O ângulo de incidência é igual ao de reflexão: θ."});
-    const Frame f = pixel_panel(cr, px, a, what, 210);
+    const Frame f = pixel_panel(cr, px, a, 210);
     arrow(f, {0, 0}, pl(a.normal), kNormal, "N");
     arrow(f, {0, 0}, pl(l.L), kToLight, "L");
     arrow(f, {0, 0}, pl(l.R), kReflected, "R");
@@ -421,7 +420,7 @@ void spotlight_cone(cairo_t *cr, const DiagramPixel &px, const AtPixel &a, const
               (inside ? "dentro do cone, f_angatten = (V_light·V_obj)^a_l = " + fixed(spot->f_angatten, 3)
                       : "fora do cone, f_angatten = 0") + ".",
           "O plano do desenho é o de V_light e V_obj."});
-    image_with_pixel(cr, px, a, 30, 60, 340, what);
+    image_with_pixel(cr, px, a, 30, 60, 340);
     // The cone drawn a little deeper than the object (its half-angle drawn
     // at 80° at most), scaled to fit the right half of the page.
     const double drawn_cutoff = std::min(spot->cutoff, 80.0);

@@ -191,9 +191,20 @@ ColorPlanes color_planes(const Context &ctx, bool flat, bool perspective, int fa
     return cp;
 }
 
-// util_iround: round half away from zero (lines and points snap this way),
-// saturated to int's range (callers reject non-finite coordinates first).
+// util_iround, which snaps lines and points (and their sizes) to 1/256
+// pixel in llvmpipe's subpixel_snap (lp_setup_point.c, lp_setup_line.c).
+// Up to Mesa 23.0 it was (int)(f ± 0.5f): halves away from zero, saturated
+// to int's range. From 23.1 (src/util/u_math.h, "util: Implement util_iround
+// with lrintf unconditionally") it is (int)lrintf(f): halves to even, and a
+// value past int's range wraps as the conversion from long does. Triangles
+// are not snapped through it (lp_setup_tri.c rounds to even in every
+// release). Callers reject non-finite coordinates first.
 int iround(float f) {
+    if (llvmpipe_at_least({23, 1})) {
+        const float r = std::nearbyint(f);  // the default rounding mode: halves to even
+        if (!(std::fabs(r) < 9.2e18f)) return 0;  // lrintf's LONG_MIN, whose low 32 bits are 0
+        return static_cast<int>(static_cast<unsigned>(static_cast<long long>(r)));
+    }
     const float r = f >= 0.0f ? f + 0.5f : f - 0.5f;
     if (!(r > -2147483648.0f)) return INT_MIN;
     if (r >= 2147483648.0f) return INT_MAX;
@@ -434,18 +445,26 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
     float coef_dx = dx, coef_dy = dy;                  // the attribute gradient's direction
     const bool x_major = std::fabs(dx) >= std::fabs(dy);
     long long X[4], Y[4];
-    // Half the line width across the minor axis, in 1/256. The width is
-    // rounded to the nearest integer, halves up (1.5 is 2; measured on
-    // llvmpipe: points round halves down), then halved: 128 for width 1.
-    const long long width = std::min(255.0f, std::max(1.0f, std::floor(ctx.line_width + 0.5f)));  // at most llvmpipe's 255
+    // Half the line width across the minor axis, in 1/256. The width, at
+    // least 1, is rounded to an integer by util_iround (try_setup_line):
+    // halves up until Mesa 23.0 (2.5 is 3), to even from 23.1 (2.5 is 2,
+    // 3.5 is 4); then halved: 128 for width 1.
+    const long long width = std::min(255, iround(std::max(1.0f, ctx.line_width)));  // at most llvmpipe's 255
     const long long kHalfWidth = width * 256 / 2;
+    // Whether llvmpipe already counts an end as drawn by the diamond rule
+    // (try_setup_line's will_draw_start and will_draw_end). Mesa 23.2
+    // ("llvmpipe: fix some corner cases with line rendering") changed one
+    // case of each axis: a last end exactly at a pixel centre's x (x-major,
+    // drawn right to left) or y (y-major, drawn downwards in GL's y-up
+    // terms) no longer counts, for window-system buffers (bottom_edge_rule).
+    const bool lines_23_2 = llvmpipe_at_least({23, 2});
     if (x_major) {
         const float slope = dy / dx;
         if (yd2 == -0.5f && dy < 0) yd2 = 0.5f;
         const bool start = draws_start(xd1, yd1, dx, dy, frac(a.y), slope, true);
         const bool end = draws_end(xd2, yd2, dx, dy, frac(b.y), slope, true);
         const bool would_start = positive(-xd1) != positive(dx);
-        const bool would_end = positive(xd2) == positive(-dx) || xd2 == 0;
+        const bool would_end = lines_23_2 ? (dx < 0 ? xd2 > 0 : xd2 <= 0) : (positive(xd2) == positive(-dx) || xd2 == 0);
         coef_dx = dx * (1 + slope * slope);
         coef_dy = 0;
         if (dx < 0) {  // draw from left to right: the last end is now first
@@ -467,7 +486,7 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
         const bool start = draws_start(xd1, yd1, dx, dy, frac(a.x), slope, false);
         const bool end = draws_end(xd2, yd2, dx, dy, frac(b.x), slope, false);
         const bool would_start = positive(yd1) == positive(dy);
-        const bool would_end = positive(-yd2) == positive(dy) || yd2 == 0;
+        const bool would_end = lines_23_2 ? (dy > 0 ? yd2 < 0 : yd2 >= 0) : (positive(-yd2) == positive(dy) || yd2 == 0);
         coef_dx = 0;
         coef_dy = dy * (1 + slope * slope);
         if (dy > 0) {  // draw from the top down: the last end is now first
@@ -526,16 +545,17 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
 
 void raster_point(Context &ctx, const WindowVertex &p, int face) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;  // as a NaN triangle: nothing
-    // §3.3: a square of n x n pixels, n the point size rounded to the
-    // nearest integer, halves down (2.5 is 2: measured on llvmpipe for
-    // sizes 1 to 12.75 in quarters, the same at every position). After
-    // llvmpipe snaps the point to 1/256 (rounding halves away from zero),
-    // its first column is ⌊x − n/2 + 1/2⌋ and its first row (y down) one
-    // less than the rounded y − n/2 + 1/2, taken only once that is positive;
-    // for n = 1, the pixel containing the point. Pixels outside the
-    // framebuffer are left out.
+    // §3.3: a square of n x n pixels. llvmpipe (lp_setup_point.c) snaps the
+    // size to 1/256 with util_iround and takes n = ⌊(s + 127) / 256⌋ of the
+    // snapped s: the size rounded to the nearest integer, halves down (2.5
+    // is 2). After it snaps the point to 1/256 the same way, its first
+    // column is ⌊x − n/2 + 1/2⌋ and its first row (y down) one less than the
+    // rounded y − n/2 + 1/2, taken only once that is positive; for n = 1,
+    // the pixel containing the point. Pixels outside the framebuffer are
+    // left out. (util_iround's halves moved to even in Mesa 23.1: see iround.)
     const float size = ctx.point_size;
-    const long long n = std::min<long long>(255, std::max<long long>(1, static_cast<long long>(std::ceil(size - 0.5f))));
+    const long long n = std::min<long long>(
+        255, std::max<long long>(1, (static_cast<long long>(iround(256.0f * std::min(size, 1e6f))) + 127) >> 8));
     if (std::fabs(p.x) > 1e9f || std::fabs(p.y) > 1e9f) return;
     const long long X = iround(256.0f * p.x) - 128 * n + 128, Y1 = iround(256.0f * p.y) - 128 * n + 128;
     const long long x0 = floor_div(X, 256), y0 = floor_div(Y1 - 1, 256);

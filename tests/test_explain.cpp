@@ -141,9 +141,10 @@ void check_explanation(const lltest::Json &e, const ll::Image &reference, const 
         if (f.has("at_pixel")) check_at_pixel(f);
         if (f["written"].kind != lltest::Json::Null) last_written = &f;
     }
-    if (last_written)
+    if (last_written) {
         for (int k = 0; k < 3; k++)
             EXPECT_EQ((*last_written)["written"].num(k), e["value"].num(k)) << "the last written fragment";
+    }
     EXPECT_FALSE(e["words"].string.empty());
     if (mesa) {
         ASSERT_TRUE(e.has("mesa")) << "a Mesa backend's explanation compares its pixel";
@@ -192,8 +193,9 @@ TEST(Explain, TheNumbersAddUp) {
             }
             const ll::Image mesa = lltest::load(out);
             check_explanation(e, reference, backend == "reference" ? nullptr : &mesa, x, y);
-            if (backend != "reference")
+            if (backend != "reference") {
                 EXPECT_NE(r.out.find(std::string("on ") + backend + " the pixel is"), std::string::npos);
+            }
         }
     }
     // Every demo lights its triangles: the vectors were there to check.

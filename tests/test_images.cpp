@@ -70,7 +70,9 @@ TEST(Images, APngRunDoesNotLoadOpenImageIO) {
         const auto libs = loaded_libraries(r);
         // The record is real: the C library and, for Mesa, Mesa itself are in it.
         EXPECT_TRUE(any_contains(libs, "libc.so")) << backend << ": no LD_DEBUG record in:\n" << r.err.substr(0, 2000);
-        if (backend == "osmesa") EXPECT_TRUE(any_contains(libs, "libOSMesa")) << backend;
+        if (backend == "osmesa") {
+            EXPECT_TRUE(any_contains(libs, "libOSMesa")) << backend;
+        }
         EXPECT_FALSE(any_contains(libs, "libOpenImageIO")) << backend << " --output f.png loaded OpenImageIO";
         EXPECT_FALSE(any_contains(libs, "liblightlab-oiio")) << backend << " --output f.png loaded the plugin";
     }
@@ -144,7 +146,9 @@ TEST(Images, EveryAdvertisedExtensionWorks) {
         const ll::Image img = lltest::load(dir + "/a." + e);
         EXPECT_EQ(img.width, 64);
         EXPECT_EQ(img.height, 48);
-        if (lossless(e)) EXPECT_TRUE(img.rgb == png.rgb) << "." << e << " changed the pixels";
+        if (lossless(e)) {
+            EXPECT_TRUE(img.rgb == png.rgb) << "." << e << " changed the pixels";
+        }
         const std::string a = slurp(dir + "/a." + e), b = slurp(dir + "/b." + e);
         EXPECT_FALSE(a.empty());
         EXPECT_TRUE(a == b) << "two writes gave different ." << e << " files";

@@ -63,7 +63,7 @@ Highlight measure(const ll::Image &img) {
     return h;
 }
 
-class Shading : public ::testing::TestWithParam<const char *> {};
+class Shading : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Shading, PhongsHighlightIsBrighterAndRounder) {
     const std::string backend = GetParam();
