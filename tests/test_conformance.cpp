@@ -15,6 +15,7 @@
 // every fragment, reference/raster.cpp); kPhongExpected holds its bounds.
 #include "../common/compare.h"
 #include "support.h"
+#include "../common/runtime.h"
 #include "../reference/quirks.h"
 
 #include <gtest/gtest.h>
@@ -34,7 +35,21 @@ struct Expected {
     long long max_pixels;          // pixels allowed to differ at all
     int max_lsb;                   // the largest difference allowed, in 1/255
     const char *reason;
+    // The Mesa release the bound was measured on ("25.0"), or "" for every
+    // measured release (kMeasuredMesa: 22.3, 25.0, 26.2); a release's own
+    // entry comes before the others'.
+    const char *mesa = "";
 };
+
+// The Mesa this machine has, as the reference looked it up ("25.0.7").
+std::string mesa_here() {
+    const char *v = std::getenv("LIGHTLAB_MESA_VERSION");
+    return v ? v : "";
+}
+bool same_release(const char *release, const std::string &version) {
+    const std::string r = release;
+    return version.compare(0, r.size(), r) == 0 && (version.size() == r.size() || version[r.size()] == '.');
+}
 
 // softpipe is a float scanline rasterizer with its own edge rule that steps
 // attributes per quad and blends in float (DESIGN.md); the reference follows
@@ -271,14 +286,24 @@ const Expected kPhongExpected[] = {
      "teapots' small triangles go to the neighbouring triangle (as without Phong)"},
 };
 
+// The bound for program on config with this machine's Mesa: its release's
+// own entry, else the entry for every release. softpipe through egl (where
+// Mesa has no OSMesa) is softpipe through osmesa: the same rasterizer
+// drawing a window-system buffer, measured the same on Mesa 22.3, where the
+// two can be compared.
 const Expected *expected_for(const std::string &program, const std::string &config) {
-    if (g_phong) {
-        for (const Expected &e : kPhongExpected)
-            if (program == e.program && config == e.config) return &e;
-        return nullptr;
+    const std::string mesa = mesa_here();
+    for (const std::string &c : {config, config == "egl-softpipe" ? std::string("osmesa-softpipe") : config}) {
+        const Expected *any = nullptr;
+        const Expected *first = g_phong ? std::begin(kPhongExpected) : std::begin(kExpected);
+        const Expected *last = g_phong ? std::end(kPhongExpected) : std::end(kExpected);
+        for (const Expected *e = first; e != last; e++) {
+            if (program != e->program || c != e->config) continue;
+            if (*e->mesa == 0 && !any) any = e;
+            if (*e->mesa && same_release(e->mesa, mesa)) return e;
+        }
+        if (any) return any;
     }
-    for (const Expected &e : kExpected)
-        if (program == e.program && config == e.config) return &e;
     return nullptr;
 }
 
@@ -341,7 +366,9 @@ TEST(Conformance, MatchesTheReference) {
     const long long differing = r.pixels - r.identical;
     std::printf("%s%s on %s vs reference:\n%s", g_program.c_str(), shading.c_str(), config.c_str(),
                 ll::format_report(r).c_str());
-    std::printf("allowed: %lld pixels, %d LSB: %s\n", allowed, allowed_lsb, e ? e->reason : "bit-identical");
+    std::printf("allowed on Mesa %s: %lld pixels, %d LSB: %s%s%s\n", mesa_here().c_str(), allowed, allowed_lsb,
+                e ? e->reason : "bit-identical", e && *e->mesa ? " (measured on Mesa " : "",
+                e && *e->mesa ? (std::string(e->mesa) + ")").c_str() : "");
     const bool pass = differing <= allowed && r.max_error_lsb <= allowed_lsb;
     const std::string diff = dir + "/" + g_program + ".error.png";
     if (differing > 0) ll::write_image(ll::error_image(a, b), diff);
@@ -375,6 +402,10 @@ TEST(Conformance, MatchesTheReference) {
 
 int main(int argc, char **argv) {
     ::testing::InitGoogleTest(&argc, argv);
+    // The quirks of the Mesa on this machine (LIGHTLAB_MESA_VERSION for the
+    // programs started here, and ll::ref::quirk() for this test's own
+    // expectations).
+    ll::resolve_reference_target("mesa", true);
     if (argc == 2 && std::string(argv[1]) == "gl-errors") {
         // The errors program: the same lines from every backend, and GL's;
         // and lightlab's report of each error as it happens, on stderr, the
@@ -451,12 +482,23 @@ int main(int argc, char **argv) {
         for (std::string line; std::getline(in, line);)
             if (line.compare(0, 3, "| `") == 0 && line.find("` | §") != std::string::npos) rows.push_back(line);
         int failures = 0;
+        // Each row ends with one column per measured release, "yes" or
+        // "no" as the table's `present` says.
         for (const auto &q : ll::ref::quirk_table()) {
             const std::string head = std::string("| `") + q.name + "` | §" + q.section + " |";
-            const bool found = std::any_of(rows.begin(), rows.end(),
-                                           [&](const std::string &r) { return r.compare(0, head.size(), head) == 0; });
-            std::printf("%s: %s\n", found ? "ok" : "FAIL", (head + (found ? "" : ": no such row in README.md")).c_str());
-            failures += !found;
+            std::string tail;
+            for (int i = 0; i < ll::ref::kMeasuredReleases; i++) tail += q.present[i] ? " yes |" : " no |";
+            const auto row = std::find_if(rows.begin(), rows.end(),
+                                          [&](const std::string &r) { return r.compare(0, head.size(), head) == 0; });
+            const bool found = row != rows.end();
+            const bool releases = found && row->size() >= tail.size() &&
+                                  row->compare(row->size() - tail.size(), tail.size(), tail) == 0;
+            std::printf("%s: %s\n", found && releases ? "ok" : "FAIL",
+                        (head + (!found     ? ": no such row in README.md"
+                                 : releases ? tail
+                                            : ": its release columns are not" + tail + " (reference/quirks.cpp)"))
+                            .c_str());
+            failures += !(found && releases);
         }
         if (rows.size() != ll::ref::quirk_table().size()) {
             std::printf("FAIL: README.md has %zu quirk rows, the table %zu\n", rows.size(), ll::ref::quirk_table().size());
@@ -494,20 +536,22 @@ int main(int argc, char **argv) {
             const size_t mark = a[i].find(" [quirk ");
             std::string name;
             if (mark != std::string::npos) name = a[i].substr(mark + 8, a[i].size() - mark - 9);
-            bool known = false;
-            for (const auto &q : ll::ref::quirk_table()) known = known || name == q.name;
+            bool known = false, here = false;  // here: this release of Mesa has the quirk
+            for (const auto &q : ll::ref::quirk_table())
+                if (name == q.name) known = true, here = ll::ref::quirk(q.id);
             const bool same_as_mesa = b[i] == a[i], spec_differs = c[i] != a[i];
             if (!name.empty()) {
                 marked[name]++;
                 differing[name] += spec_differs;
             }
-            const bool ok = same_as_mesa && (name.empty() ? !spec_differs : known && spec_differs);
+            const bool ok = same_as_mesa && (name.empty() ? !spec_differs : known && spec_differs == here);
             (ok ? passed : failed)++;
             if (!ok)
                 std::printf("FAIL: line %zu%s\n  %-16s %s\n  %-16s %s\n  %-16s %s\n", i + 1,
                             name.empty() ? " (no quirk: all three must agree)"
-                            : known      ? " (a quirk: the reference as Mesa, --reference spec not)"
-                                         : " (marked with a quirk the table does not have)",
+                            : !known     ? " (marked with a quirk the table does not have)"
+                            : here       ? " (a quirk: the reference as Mesa, --reference spec not)"
+                                         : " (a quirk this Mesa release does not have: all three must agree)",
                             backend.c_str(), a[i].c_str(), "reference", b[i].c_str(), "reference spec", c[i].c_str());
         }
         if (FILE *f = std::fopen((dir + "/quirks.tsv").c_str(), "w")) {
@@ -552,7 +596,10 @@ int main(int argc, char **argv) {
         FILE *evidence = std::fopen((dir + "/quirks.tsv").c_str(), "w");
         for (int panel = 0; panel < kPanels; panel++) {
             const bool quirk = panel < static_cast<int>(table.size());
-            const bool ok = quirk ? differing[panel] > 0 : differing[panel] == 0;
+            // A quirk this release of Mesa does not have: Mesa follows GL
+            // 2.1 in its panel, as --reference spec does.
+            const bool here = quirk && ll::ref::quirk(table[panel].id);
+            const bool ok = here ? differing[panel] > 0 : differing[panel] == 0;
             failures += !ok;
             if (quirk) {
                 // The panel alone, Mesa's and --reference spec's, for the report.
@@ -577,7 +624,10 @@ int main(int argc, char **argv) {
             }
             std::printf("%s: panel %d (%s): %lld pixels differ between %s and --reference spec (%s)\n",
                         ok ? "ok" : "FAIL", panel + 1, quirk ? table[panel].name : "no quirk", differing[panel],
-                        backend.c_str(), quirk ? "Mesa departs from GL 2.1 here: some must" : "none may");
+                        backend.c_str(),
+                        here    ? "Mesa departs from GL 2.1 here: some must"
+                        : quirk ? ("Mesa " + ll::ref::target().mesa.text() + " follows GL 2.1 here: none may").c_str()
+                                : "none may");
         }
         if (evidence) std::fclose(evidence);
         std::printf("%d passed, %d failed\n", kPanels - failures, failures);

@@ -10,6 +10,12 @@
 set -euo pipefail
 bin=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
+# The programs' stderr must not depend on the runner's environment: a
+# runtime directory of the test's own (mode 0700, as XDG asks), and no
+# Wayland display, so every window is an X11 window under this Xvfb.
+export XDG_RUNTIME_DIR="$work/xdg-runtime"
+mkdir -m 700 "$XDG_RUNTIME_DIR"
+unset WAYLAND_DISPLAY
 "$bin/freeglut-events" --backend glfw >"$work/events.txt" 2>"$work/stderr.txt" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT

@@ -14,6 +14,12 @@
 set -euo pipefail
 bin=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
+# The programs' stderr must not depend on the runner's environment: a
+# runtime directory of the test's own (mode 0700, as XDG asks), and no
+# Wayland display, so every window is an X11 window under this Xvfb.
+export XDG_RUNTIME_DIR="$work/xdg-runtime"
+mkdir -m 700 "$XDG_RUNTIME_DIR"
+unset WAYLAND_DISPLAY
 # --quiet: the menu's "light off" leaves GL_LIGHTING on with no light, which
 # lightlab warns of; this test is about the menus, whose own lines must be alone.
 "$bin/menu-lab" --backend glfw --quiet >"$work/menus.txt" 2>"$work/stderr.txt" &

@@ -16,6 +16,12 @@ bin=$1 work=$2
 headless=osmesa
 grep -qw osmesa "$bin/../backends.txt" 2>/dev/null || headless=egl
 rm -rf "$work" && mkdir -p "$work"
+# The programs' stderr must not depend on the runner's environment: a
+# runtime directory of the test's own (mode 0700, as XDG asks), and no
+# Wayland display, so every window is an X11 window under this Xvfb.
+export XDG_RUNTIME_DIR="$work/xdg-runtime"
+mkdir -m 700 "$XDG_RUNTIME_DIR"
+unset WAYLAND_DISPLAY
 fail=0
 pid=
 trap '[ -n "$pid" ] && kill $pid 2>/dev/null || true' EXIT

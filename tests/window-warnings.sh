@@ -7,6 +7,12 @@
 set -euo pipefail
 bin=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
+# The programs' stderr must not depend on the runner's environment: a
+# runtime directory of the test's own (mode 0700, as XDG asks), and no
+# Wayland display, so every window is an X11 window under this Xvfb.
+export XDG_RUNTIME_DIR="$work/xdg-runtime"
+mkdir -m 700 "$XDG_RUNTIME_DIR"
+unset WAYLAND_DISPLAY
 fail=0
 run_for_a_second() {  # PROGRAM [ARGS...]: stderr into $work/PROGRAM.err
   local name=$1
@@ -28,4 +34,8 @@ run_for_a_second missing-glend
 expect_once "$work/missing-glend.err" "missing-glend: warning: the display callback returned between glBegin and glEnd (a glEnd is missing?)"
 run_for_a_second never-swaps double
 expect_once "$work/never-swaps.err" "never-swaps: warning: the display callback returned without glutSwapBuffers: under GLUT_DOUBLE freeglut's window shows none of this frame"
+# With no runtime directory at all (as under sudo or in a bare container)
+# the program says the same one line and nothing of GLFW's or libwayland's.
+(unset XDG_RUNTIME_DIR; run_for_a_second missing-glend)
+expect_once "$work/missing-glend.err" "missing-glend: warning: the display callback returned between glBegin and glEnd (a glEnd is missing?)"
 exit $fail

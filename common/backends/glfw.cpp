@@ -16,6 +16,23 @@ std::string g_glfw_error;
 
 void on_error(int, const char *description) { g_glfw_error = description ? description : ""; }
 
+// glfwInit, on X11 when there is no Wayland display. GLFW 3.4 and later
+// try every platform they were built with, Wayland first, and libwayland's
+// connect prints "error: XDG_RUNTIME_DIR is invalid or not set in the
+// environment." on stderr wherever that variable is unset (a container, a
+// CI runner, sudo): a line of someone else's on the program's stderr,
+// about a platform it does not use. GLFW 3.3 has X11 only.
+int init_glfw() {
+    glfwSetErrorCallback(on_error);
+#if GLFW_VERSION_MAJOR > 3 || (GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 4)
+    const char *wl = std::getenv("WAYLAND_DISPLAY");
+    const char *x = std::getenv("DISPLAY");
+    if (!(wl && *wl) && x && *x && glfwPlatformSupported(GLFW_PLATFORM_X11))
+        glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
+    return glfwInit();
+}
+
 class GlfwBackend final : public Backend {
 public:
     ~GlfwBackend() override {
@@ -33,8 +50,7 @@ public:
     void swap_buffers() override { glfwSwapBuffers(window_); }
 
     void create(const WindowRequest &r) override {
-        glfwSetErrorCallback(on_error);
-        if (!glfwInit()) {
+        if (!init_glfw()) {
             const char *display = std::getenv("DISPLAY");
             throw Error(kRuntimeFailure,
                         std::string("--backend glfw: cannot open a window: ") +
@@ -386,8 +402,7 @@ bool display_reachable() {
     const char *x = std::getenv("DISPLAY");
     const char *wl = std::getenv("WAYLAND_DISPLAY");
     if (!(x && *x) && !(wl && *wl)) return false;
-    glfwSetErrorCallback(on_error);
-    if (!glfwInit()) return false;
+    if (!init_glfw()) return false;
     glfwTerminate();
     return true;
 }
