@@ -204,7 +204,6 @@ Explained explain(int x, int y, const Image &frame) {
         // colour per vertex each vertex has its own (reference/raster.cpp).
         glm::dvec3 phong_emission(0), phong_ambient(0), phong_diffuse(0), phong_specular(0);
         double phong_w = 0;
-        double interpolated_alpha = 0;
         const ref::VertexRecord *first_lit = nullptr;
         for (int i = 0; i < f.count; i++) {
             const int id = f.vertices[i];
@@ -218,7 +217,6 @@ Explained explain(int x, int y, const Image &frame) {
             const ref::VertexRecord &v = vertices[id];
             const ref::FaceTerms &face = v.face[f.face];
             interpolated += w * glm::dvec3(face.colour[0], face.colour[1], face.colour[2]);
-            interpolated_alpha += w * face.colour[3];
             j << "\"ordinal\": " << v.ordinal << ", \"index\": " << v.array_index << ", \"call\": " << json_quoted(v.call);
             if (v.clipped) {
                 t << "  vertex v" << i << ": made by the clipper, between vertices " << v.from << " and " << v.to
