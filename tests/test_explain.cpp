@@ -26,6 +26,7 @@
 #include "support.h"
 
 #include <glm/glm.hpp>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -176,8 +177,15 @@ TEST(Explain, TheNumbersAddUp) {
         if (rgb[0] != background[0] || rgb[1] != background[1] || rgb[2] != background[2]) pixels.push_back({x, y});
     }
     ASSERT_EQ(pixels.size(), probes_for(g_demo).size() + g_random_pixels);
+    // On Mesa the explanation is the reference's own (a second run there)
+    // beside Mesa's pixel: the numbers are checked at every pixel on the
+    // reference, and the Mesa path (the second run, Mesa's value, whether
+    // the two agree) at the probes and the first four random pixels, not
+    // at all twenty again on each Mesa backend.
+    const size_t on_mesa = std::min(pixels.size(), probes_for(g_demo).size() + 4);
     for (const std::string &backend : lltest::backends({"reference"})) {
-        for (const auto &[x, y] : pixels) {
+        for (size_t k = 0; k < (backend == "reference" ? pixels.size() : on_mesa); k++) {
+            const auto [x, y] = pixels[k];
             SCOPED_TRACE(backend + " at " + std::to_string(x) + "," + std::to_string(y));
             const std::string json = dir + "/explain.json", out = dir + "/" + backend + ".png";
             auto r = lltest::run({lltest::bin(g_demo), "--backend", backend, "--output", out, "--explain",

@@ -312,8 +312,9 @@ std::vector<Call> invalid_calls(Gen &g) {
     }
     // Not GL_POLYGON + 1..4: the adjacency modes of GL 3.2, which Mesa draws
     // and the reference (GL 2.1) stops at, saying so.
-    case 14: return g.chance(50) ? std::vector<Call>{{"glBegin", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"})}}}
-                                 : std::vector<Call>{{"glEnd", {}}};
+    case 14:
+        if (g.chance(50)) return {{"glBegin", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"})}}};
+        return {{"glEnd", {}}};
     case 15: {
         const unsigned which = g.pick(3);
         if (which == 0) return {{"repeat", {g.integer(1, 3), "glPopMatrix"}}};
