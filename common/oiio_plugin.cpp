@@ -142,6 +142,14 @@ int encode_rgb8(const char *format_path, int w, int h, const unsigned char *rgb,
             return 0;
         }
         if (!out->supports("ioproxy")) return -1;
+#if OIIO_VERSION >= 20500 && OIIO_VERSION < 30200
+        // OpenImageIO 2.5 to 3.1's GIF writer takes its proxy from the spec
+        // of the previous open, not the one given (gifoutput.cpp,
+        // GIFOutput::open; fixed in 3.2): it would write `format_path`, the
+        // user's file itself, and leave the proxy empty. Its file route
+        // writes lightlab's temporary file instead.
+        if (std::string(out->format_name()) == "gif") return -1;
+#endif
         // In memory: the runtime writes the bytes and checks every write,
         // which some of OpenImageIO's writers do not (BMP and Targa on a full
         // disk leave a short file and report success; libjpeg exits).

@@ -219,8 +219,39 @@ void apply_pending(Context &c, bool color_first) {
 
 }  // namespace
 
-void apply_pending_material(Context &c) { apply_pending(c, false); }
-void flush_current(Context &c) { apply_pending(c, true); }
+// A draw: Mesa 22.3 applies what is pending (material-at-next-draw); a
+// release without that quirk draws GL's material, and nothing stays pending.
+void apply_pending_material(Context &c) {
+    if (quirk(QuirkId::MaterialAtNextDraw)) return apply_pending(c, false);
+    c.pending_material.clear();
+    c.color_since_draw = false;
+}
+void flush_current(Context &c) {
+    if (quirk(QuirkId::MaterialAtNextDraw)) apply_pending(c, true);
+}
+
+Material queried_material(Context &c, int face) {
+    if (quirk(QuirkId::MaterialAtNextDraw)) {
+        apply_pending(c, false);  // Mesa 22.3: the query applies it, as a draw does
+        return c.material[face];
+    }
+    if (!quirk(QuirkId::MaterialQueryPending) || (c.pending_material.empty() && !c.color_since_draw))
+        return c.material[face];
+    // Quirk material-query-pending: the answer as if the pending glMaterial
+    // were applied again (and a colour since the last draw over it), the
+    // state itself left as GL made it.
+    Material m[2] = {c.material[0], c.material[1]};
+    for (const auto &p : c.pending_material) set_material(m[p.face], p.pname, p.value);
+    if (c.color_since_draw) {
+        const Material kept[2] = {c.material[0], c.material[1]};
+        c.material[0] = m[0], c.material[1] = m[1];
+        track_color_material(c);
+        m[0] = c.material[0], m[1] = c.material[1];
+        c.material[0] = kept[0], c.material[1] = kept[1];
+    }
+    if (!same_material(m[face], c.material[face])) quirk_applied(QuirkId::MaterialQueryPending);
+    return m[face];
+}
 
 void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
     // Allowed between glBegin and glEnd (§2.6.3).
@@ -252,7 +283,8 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
             // applies it again at the next draw, so that it wins over a
             // glEnable(GL_COLOR_MATERIAL), glColorMaterial or glColor that
             // came in between (measured).
-            if (!c.in_begin_end && quirk(QuirkId::MaterialAtNextDraw)) c.pending_material.push_back({f, prop, v});
+            if (!c.in_begin_end && (quirk(QuirkId::MaterialAtNextDraw) || quirk(QuirkId::MaterialQueryPending)))
+                c.pending_material.push_back({f, prop, v});
         }
     }
 }

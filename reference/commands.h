@@ -60,5 +60,8 @@ Light *light_for(Context &c, GLenum light);
 // current colour or normal the colour first.
 void apply_pending_material(Context &c);
 void flush_current(Context &c);
+// The material glGetMaterialfv answers with: GL's, or as the target Mesa
+// release answers (quirks material-at-next-draw, material-query-pending).
+Material queried_material(Context &c, int face);
 
 }  // namespace ll::ref

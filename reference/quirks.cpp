@@ -98,6 +98,14 @@ const std::vector<Quirk> &quirk_table() {
          "(everything drawn at once since the last flush): front faces filled with GL_POLYGON_OFFSET_FILL after a "
          "back face as lines without GL_POLYGON_OFFSET_LINE are not offset, and the other way round the lines are",
          {true, true, true}, ""},
+        {QuirkId::MaterialQueryPending, "material-query-pending", "2.14.3, 6.1.3",
+         "glGetMaterialfv returns the material as the calls so far made it: a property GL_COLOR_MATERIAL tracks is "
+         "the current colour",
+         "answers as if a glMaterial made outside glBegin/glEnd since the last draw were applied again over a "
+         "glEnable(GL_COLOR_MATERIAL) or glColorMaterial that came in between (a colour made while GL_COLOR_MATERIAL "
+         "was on over it), while the draw itself takes the current colour as GL says; Mesa 22.3 did the same at the "
+         "draw too (material-at-next-draw)",
+         {true, true, true}, "", true},
     };
     return table;
 }

@@ -59,6 +59,7 @@ enum class QuirkId {
     BitmapFogAtEye,          // glBitmap fogged as if at the eye
     OffsetAnyEnable,         // filled polygons offset under any of the three offset enables
     OffsetFirstTriangle,     // a draw with an unfilled face offset as its first triangle says
+    MaterialQueryPending,    // glGetMaterialfv answers with a pending glMaterial applied again
 };
 
 struct Quirk {
@@ -69,6 +70,9 @@ struct Quirk {
     const char *mesa;      // what Mesa does instead
     bool present[kMeasuredReleases];  // measured: does this release of Mesa do it? (kMeasuredMesa's order)
     const char *note;      // on which driver, when not all ("" when llvmpipe and softpipe alike)
+    // Seen only in what queries read back (tests/conformance/state-queries.c),
+    // with no panel in tests/conformance/quirks.c.
+    bool queries_only = false;
 };
 
 const std::vector<Quirk> &quirk_table();

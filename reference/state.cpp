@@ -379,8 +379,7 @@ void APIENTRY GetMaterialfv(GLenum face, GLenum pname, GLfloat *p) {
     Context &c = current();
     if (!p || !outside_begin_end(c)) return;
     if (face != GL_FRONT && face != GL_BACK) return set_error(c, GL_INVALID_ENUM);
-    apply_pending_material(c);
-    const Material &m = c.material[face == GL_BACK ? 1 : 0];
+    const Material m = queried_material(c, face == GL_BACK ? 1 : 0);
     auto put4 = [&](const Vec4 &v) { std::copy(v.begin(), v.end(), p); };
     switch (pname) {
     case GL_AMBIENT: put4(m.ambient); break;

@@ -591,7 +591,11 @@ int main(int argc, char **argv) {
                 const size_t at = (static_cast<size_t>(y) * ia.width + x) * 3;
                 if (std::memcmp(&ia.rgb[at], &ib.rgb[at], 3) != 0) differing[(y / ph) * kColumns + x / pw]++;
             }
-        const auto &table = ll::ref::quirk_table();
+        // The quirks with a panel, in the table's order (the others show
+        // only in what queries read back: quirk-output state-queries).
+        std::vector<ll::ref::Quirk> table;
+        for (const auto &q : ll::ref::quirk_table())
+            if (!q.queries_only) table.push_back(q);
         int failures = 0;
         FILE *evidence = std::fopen((dir + "/quirks.tsv").c_str(), "w");
         for (int panel = 0; panel < kPanels; panel++) {

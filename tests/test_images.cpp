@@ -104,7 +104,7 @@ std::vector<std::string> advertised_extensions() {
 // HEIF/AVIF, GIF's palette, Radiance HDR's shared exponent) are lossy by
 // design and are checked for size only.
 bool lossless(const std::string &ext) {
-    for (const char *e : {"jpg", "jpeg", "jpe", "jif", "jfif", "jfi", "webp", "heic", "heif", "heics", "avif", "gif",
+    for (const char *e : {"jpg", "jpeg", "jpe", "jif", "jfif", "jfi", "webp", "heic", "heif", "heics", "hif", "avif", "gif",
                           "hdr", "rgbe"})
         if (ext == e) return false;
     return true;

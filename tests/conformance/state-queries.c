@@ -6,7 +6,7 @@
  * to the next draw. Cases 7-11: a vector parameter through a scalar call.
  * Cases 12-14: a glMaterial inside glPushAttrib/glPopAttrib.
  * Prints one line a case:
- *   case 3: GL_FRONT GL_DIFFUSE = 0.25 0.5 0.75 1 [quirk material-at-next-draw]
+ *   case 3: GL_FRONT GL_DIFFUSE = 0.25 0.5 0.75 1 [quirk material-query-pending]
  * A line marked [quirk NAME] is one where Mesa departs from GL 2.1 and the
  * reference copies it: with --reference spec it must print something else.
  * Unmarked lines are the same everywhere. Each case also draws a lit sphere
@@ -18,6 +18,9 @@
  * while GL_COLOR_MATERIAL was on (case 4); glGetFloatv(GL_CURRENT_COLOR)
  * applies the glColor first and the glMaterial over it, and nothing is left
  * for the next draw (case 3).
+ * Mesa 25.0 draws what GL says (the draws' tiles are GL's), yet answers
+ * these queries as 22.3 does, line for line: the quirk material-query-pending,
+ * which marks the query lines; 22.3 has both.
  *
  * The quirk scalar-call-vector-pname (§2.14.1-2: GL_INVALID_ENUM): Mesa
  * takes glLightf(L, GL_DIFFUSE, v) as (v, 0, 0, 0), and glLighti and
@@ -95,7 +98,7 @@ static void attrib_stack(void)
     glPushAttrib(GL_LIGHTING_BIT);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
     glPopAttrib();
-    query(12, "material-at-next-draw");
+    query(12, "material-query-pending");
     glMaterialfv(GL_FRONT, GL_DIFFUSE, grey);
     glPushAttrib(GL_LIGHTING_BIT);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
@@ -106,7 +109,7 @@ static void attrib_stack(void)
     glPushAttrib(GL_LIGHTING_BIT);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
     glPopAttrib();
-    query(14, "material-at-next-draw");
+    query(14, "material-query-pending");
 }
 
 static void tile(int i)
@@ -132,7 +135,7 @@ void display(void)
     /* 1: GL 2.1 makes the diffuse the current colour (white) at the enable. */
     glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);
     glEnable(GL_COLOR_MATERIAL);
-    query(1, "material-at-next-draw");
+    query(1, "material-query-pending");
     tile(0);
     reset();
 
@@ -150,9 +153,9 @@ void display(void)
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(1.0, 0.5, 0.0);
     glGetFloatv(GL_CURRENT_COLOR, current);
-    query(3, "material-at-next-draw");
+    query(3, "material-query-pending");
     tile(2);
-    query(3, "material-at-next-draw");
+    query(3, "material-query-pending");
     reset();
 
     /* 4: the same, read with glGetMaterialfv: Mesa applies the blue and then
