@@ -264,7 +264,13 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         for (int first = 0; first + 3 < n; first += kDrawSegment) {
             const int end = std::min(n - n % 4, first + kDrawSegment);
             const bool flat = ctx.shade_model == GL_FLAT && !ctx.draw_color_constant;
-            const bool pipeline = flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0;
+            // Under --shading phong (lightlab's GLSL program bound) llvmpipe
+            // 25.0 splits every quad the pipeline's way (measured: a lit quad
+            // of four colours, and lightlab-fuzz --shading phong; Mesa 22.3
+            // splits as with fixed function; releases between unmeasured).
+            const bool glsl_quads = phong_shading() && ctx.lighting && llvmpipe_at_least({25, 0});
+            const bool pipeline =
+                flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0 || glsl_quads;
             for (int i = first; i + 3 < end; i += 4) {
                 // The diagonal is no edge of the quad (edge flags 0b101 and
                 // 0b011, or 0b011 and 0b110).

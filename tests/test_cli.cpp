@@ -103,7 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"frames_hexadecimal", {"--backend", "reference", "--frames", "0x10"}, {}, 2,
              "--frames 0x10: not a number"},
         Case{"reference_mode_unknown", {"--backend", "reference", "--reference", "gl3"}, {}, 2,
-             "--reference gl3: mesa (copy Mesa's departures from GL 2.1) or spec"},
+             "--reference gl3: mesa (copy the departures from GL 2.1 of the Mesa on this machine), mesa-22.3, mesa-25.0, "
+             "mesa-26.2 (those of that release) or spec (follow GL 2.1)"},
         Case{"source_date_epoch_beyond_9999", {"--backend", "reference", "--output", "x.tif"},
              {{"SOURCE_DATE_EPOCH", "999999999999"}}, 2, "later than the year 9999"},
         Case{"fps_zero", {"--backend", "reference", "--fps", "0"}, {}, 2, "--fps 0: not a number from 1 to 1000"},

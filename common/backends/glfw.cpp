@@ -26,9 +26,7 @@ int init_glfw() {
     glfwSetErrorCallback(on_error);
 #if GLFW_VERSION_MAJOR > 3 || (GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 4)
     const char *wl = std::getenv("WAYLAND_DISPLAY");
-    const char *x = std::getenv("DISPLAY");
-    if (!(wl && *wl) && x && *x && glfwPlatformSupported(GLFW_PLATFORM_X11))
-        glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+    if (!(wl && *wl) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
 #endif
     return glfwInit();
 }

@@ -2,11 +2,16 @@
  * Saves a freeglut program's first frame and ends it: the back buffer is
  * read before the swap (the front buffer of a single-buffered program), written as binary PPM (top row first) to the file
  * named by LIGHTLAB_CAPTURE, and the program exits 0.
+ * It ends with _exit, not exit: the frame is saved, and exit's handlers
+ * (freeglut destroying its window, then Mesa 25's GLX presenting the front
+ * buffer of a single-buffered context into that window) end in an X error
+ * and exit status 1 (BadDrawable in X_ShmPutImage, measured on Debian 13).
  */
 #include <GL/freeglut.h>
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 void lightlab_freeglut_capture(void)
 {
@@ -35,5 +40,6 @@ void lightlab_freeglut_capture(void)
         exit(1);
     }
     free(pixels);
-    exit(0);
+    fflush(NULL);
+    _exit(0);
 }
