@@ -418,7 +418,9 @@ int main(int argc, char **argv) {
         expected_reports << rin.rdbuf();
         int failures = 0;
         const std::string dir = lltest::fresh_dir("conformance/gl-errors");
-        for (const char *backend : {"reference", "osmesa", "egl"}) {
+        const std::vector<std::string> backends = lltest::backends({"reference"});
+        for (const std::string &name : backends) {
+            const char *backend = name.c_str();
             auto r = lltest::run({lltest::bin("gl-errors"), "--backend", backend, "--output", dir + "/gl-errors.png"});
             if (r.exit_code != 0 || r.signal != 0) {
                 std::printf("FAIL: gl-errors --backend %s exited %d (signal %d): %s\n", backend, r.exit_code, r.signal,
@@ -440,7 +442,7 @@ int main(int argc, char **argv) {
                 std::printf("ok: gl-errors --backend %s: %zu lines as expected\n", backend, lltest::lines(r.out).size());
             }
         }
-        std::printf("%d passed, %d failed\n", 3 - failures, failures);
+        std::printf("%d passed, %d failed\n", static_cast<int>(backends.size()) - failures, failures);
         return failures ? 1 : 0;
     }
     if (argc == 4 && std::string(argv[1]) == "same-output") {
