@@ -11,6 +11,7 @@
 // both orders, where exact rounding of the formula differs in 24.8% of the
 // cases (by 1). Newer Mesa interpolates complementary pairs instead.
 #include "fragment.h"
+#include "quirks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,10 @@ int mul_norm8(int c, int f) {
     if (f == 255) return c;
     if (f == 0) return 0;
     const int t = c * f;
+    if (llvmpipe_at_least({26, 1})) {
+        const int r = t + 0x80;
+        return (r + (r >> 8)) >> 8;
+    }
     return (t + (t >> 8) + 0x80) >> 8;
 }
 

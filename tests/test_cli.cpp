@@ -22,6 +22,13 @@ struct Case {
 void expect_one_clean_error(const Case &c, const std::string &dir) {
     std::vector<std::string> argv = {lltest::bin(kDemo)};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
+    // Where Mesa has no OSMesa (25.1 and later) a case about osmesa itself
+    // cannot run, and says so; the others take egl, the headless backend there.
+    const bool has_osmesa = lltest::headless() == "osmesa";
+    if (!has_osmesa && std::string(c.name).find("osmesa") != std::string::npos)
+        GTEST_SKIP() << c.name << ": this machine has no osmesa backend (Mesa 25.1 removed OSMesa)";
+    for (std::string &a : argv)
+        if (a == "osmesa" && !has_osmesa) a = lltest::headless();
     auto r = lltest::run(argv, dir, c.env, 60);
     SCOPED_TRACE(c.name);
     EXPECT_FALSE(r.timed_out);
@@ -186,7 +193,7 @@ TEST(CliReference, RefusesAGlCallItLacksByName) {
     // Every GL 1.0-1.3 entry links; one the reference does not implement
     // runs on Mesa and stops the reference with one line naming it, no image.
     const std::string dir = lltest::fresh_dir("cli/refuses-by-name");
-    auto mesa = lltest::run({lltest::bin("uses-glTexImage2D"), "--backend", "osmesa", "--output", dir + "/m.png"});
+    auto mesa = lltest::run({lltest::bin("uses-glTexImage2D"), "--backend", lltest::headless(), "--output", dir + "/m.png"});
     EXPECT_EQ(mesa.exit_code, 0) << mesa.err;
     auto ref = lltest::run({lltest::bin("uses-glTexImage2D"), "--backend", "reference", "--output", dir + "/r.png"});
     EXPECT_EQ(ref.exit_code, 1);
@@ -200,7 +207,7 @@ TEST(CliReference, RefusesACapabilityByItsGlName) {
     // glEnable(GL_LINE_STIPPLE) draws on Mesa; the reference names the call
     // and the capability by the name the registry gives its value, not 0x0B24.
     const std::string dir = lltest::fresh_dir("cli/refuses-line-stipple");
-    auto mesa = lltest::run({lltest::bin("uses-line-stipple"), "--backend", "osmesa", "--output", dir + "/m.png"});
+    auto mesa = lltest::run({lltest::bin("uses-line-stipple"), "--backend", lltest::headless(), "--output", dir + "/m.png"});
     EXPECT_EQ(mesa.exit_code, 0) << mesa.err;
     auto ref = lltest::run({lltest::bin("uses-line-stipple"), "--backend", "reference", "--output", dir + "/r.png"});
     EXPECT_EQ(ref.exit_code, 1);
@@ -219,7 +226,7 @@ TEST(CliHelp, PrintsUsageAndExitsZero) {
 
 TEST(CliOutput, OffscreenDefaultIsProgramNameDotPng) {
     const std::string dir = lltest::fresh_dir("cli/default-output");
-    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa"}, dir);
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", lltest::headless()}, dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(lltest::list_dir(dir), std::vector<std::string>{kDemo + ".png"});
 }
@@ -229,7 +236,7 @@ TEST(CliOutput, FormatsByExtension) {
     const std::string dir = lltest::fresh_dir("cli/formats");
     for (const std::string ext : {"png", "tif", "exr", "jpg"}) {
         const std::string f = dir + "/out." + ext;
-        auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--size", "64x48", "--output", f});
+        auto r = lltest::run({lltest::bin(kDemo), "--backend", lltest::headless(), "--size", "64x48", "--output", f});
         EXPECT_EQ(r.exit_code, 0) << ext << ": " << r.err;
         auto img = lltest::load(f);
         EXPECT_EQ(img.width, 64) << ext;
@@ -246,7 +253,7 @@ TEST(CliOutput, FormatsByExtension) {
 // image differs from the padded one).
 TEST(CliOutput, AspectPadRendersTheSquareAndPadsIt) {
     const std::string dir = lltest::fresh_dir("cli/aspect");
-    for (const std::string backend : {"osmesa", "reference"}) {
+    for (const std::string &backend : {lltest::headless(), std::string("reference")}) {
         SCOPED_TRACE(backend);
         auto pad = lltest::run({lltest::bin(kDemo), "--backend", backend, "--size", "320x180", "--aspect", "pad",
                                 "--output", dir + "/pad.png"});
@@ -290,7 +297,7 @@ TEST(CliOutput, FailedRunKeepsThePreviousImage) {
     const std::string dir = lltest::fresh_dir("cli/keep");
     const std::string f = dir + "/keep.png";
     { std::ofstream(f) << "previous"; }
-    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--size", "0x0", "--output", f});
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", lltest::headless(), "--size", "0x0", "--output", f});
     EXPECT_EQ(r.exit_code, 2);
     std::ifstream in(f);
     std::string content;
@@ -300,10 +307,28 @@ TEST(CliOutput, FailedRunKeepsThePreviousImage) {
 
 TEST(CliInfo, PrintsBackendAndGlStrings) {
     const std::string dir = lltest::fresh_dir("cli/info");
-    auto r = lltest::run({lltest::bin(kDemo), "--backend", "osmesa", "--info", "--output", dir + "/i.png"});
+    auto r = lltest::run({lltest::bin(kDemo), "--backend", lltest::headless(), "--info", "--output", dir + "/i.png"});
     EXPECT_EQ(r.exit_code, 0);
-    for (const char *s : {"backend: osmesa", "GL_VENDOR: ", "GL_RENDERER: ", "GL_VERSION: "})
+    for (const std::string &s : {"backend: " + lltest::headless(), std::string("GL_VENDOR: "),
+                                 std::string("GL_RENDERER: "), std::string("GL_VERSION: "),
+                                 std::string("quirks: the reference copies mesa-")})
         EXPECT_NE(r.err.find(s), std::string::npos) << s << " missing from:\n" << r.err;
+    // The reference names the quirk set it copies, and the release is the
+    // one Mesa's GL_VERSION names (a measured one, or the newest measured).
+    auto ref = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--info", "--output", dir + "/r.png"});
+    EXPECT_EQ(ref.exit_code, 0) << ref.err;
+    EXPECT_NE(ref.err.find("quirks: mesa-"), std::string::npos) << ref.err;
+    auto named = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--reference", "mesa-25.0", "--info",
+                              "--output", dir + "/n.png"});
+    EXPECT_NE(named.err.find("quirks: mesa-25.0 (--reference mesa-25.0)"), std::string::npos) << named.err;
+    // A Mesa the table has not measured: the newest measured release, said once.
+    auto unknown = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--info", "--output", dir + "/u.png"},
+                               dir, {{"LIGHTLAB_MESA_VERSION", "24.2.1"}});
+    EXPECT_NE(unknown.err.find("quirks: mesa-26.2"), std::string::npos) << unknown.err;
+    EXPECT_NE(unknown.err.find("note: the quirk table has not measured Mesa 24.2.1; the reference follows the newest "
+                               "Mesa it was measured against, 26.2"),
+              std::string::npos)
+        << unknown.err;
 }
 
 }  // namespace

@@ -35,9 +35,9 @@ struct Expected {
     long long max_pixels;          // pixels allowed to differ at all
     int max_lsb;                   // the largest difference allowed, in 1/255
     const char *reason;
-    // The Mesa release the bound was measured on ("25.0"), or "" for every
-    // measured release (kMeasuredMesa: 22.3, 25.0, 26.2); a release's own
-    // entry comes before the others'.
+    // The Mesa release the bound was measured on ("25.0"), or "" for one
+    // measured on 22.3 that holds on the other releases (ci/matrix runs it
+    // on each); a release's own entry comes before the others'.
     const char *mesa = "";
 };
 
@@ -97,6 +97,9 @@ const Expected kExpected[] = {
     {"lines-points", "osmesa-softpipe", 4429, 255,
      "softpipe's lines and points cover other pixels than llvmpipe's and the reference's (line against "
      "background: 255 LSB)"},
+    {"lines-points", "osmesa-softpipe", 4433, 255,
+     "measured on Mesa 25.0: 4 pixels more than on 22.3, where the reference's lines follow llvmpipe 22.3's "
+     "rounding; softpipe's lines and points cover other pixels than llvmpipe's (line against background: 255 LSB)", "25.0"},
     {"alpha-blend", "osmesa-softpipe", 114989, 98,
      "softpipe splits each GL_QUADS quad along the other diagonal (draw's (v0,v1,v3), (v1,v2,v3); llvmpipe "
      "gets (v0,v1,v2), (v0,v2,v3)), so the interpolated colours inside differ, and it blends in float"},
@@ -180,6 +183,9 @@ const Expected kExpected[] = {
     {"material-order", "osmesa-softpipe", 16, 204,
      "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
+    {"material-order", "osmesa-softpipe", 22, 204,
+     "measured on Mesa 25.0, which draws GL's material (no material-at-next-draw): 22 pixels on the spheres' "
+     "rims, where softpipe's edge rule gives some to the background (up to 204 LSB), the rest 1 LSB", "25.0"},
     {"vertex-forms", "osmesa-softpipe", 128, 255,
      "softpipe's edge rule gives pixels on the 45-degree edges (the two right triangles' and the diamond's) to "
      "the other side (background against colour, 255 LSB); everything else, the rectangles too, is identical"},
@@ -367,8 +373,8 @@ TEST(Conformance, MatchesTheReference) {
     std::printf("%s%s on %s vs reference:\n%s", g_program.c_str(), shading.c_str(), config.c_str(),
                 ll::format_report(r).c_str());
     std::printf("allowed on Mesa %s: %lld pixels, %d LSB: %s%s%s\n", mesa_here().c_str(), allowed, allowed_lsb,
-                e ? e->reason : "bit-identical", e && *e->mesa ? " (measured on Mesa " : "",
-                e && *e->mesa ? (std::string(e->mesa) + ")").c_str() : "");
+                e ? e->reason : "bit-identical", e ? " (the bound measured on Mesa " : "",
+                e ? (std::string(*e->mesa ? e->mesa : "22.3, and every release it holds on") + ")").c_str() : "");
     const bool pass = differing <= allowed && r.max_error_lsb <= allowed_lsb;
     const std::string diff = dir + "/" + g_program + ".error.png";
     if (differing > 0) ll::write_image(ll::error_image(a, b), diff);

@@ -49,7 +49,7 @@ lltest::Result sh(const std::string &script, const std::string &cwd) {
 
 TEST(Robust, ExitInsideTheMainLoopNeverCrashes) {
     const std::string dir = lltest::fresh_dir("robust/exit");
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         // Five times: the crash this guards against (Mesa's exit handlers
         // running before the context's destruction) was 5 in 5 on osmesa.
@@ -106,7 +106,7 @@ TEST(Robust, AFrameNotShownIsAWarning) {
     // it. Every backend writes the frame, exits 0 and says so in one warning
     // line; --quiet silences it.
     const std::string dir = lltest::fresh_dir("robust/never-swaps");
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         for (const std::string mode : {"double", "single"}) {
             SCOPED_TRACE(mode);
@@ -145,7 +145,7 @@ TEST(Robust, TeachingAssistantsWarnings) {
         {"clean", nullptr},
         {"compiled", nullptr},
     };
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         for (const auto &[which, message] : cases) {
             SCOPED_TRACE(which);
@@ -170,7 +170,7 @@ TEST(Robust, FreeglutCallsOffscreen) {
     for (const std::string mode : {"main-loop", "event-loop"}) {
         SCOPED_TRACE(mode);
         const std::string out = dir + "/" + mode + ".png";
-        auto r = lltest::run({lltest::bin("freeglut-events"), mode, "--backend", "osmesa", "--output", out});
+        auto r = lltest::run({lltest::bin("freeglut-events"), mode, "--backend", lltest::headless(), "--output", out});
         ASSERT_EQ(r.exit_code, 0) << r.err;
         EXPECT_EQ(r.out, "window 1, close action 1\n");  // no event line: offscreen has no events
         EXPECT_TRUE(r.err.empty()) << r.err;
@@ -187,7 +187,7 @@ TEST(Robust, OffscreenTimeIsVirtual) {
     // offscreen that is 0 on every backend and every run, so the image is
     // black, byte for byte the same each time.
     const std::string dir = lltest::fresh_dir("robust/virtual-time");
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         for (int run = 0; run < 2; run++) {
             const std::string out = dir + "/" + backend + std::to_string(run) + ".png";
@@ -213,7 +213,7 @@ TEST(VirtualTime, TimersIdleAndFramesInGlutsOrder) {
         "timer 3 at 150\ntimer 4 at 200\ndisplay at 200\nidle 3 at 200\n"
         "timer 5 at 250\ntimer 6 at 300\ndisplay at 300\nidle 4 at 300\n"
         "timer 7 at 350\ntimer 8 at 400\ndisplay at 400\n";
-    for (const std::string backend : {"osmesa", "egl", "reference"}) {
+    for (const std::string &backend : lltest::backends({}, {"reference"})) {
         SCOPED_TRACE(backend);
         std::vector<std::string> first;
         for (int run = 0; run < 2; run++) {
@@ -256,7 +256,7 @@ TEST(VirtualTime, TimersIdleAndFramesInGlutsOrder) {
 // keeps showing it; the clock still runs for its timers.
 TEST(VirtualTime, TheLastFrameAndNoRedisplay) {
     const std::string dir = lltest::fresh_dir("robust/animated-last");
-    for (const std::string backend : {"osmesa", "reference"}) {
+    for (const std::string &backend : {lltest::headless(), std::string("reference")}) {
         SCOPED_TRACE(backend);
         auto last = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "5", "--fps", "10",
                                  "--output", dir + "/last.png"});
@@ -286,7 +286,7 @@ TEST(VirtualTime, TheLastFrameAndNoRedisplay) {
 // blocks (one a frame, holding its delay: 10 hundredths at 10 fps).
 TEST(VirtualTime, AnAnimatedGif) {
     const std::string dir = lltest::fresh_dir("robust/animated-gif");
-    for (const std::string backend : {"osmesa", "reference"}) {
+    for (const std::string &backend : {lltest::headless(), std::string("reference")}) {
         SCOPED_TRACE(backend);
         for (const char *name : {"/a.gif", "/b.gif"}) {
             auto r = lltest::run({lltest::bin("animated"), "--backend", backend, "--frames", "10", "--fps", "10",
@@ -314,7 +314,7 @@ TEST(Robust, OutOfMemoryIsASentence) {
     const std::string dir = lltest::fresh_dir("robust/memory");
     // 16384x16384 needs 1 GiB for the colour buffer alone; 1.5 GiB of address
     // space leaves Mesa room to start and none to render.
-    for (const std::string backend : {"osmesa", "reference"}) {
+    for (const std::string &backend : {lltest::headless(), std::string("reference")}) {
         auto r = sh("ulimit -v 1500000; exec '" + lltest::bin("spotlight") + "' --backend " + backend +
                         " --size 16384x16384 --output big.png",
                     dir);
@@ -471,7 +471,7 @@ TEST(Robust, MenuCallsOffscreen) {
     // built against freeglut), and every call freeglut silently ignores is
     // one line on stderr saying why; the run itself succeeds.
     const std::string dir = lltest::fresh_dir("robust/menu-calls");
-    auto r = lltest::run({lltest::bin("menu-calls"), "--backend", "osmesa", "--output", dir + "/m.png"}, dir);
+    auto r = lltest::run({lltest::bin("menu-calls"), "--backend", lltest::headless(), "--output", dir + "/m.png"}, dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "before any menu: 0\n"
                      "menus 1 2, current 2, data 42\n"
