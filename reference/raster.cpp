@@ -211,6 +211,21 @@ int iround(float f) {
     return static_cast<int>(r);
 }
 
+// The constant part of llvmpipe's setup offset (lp_state_setup.c
+// lp_make_setup_variant_key: pgon_offset_units, a float). Up to Mesa 25.0 it
+// is r·units with r = 2/(2^24 − 1) (units·mrd·2, mrd = 1/(2^24 − 1) from
+// util_get_depth_format_mrd), as the draw module's offset stage still takes
+// it (polygon_offset_units). From 26.1 it is (units ± 0.5)·mrd, the half
+// towards units' sign added in float and the product taken in double ("to
+// ensure correct rounding if a unorm format is used"); units 0 stays 0.
+float setup_offset_units(const Context &ctx) {
+    if (!llvmpipe_at_least({26, 1})) return polygon_offset_units(ctx);
+    const float units = ctx.polygon_offset_units;
+    if (units == 0.0f) return 0.0f;
+    const float adjusted = units + (units > 0.0f ? 0.5f : -0.5f);
+    return static_cast<float>(static_cast<double>(adjusted) * (1.0 / 16777215.0));
+}
+
 }  // namespace
 
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
@@ -332,7 +347,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         const float dz01 = v[0]->z - v[1]->z, dz20 = v[2]->z - v[0]->z;
         const float dzdx = std::fabs((dy01 * dz20 - dz01 * dy20) * ooa);
         const float dzdy = std::fabs((dz01 * dx20 - dx01 * dz20) * ooa);
-        z_offset = polygon_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
+        z_offset = setup_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
         if (!ctx.polygon_offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
     }
     const ColorPlanes gouraud = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
