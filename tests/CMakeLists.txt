@@ -94,7 +94,7 @@ set_tests_properties(cli PROPERTIES LABELS cli)
 # --- image files: no OpenImageIO on the PNG path, every format, same bytes -----
 add_executable(test_images test_images.cpp)
 target_link_libraries(test_images PRIVATE lltest_support GTest::gtest_main)
-add_dependencies(test_images spotlight lightlab-diff)
+add_dependencies(test_images spotlight animated lightlab-diff)
 add_test(NAME images COMMAND $<TARGET_FILE:test_images>)
 # COST: ctest -j starts the longest tests first (a fresh clone has no
 # timings of its own yet); these two take most of the suite's time.

@@ -183,6 +183,35 @@ TEST(Images, TwoRunsGiveTheSameBytes) {
 // in double: half floats keep 11 bits, so 1e-3 relative), says Linear and
 // what it came from, and reads back as the very 8-bit values; the TIFF
 // keeps the 8-bit codes and says they are sRGB as displayed.
+// FNV-1a, 64 bits: a file's bytes in one number.
+unsigned long long fnv1a(const std::string &bytes) {
+    unsigned long long h = 14695981039346656037ull;
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    return h;
+}
+
+// The same image is the same bytes on every machine lightlab runs on
+// (ci/matrix runs this on Debian 12, 13 and unstable: libpng 1.6 and zlib
+// 1.2 to 1.3, OpenImageIO 2.4 to 3.1): a PNG, written by the runtime, and an
+// animated GIF with its frame delays, written by OpenImageIO and set by
+// lightlab (oiio_plugin.cpp's set_gif_delays). The images are the
+// reference's, with Mesa 22.3's quirks named, so that the pixels are the same
+// everywhere. The numbers were measured on those three machines; a change
+// of these programs or of the reference's pixels changes them too.
+TEST(Images, ThePngAndGifBytesAreTheSameOnEveryMachine) {
+    const std::string dir = lltest::fresh_dir("images/every-machine");
+    auto png = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--reference", "mesa-22.3", "--output",
+                            dir + "/s.png"},
+                           dir);
+    ASSERT_EQ(png.exit_code, 0) << png.err;
+    EXPECT_EQ(fnv1a(lltest::slurp(dir + "/s.png")), 0xc33a3fa95596d86eull) << "spotlight's PNG bytes";
+    auto gif = lltest::run({lltest::bin("animated"), "--backend", "reference", "--reference", "mesa-22.3", "--frames",
+                            "4", "--fps", "10", "--output", dir + "/a.gif"},
+                           dir);
+    ASSERT_EQ(gif.exit_code, 0) << gif.err;
+    EXPECT_EQ(fnv1a(lltest::slurp(dir + "/a.gif")), 0x6793a2f28a2c6e3aull) << "the animated GIF's bytes";
+}
+
 TEST(Images, ExrAndTiffSayWhatTheyHold) {
     const std::string dir = lltest::fresh_dir("images/truth");
     for (const char *e : {"png", "exr", "tif"}) {
