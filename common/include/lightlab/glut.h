@@ -524,7 +524,7 @@ GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble *
 #define GLU_ERROR 100103
 #ifndef __glu_h__
 #ifdef __cplusplus
-class GLUquadric;
+struct GLUquadric;  /* libGLU's glu.h says class; a struct is the same type, and glu_quadric.cpp defines one */
 #else
 typedef struct GLUquadric GLUquadric;
 #endif
