@@ -106,7 +106,7 @@ TEST_F(Geometry, PolyhedraHaveFreeglutsShape) {
     // in one glDrawArrays, squares and pentagons cut into GL_TRIANGLES
     // indices (2 and 3 triangles a face), and one GL_LINE_LOOP a face for
     // the wire forms; the sponge of level n has 4^n tetrahedra of 4 faces.
-    auto count = [this](const char *name, const std::string &call) {
+    auto count = [&](const char *name, const std::string &call) {
         int n = 0;
         for (const auto &l : lightlab_[name]) n += l == call;
         return n;
