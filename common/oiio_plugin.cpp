@@ -142,30 +142,27 @@ int encode_rgb8(const char *format_path, int w, int h, const unsigned char *rgb,
             return 0;
         }
         if (!out->supports("ioproxy")) return -1;
-#if OIIO_VERSION >= 20500 && OIIO_VERSION < 30200
-        // OpenImageIO 2.5 to 3.1's GIF writer takes its proxy from the spec
-        // of the previous open, not the one given (gifoutput.cpp,
-        // GIFOutput::open; fixed in 3.2): it would write `format_path`, the
-        // user's file itself, and leave the proxy empty. Its file route
-        // writes lightlab's temporary file instead.
-        if (std::string(out->format_name()) == "gif") return -1;
-#endif
         // In memory: the runtime writes the bytes and checks every write,
         // which some of OpenImageIO's writers do not (BMP and Targa on a full
         // disk leave a short file and report success; libjpeg exits).
+        //
+        // The writer is given a name in no directory that exists: some
+        // writers that say they take a proxy ignore it (OpenImageIO 2.5 to
+        // 3.1's GIF writer reads the proxy from the previous open's spec;
+        // 3.1's JPEG 2000 codestream and HTJ2K writers write nothing), and
+        // such a writer must fail, never write the user's file itself. A
+        // writer that fails or gives no bytes then takes the file route
+        // (return -1: it writes lightlab's temporary file, read back).
         std::vector<unsigned char> buffer;
         OIIO::Filesystem::IOVecOutput memory(buffer);
         OIIO::Filesystem::IOProxy *proxy = &memory;
         Truthful t = truthful(out->format_name(), w, h, rgb, datetime);
         t.spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        if (!(out->open(format_path, t.spec) && out->write_image(t.type, t.data) && out->close())) {
-            const std::string message = out->geterror();
-            set_why(why, why_size, message.empty() ? "OpenImageIO's writer failed" : message);
-            return 0;
-        }
-        if (buffer.empty()) {
-            set_why(why, why_size, "OpenImageIO's writer gave no bytes");
-            return 0;
+        const std::string nowhere = "/nonexistent-lightlab-in-memory/image" + OIIO::Filesystem::extension(format_path);
+        const bool ok = out->open(nowhere, t.spec) && out->write_image(t.type, t.data) && out->close();
+        if (!ok || buffer.empty()) {
+            out->geterror();  // this route's message is not the user's: the file route says its own
+            return -1;
         }
         *bytes = static_cast<unsigned char *>(std::malloc(buffer.size()));
         if (!*bytes) {

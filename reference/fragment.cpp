@@ -4,12 +4,15 @@
 //
 // Blending (§4.1.8) is C = C_s·S + C_d·D, computed as llvmpipe computes it
 // for 8-bit buffers (lp_bld_blend.c, lp_bld_arit.c lp_build_mul_norm): the
-// source is first rounded to 8 bits, each product c·f/255 is rounded as
-// (t + (t >> 8) + 128) >> 8 with t = c·f, and the two are added with
-// saturation. Measured on Mesa 22.3.6 with every source, alpha and
-// destination value: identical for GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA in
-// both orders, where exact rounding of the formula differs in 24.8% of the
-// cases (by 1). Newer Mesa interpolates complementary pairs instead.
+// source is first rounded to 8 bits, each product c·f/255 is rounded (up to
+// Mesa 25.0 as (t + (t >> 8) + 128) >> 8 with t = c·f, from 26.1 exactly:
+// see mul_norm8), and the two are added with saturation. Measured on Mesa
+// 22.3.6 with every source, alpha and destination value: identical for
+// GL_SRC_ALPHA/GL_ONE_MINUS_SRC_ALPHA in both orders, where exact rounding
+// of the formula differs in 24.8% of the cases (by 1). lp_build_blend's
+// interpolation of complementary factors (lp_build_lerp) is not what
+// llvmpipe does for these buffers in any measured release: on 26.2.6 the
+// products, exactly rounded, give alpha-blend's and quirks' pixels.
 #include "fragment.h"
 #include "quirks.h"
 
@@ -22,15 +25,21 @@ namespace ll::ref {
 
 namespace {
 
-// c·f/255 for 8-bit values, llvmpipe's lp_build_mul_norm (with its
-// shortcuts for the factors one and zero).
+// c·f/255 for 8-bit values, llvmpipe's lp_build_mul_norm (lp_bld_arit.c,
+// with lp_build_mul's shortcuts for the factors one and zero). Up to Mesa
+// 25.0 it is (t + (t >> 8) + 128) >> 8 with t = c·f, which rounds 24.8% of
+// the products one below c·f/255 rounded. From 26.1 (in 26.1.6's source,
+// not in 25.0.7's) the 128 is added first and the series term after:
+// u = t + 128, (u + (u >> 8)) >> 8, which is c·f/255 rounded to nearest for
+// every c and f ("it's critical that we round correctly for accuracy
+// against hardware").
 int mul_norm8(int c, int f) {
     if (f == 255) return c;
     if (f == 0) return 0;
     const int t = c * f;
     if (llvmpipe_at_least({26, 1})) {
-        const int r = t + 0x80;
-        return (r + (r >> 8)) >> 8;
+        const int u = t + 0x80;
+        return (u + (u >> 8)) >> 8;
     }
     return (t + (t >> 8) + 0x80) >> 8;
 }

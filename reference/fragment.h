@@ -172,6 +172,14 @@ inline Fog fog_of(const Context &ctx) {
     return fog;
 }
 
+// --shading phong: the lighting of one fragment (raster.cpp PhongPlanes),
+// light_vertex's equation as lightlab's GLSL program computes it
+// (common/phong_glsl.cpp), with `material` the one at the fragment. It
+// departs from light_vertex where Mesa's vertex program and that GLSL
+// program do (lighting.cpp attenuation_denominator).
+void light_fragment(const Context &ctx, const Derived &d, const Vec4 &eye, const float normal[3], int face,
+                    Vec4 &primary, Vec4 &secondary, const Material &material);
+
 // §4.1.8-§4.2.2 blending, the colour mask and the write.
 void write_color_slow(Context &ctx, size_t at, const Vec4 &color);
 inline void write_color(Context &ctx, size_t at, const Vec4 &color) {

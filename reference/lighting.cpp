@@ -13,7 +13,9 @@
 // diffuse, then specular.
 #include "explain.h"
 #include "float_ops.h"
+#include "fragment.h"
 #include "pipeline.h"
+#include "quirks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,8 +28,34 @@ bool g_phong = false;
 void set_phong_shading(bool on) { g_phong = on; }
 bool phong_shading() { return g_phong; }
 
-void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
-                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms, const Material *material) {
+namespace {
+
+// att_i's denominator, k_0 + k_1·d + k_2·d². Mesa's vertex program
+// (ffvertex_prog.c calculate_light_attenuation) takes
+// fdot3(vec3(1, d, d·d), (k_0, k_1, k_2)) with d = frcp(frsq(d²)); what
+// llvmpipe runs is what NIR makes of it. Up to Mesa 25.0 that is
+// (k_2·d² + k_1·d) + k_0·(rsq(d²)·d), with d = sqrt(d²) and d² = |d²|: the
+// 1 stays a product an ulp or so from 1. On Mesa 26.2 it is
+// (k_2·d² + k_0) + k_1·d: the 1 is gone and k_0 is added second. Measured
+// on 26.2.6 with GL_FEEDBACK, which reads back the lit vertex colours: bit
+// for bit only so at all 7554 vertices of attenuation (k = 0.5, 0.2, 0.15)
+// and all 14400 of colored-lights (k_2 or k_1 alone); the vertex program's
+// source is the same in 25.0.7 and 26.1.6, the change is in NIR or in
+// llvmpipe's options for it (from 26.1, gallivm_nir_options in lp_screen.c
+// no longer asks for lower_fdot), not traced further. lightlab's GLSL
+// program for --shading phong (common/phong_glsl.cpp) writes the 25.0 form
+// itself, so per fragment that form stays on every release.
+float attenuation_denominator(const Light &l, float d2, bool vertex_program) {
+    const float dist_y = std::sqrt(std::fabs(d2));  // d
+    const float dist_z = std::fabs(d2);             // d²
+    if (vertex_program && llvmpipe_at_least({26, 2}))
+        return (l.quadratic_attenuation * dist_z + l.constant_attenuation) + l.linear_attenuation * dist_y;
+    const float dist_x = rsq(d2) * dist_y;          // 1
+    return (l.quadratic_attenuation * dist_z + l.linear_attenuation * dist_y) + l.constant_attenuation * dist_x;
+}
+
+void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face, Vec4 &primary,
+           Vec4 &secondary, FaceTerms *terms, const Material *material, bool vertex_program) {
     const Material &m = material ? *material : ctx.material[face];
     const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
@@ -75,15 +103,10 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
             att = inside * pow_llvmpipe(std::fabs(cos_angle), l.spot_exponent);
             has_att = true;
         }
-        // att_i (f_radatten) = 1/(k_0 + k_1·d + k_2·d²). Mesa's program, after
-        // NIR's rewrites, uses d = sqrt(d²), d² itself, and rsq·sqrt for 1.
+        // att_i (f_radatten) = 1/(k_0 + k_1·d + k_2·d²), summed as
+        // attenuation_denominator says.
         if (s.attenuated) {
-            const float dist_y = std::sqrt(std::fabs(d2));
-            const float dist_z = std::fabs(d2);
-            const float dist_x = rsq(d2) * dist_y;
-            const float t = (l.quadratic_attenuation * dist_z + l.linear_attenuation * dist_y) +
-                            l.constant_attenuation * dist_x;
-            const float rcp = 1.0f / t;
+            const float rcp = 1.0f / attenuation_denominator(l, d2, vertex_program);
             att = has_att ? rcp * att : rcp;
             has_att = true;
         }
@@ -152,11 +175,7 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
             for (int k = 0; k < 4; k++) t.position[k] = s.position[k];
             t.distance = s.positional ? std::sqrt(std::fabs(d2)) : 0.0f;
             t.attenuation = 1.0f;
-            if (s.attenuated) {
-                const float dist_y = std::sqrt(std::fabs(d2)), dist_z = std::fabs(d2), dist_x = rsq(d2) * dist_y;
-                t.attenuation = 1.0f / ((l.quadratic_attenuation * dist_z + l.linear_attenuation * dist_y) +
-                                        l.constant_attenuation * dist_x);
-            }
+            if (s.attenuated) t.attenuation = 1.0f / attenuation_denominator(l, d2, vertex_program);
             t.spot = 1.0f;
             t.cos_cutoff = s.cos_cutoff;
             t.spot_exponent = l.spot_exponent;
@@ -186,6 +205,18 @@ void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const f
         terms->colour = primary;
         terms->secondary = separate ? secondary : Vec4{0, 0, 0, 0};
     }
+}
+
+}  // namespace
+
+void light_vertex(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
+                  Vec4 &primary, Vec4 &secondary, FaceTerms *terms, const Material *material) {
+    light(ctx, d, eye, n, face, primary, secondary, terms, material, true);
+}
+
+void light_fragment(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face,
+                    Vec4 &primary, Vec4 &secondary, const Material &material) {
+    light(ctx, d, eye, n, face, primary, secondary, nullptr, &material, false);
 }
 
 }  // namespace ll::ref

@@ -143,7 +143,7 @@ struct PhongPlanes {
                 if (mode == GL_SPECULAR) m.specular = colour;
             }
         }
-        light_vertex(*ctx, derive(const_cast<Context &>(*ctx)), eye, normal, face, primary, second, nullptr, &m);
+        light_fragment(*ctx, derive(const_cast<Context &>(*ctx)), eye, normal, face, primary, second, m);
         Vec4 col = secondary ? color_sum(primary, second, !fog.on) : primary;
         return fog.on ? fog.apply(col, f.at(fx, fy) * oow) : col;
     }
@@ -211,13 +211,15 @@ int iround(float f) {
     return static_cast<int>(r);
 }
 
-// The constant part of llvmpipe's setup offset (lp_state_setup.c
-// lp_make_setup_variant_key: pgon_offset_units, a float). Up to Mesa 25.0 it
-// is r·units with r = 2/(2^24 − 1) (units·mrd·2, mrd = 1/(2^24 − 1) from
-// util_get_depth_format_mrd), as the draw module's offset stage still takes
-// it (polygon_offset_units). From 26.1 it is (units ± 0.5)·mrd, the half
-// towards units' sign added in float and the product taken in double ("to
-// ensure correct rounding if a unorm format is used"); units 0 stays 0.
+// The constant part of llvmpipe's setup offset, r·units (lp_state_setup.c
+// lp_make_setup_variant_key: key->pgon_offset_units, a float; mrd is
+// 1/(2^24 − 1) from util_get_depth_format_mrd, a double). Up to Mesa 25.0 it
+// is units·mrd·2, the r = 2/(2^24 − 1) the draw module's offset stage still
+// uses (polygon_offset_units). From 26.1 (in 26.1.6's source, not in
+// 25.0.7's) it is (units ± 0.5)·mrd: half a unit towards units' sign added
+// in float, the product taken in double ("ensure correct rounding if a unorm
+// format is used"); units 0 stays 0. Measured on 26.2.6: the depths of every
+// GL_POLYGON_OFFSET_FILL case of polygon-offset-depths.
 float setup_offset_units(const Context &ctx) {
     if (!llvmpipe_at_least({26, 1})) return polygon_offset_units(ctx);
     const float units = ctx.polygon_offset_units;
@@ -332,7 +334,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     };
     const Plane z_plane = plane_of([](const WindowVertex &w) { return w.z; });
     // §3.5.5 polygon offset in llvmpipe's setup (lp_state_setup.c
-    // lp_do_offset_tri): o = r·units + m·factor, r = 2/(2^24 − 1),
+    // lp_do_offset_tri): o = r·units + m·factor (r·units: setup_offset_units),
     // m = max(|∂z/∂x|, |∂z/∂y|) from the setup's cross product, a multiply
     // then an add; o is added to each fragment's depth, which is then clamped
     // (measured: 40 random triangles, 31224 of 31224 24-bit depths equal).
