@@ -46,9 +46,14 @@ std::string mesa_here() {
     const char *v = std::getenv("LIGHTLAB_MESA_VERSION");
     return v ? v : "";
 }
-bool same_release(const char *release, const std::string &version) {
-    const std::string r = release;
-    return version.compare(0, r.size(), r) == 0 && (version.size() == r.size() || version[r.size()] == '.');
+// Whether version ("25.0.7") is of one of the releases ("25.0", or several
+// separated by spaces: "25.0 26.2").
+bool same_release(const char *releases, const std::string &version) {
+    std::istringstream in(releases);
+    for (std::string r; in >> r;)
+        if (version.compare(0, r.size(), r) == 0 && (version.size() == r.size() || version[r.size()] == '.'))
+            return true;
+    return false;
 }
 
 // softpipe is a float scanline rasterizer with its own edge rule that steps
@@ -98,8 +103,9 @@ const Expected kExpected[] = {
      "softpipe's lines and points cover other pixels than llvmpipe's and the reference's (line against "
      "background: 255 LSB)"},
     {"lines-points", "osmesa-softpipe", 4433, 255,
-     "measured on Mesa 25.0: 4 pixels more than on 22.3, where the reference's lines follow llvmpipe 22.3's "
-     "rounding; softpipe's lines and points cover other pixels than llvmpipe's (line against background: 255 LSB)", "25.0"},
+     "measured on Mesa 25.0 and 26.2: 4 pixels more than on 22.3, where the reference's lines follow llvmpipe 22.3's "
+     "rounding; softpipe's lines and points cover other pixels than llvmpipe's (line against background: 255 LSB)",
+     "25.0 26.2"},
     {"alpha-blend", "osmesa-softpipe", 114989, 98,
      "softpipe splits each GL_QUADS quad along the other diagonal (draw's (v0,v1,v3), (v1,v2,v3); llvmpipe "
      "gets (v0,v1,v2), (v0,v2,v3)), so the interpolated colours inside differ, and it blends in float"},
@@ -184,8 +190,8 @@ const Expected kExpected[] = {
      "16 pixels on the spheres' rims: softpipe's edge rule gives 3 of them to the background (up to 204 LSB), "
      "the rest differ by 1 LSB as elsewhere"},
     {"material-order", "osmesa-softpipe", 22, 204,
-     "measured on Mesa 25.0, which draws GL's material (no material-at-next-draw): 22 pixels on the spheres' "
-     "rims, where softpipe's edge rule gives some to the background (up to 204 LSB), the rest 1 LSB", "25.0"},
+     "measured on Mesa 25.0 and 26.2, which draw GL's material (no material-at-next-draw): 22 pixels on the spheres' "
+     "rims, where softpipe's edge rule gives some to the background (up to 204 LSB), the rest 1 LSB", "25.0 26.2"},
     {"vertex-forms", "osmesa-softpipe", 128, 255,
      "softpipe's edge rule gives pixels on the 45-degree edges (the two right triangles' and the diamond's) to "
      "the other side (background against colour, 255 LSB); everything else, the rectangles too, is identical"},
