@@ -29,9 +29,10 @@ void expect_one_clean_error(const Case &c, const std::string &dir) {
         GTEST_SKIP() << c.name << ": this machine has no osmesa backend (Mesa 25.1 removed OSMesa)";
     for (std::string &a : argv)
         if (a == "osmesa" && !has_osmesa) a = lltest::headless();
-    std::string message = c.message;  // a sentence that names the backend names egl there
-    for (size_t at = 0; !has_osmesa && (at = message.find("osmesa", at)) != std::string::npos; at++)
-        if (at < 3 || message.compare(at - 3, 3, "lib") != 0) message.replace(at, 6, lltest::headless());
+    std::string message = c.message;  // "--compare osmesa: ..." says egl there
+    for (const std::string opt : {"--backend ", "--compare "})
+        for (size_t at = 0; !has_osmesa && (at = message.find(opt + "osmesa", at)) != std::string::npos; at++)
+            message.replace(at + opt.size(), 6, lltest::headless());
     auto r = lltest::run(argv, dir, c.env, 60);
     SCOPED_TRACE(c.name);
     EXPECT_FALSE(r.timed_out);

@@ -171,7 +171,7 @@ TEST(Images, EveryAdvertisedExtensionWorks) {
         EXPECT_FALSE(a.empty());
         EXPECT_TRUE(a == b) << "two writes gave different ." << e << " files";
     }
-    EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size() + 1) << "no temporary file may remain";
+    EXPECT_EQ(lltest::list_dir(dir).size(), 2 * (exts.size() - broken.size()) + 1) << "no temporary file may remain";
 }
 
 TEST(Images, TwoRunsGiveTheSameBytes) {
@@ -244,7 +244,10 @@ TEST(Images, ExrAndTiffSayWhatTheyHold) {
     auto exr = lltest::run({"/usr/bin/oiiotool", "--info", "-v", "--dumpdata", dir + "/t.exr"}, dir);
     ASSERT_EQ(exr.exit_code, 0) << exr.err;
     EXPECT_NE(exr.out.find("half openexr"), std::string::npos) << exr.out.substr(0, 400);
-    EXPECT_NE(exr.out.find("oiio:ColorSpace: \"Linear\""), std::string::npos) << exr.out.substr(0, 400);
+    // "Linear", which OpenImageIO 3 names by its colour interop ID.
+    EXPECT_TRUE(exr.out.find("oiio:ColorSpace: \"Linear\"") != std::string::npos ||
+                exr.out.find("oiio:ColorSpace: \"lin_rec709_scene\"") != std::string::npos)
+        << exr.out.substr(0, 400);
     EXPECT_NE(exr.out.find("decoded to linear light with the sRGB curve"), std::string::npos);
     int checked = 0;
     for (const std::string &line : lltest::lines(exr.out)) {
