@@ -40,6 +40,25 @@ inline float dp3(const float *a, const float *b) {
     return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0];
 }
 
+// A MAD of Mesa's fixed-function programs (ffvertex_prog.c nir_fmad,
+// st_nir_lower_position_invariant's, st_nir_lower_fog's): a·b + c. Up to
+// Mesa 26.1 llvmpipe asks NIR to lower ffma (lp_screen.c
+// gallivm_nir_options: lower_ffma32, in 26.1.6's source), so it is a
+// multiply, then an add. On Mesa 26.2 it is fused, one rounding on a CPU
+// with FMA (`fused`: llvmpipe_at_least({26, 2})), as gallivm emits an ffma
+// (lp_bld_nir_soa.c nir_op_ffma: lp_build_fmuladd, llvm.fmuladd); a later
+// lp_screen.c than 26.1.6's keeps such ffma (float_mul_add32 =
+// nir_float_muladd_support_keep_weak_ffma in place of lower_ffma32).
+// Measured on 26.2.6 where the sources disagree: a vertex's clip y 1 ulp
+// from the unfused chain's moved its window y by an ulp and the colours
+// interpolated over its triangle by up to 40 ulps (perspective-clip,
+// polygon-offset's coplanar depths and 20 more programs, 62 pixels in all,
+// are bit-identical with the MADs fused and not otherwise). The DP3 and DP4
+// of the same programs stay unfused (dp3 below: fusing them makes 34
+// pixels differ), and lightlab's GLSL program for --shading phong
+// (common/phong_glsl.cpp) is unaffected.
+inline float mad_vp(float a, float b, float c, bool fused) { return fused ? fmuladd(a, b, c) : a * b + c; }
+
 // RSQ: 1/sqrt(|x|), two roundings (lp_build_rsqrt = rcp(sqrt)).
 inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
 

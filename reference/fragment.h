@@ -5,6 +5,7 @@
 #include "explain.h"
 #include "float_ops.h"
 #include "pipeline.h"
+#include "quirks.h"
 
 #include <cmath>
 
@@ -133,16 +134,20 @@ inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 
 // f clamped to [0, 1]; then C = C_f·(1 − f) + C_r·f for red, green and blue
 // (alpha keeps C_r's), each product and sum rounded on its own: the lerp as
 // NIR lowers it for llvmpipe (measured: C_f + f·(C_r − C_f) differs by 1 at
-// 1 pixel in 2 of 400 random programs, this form in none).
+// 1 pixel in 2 of 400 random programs, this form in none). Both are MADs of
+// st_nir_lower_fog.c (GL_LINEAR's f, and C_r·f + (C_f·(1 − f))), fused on
+// Mesa 26.2 (`fused`, float_ops.h mad_vp: measured, phong-lists' fogged
+// pixel); not where lightlab's GLSL program for --shading phong fogs
+// (common/phong_glsl.cpp: PhongPlanes clears `fused`).
 struct Fog {
-    bool on = false;
+    bool on = false, fused = false;
     GLenum mode = GL_EXP;
     float scale = 0, bias = 0;  // GL_LINEAR: −1/(e − s) and e/(e − s); else the density over ln 2 or √ln 2
     Vec4 color{0, 0, 0, 0};
     float factor(float c) const {
         float f;
         if (mode == GL_LINEAR) {
-            f = c * scale + bias;
+            f = mad_vp(c, scale, bias, fused);
         } else {
             const float t = c * scale;
             f = exp2_llvmpipe(-(mode == GL_EXP ? t : t * t));
@@ -152,7 +157,8 @@ struct Fog {
     Vec4 apply(const Vec4 &col, float c) const {
         const float f = factor(c);
         Vec4 out = col;
-        for (int k = 0; k < 3; k++) out[k] = color[k] * (1.0f - f) + col[k] * f;
+        for (int k = 0; k < 3; k++)
+            out[k] = fused ? mad_vp(col[k], f, color[k] * (1.0f - f), true) : color[k] * (1.0f - f) + col[k] * f;
         return out;
     }
 };
@@ -160,6 +166,7 @@ inline Fog fog_of(const Context &ctx) {
     Fog fog;
     fog.on = ctx.fog;
     if (!fog.on) return fog;
+    fog.fused = llvmpipe_at_least({26, 2});
     fog.mode = ctx.fog_mode;
     fog.color = ctx.fog_color;
     if (fog.mode == GL_LINEAR) {

@@ -61,9 +61,17 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
 
     // e_cm + a_cm·a_cs    (I_surfemission + k_a·I_a): Mesa's scene colour,
-    // a_cs·a_cm + e_cm, one multiply then one add.
+    // a_cs·a_cm + e_cm, one multiply then one add: on the CPU (state
+    // STATE_LIGHTMODEL_SCENECOLOR), or in the vertex program when
+    // GL_COLOR_MATERIAL tracks this face's emission, ambient or diffuse
+    // (ffvertex_prog.c get_scenecolor, a MAD: float_ops.h mad_vp). The
+    // program's other MADs: the sums of the terms below.
     float c0[3], c1[3] = {0, 0, 0};
-    for (int k = 0; k < 3; k++) c0[k] = ctx.light_model_ambient[k] * m.ambient[k] + m.emission[k];
+    const bool fused = vertex_program && llvmpipe_at_least({26, 2});
+    const GLenum tracked = ctx.color_material_face;
+    const bool scene_in_program = fused && ctx.color_material && ctx.color_material_mode != GL_SPECULAR &&
+                                  (tracked == GL_FRONT_AND_BACK || (tracked == GL_BACK) == (face == 1));
+    for (int k = 0; k < 3; k++) c0[k] = mad_vp(ctx.light_model_ambient[k], m.ambient[k], m.emission[k], scene_in_program);
     float *spec_acc = separate ? c1 : c0;
     if (terms) {
         terms->lights.clear();
@@ -147,14 +155,14 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
             const float diffuse = l.diffuse[k] * m.diffuse[k];    // d_cm·d_cli  (k_d·I_l)
             const float specular = l.specular[k] * m.specular[k]; // s_cm·s_cli  (k_s·I_l)
             if (has_att) {
-                c0[k] = att * ambient + c0[k];
+                c0[k] = mad_vp(att, ambient, c0[k], fused);
             } else {
                 c0[k] = ambient + c0[k];
             }
             const float y = has_att ? lit_y * att : lit_y;
             const float z = has_att ? lit_z * att : lit_z;
-            c0[k] = y * diffuse + c0[k];
-            spec_acc[k] = z * specular + spec_acc[k];
+            c0[k] = mad_vp(y, diffuse, c0[k], fused);
+            spec_acc[k] = mad_vp(z, specular, spec_acc[k], fused);
         }
         if (terms) {  // the same values, kept: this light's part of the colour
             LightTerms t{};

@@ -158,6 +158,7 @@ PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int fac
     ph.face = face;
     ph.secondary = gouraud.secondary;
     ph.fog = gouraud.fog;
+    ph.fog.fused = false;  // the GLSL program's fog (fragment.h Fog)
     ph.w = plane_of([](const WindowVertex &v) { return v.inv_w; });
     if (ph.fog.on) ph.f = plane_of([](const WindowVertex &v) { return v.fog * v.inv_w; });
     for (int k = 0; k < 3; k++) {

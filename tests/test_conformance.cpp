@@ -73,41 +73,35 @@ const Expected kExpected[] = {
     {"two-sided-color-material", "osmesa-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "egl-llvmpipe", 478, 141, TWO_SIDED_GAP},
     {"two-sided-color-material", "osmesa-softpipe", 478, 231, TWO_SIDED_GAP " (softpipe too, the same 478 pixels)"},
-    // ---- Mesa 26.2 (Debian unstable), measured there: llvmpipe's own
-    // rounding of a few pixels differs from 25.0's.
-#define LLVMPIPE_26_2                                                                                          \
-    "measured on Mesa 26.2: its fixed-function vertex program fuses its multiply-adds (NIR no longer lowers "  \
-    "ffma for llvmpipe), which the reference does not follow yet: these pixels 1 LSB"
-    {"attenuation", "egl-llvmpipe", 1, 1, LLVMPIPE_26_2, "26.2"},
-    {"clip-plane", "egl-llvmpipe", 3, 1, LLVMPIPE_26_2, "26.2"},
-    {"colored-lights", "egl-llvmpipe", 2, 1, LLVMPIPE_26_2, "26.2"},
-    {"combined-terms", "egl-llvmpipe", 5, 1, LLVMPIPE_26_2, "26.2"},
-    {"emission", "egl-llvmpipe", 2, 1, LLVMPIPE_26_2, "26.2"},
-    {"light-colors", "egl-llvmpipe", 2, 1, LLVMPIPE_26_2, "26.2"},
-    {"light-position", "egl-llvmpipe", 6, 1, LLVMPIPE_26_2, "26.2"},
-    {"list-quadrics", "egl-llvmpipe", 1, 1, LLVMPIPE_26_2, "26.2"},
-    {"local-viewer", "egl-llvmpipe", 3, 1, LLVMPIPE_26_2, "26.2"},
-    {"normalize-scale", "egl-llvmpipe", 2, 1, LLVMPIPE_26_2, "26.2"},
-    {"perspective-clip", "egl-llvmpipe", 1, 1, LLVMPIPE_26_2, "26.2"},
-    {"phong-lists", "egl-llvmpipe", 3, 1, LLVMPIPE_26_2, "26.2"},
-    {"push-attrib", "egl-llvmpipe", 4, 1, LLVMPIPE_26_2, "26.2"},
-    {"spot-cutoffs", "egl-llvmpipe", 6, 1, LLVMPIPE_26_2, "26.2"},
-    {"spotlight", "egl-llvmpipe", 2, 1, LLVMPIPE_26_2, "26.2"},
-    {"tea-set", "egl-llvmpipe", 8, 1, LLVMPIPE_26_2, "26.2"},
-    {"teapots", "egl-llvmpipe", 3, 1, LLVMPIPE_26_2, "26.2"},
-    {"transparency", "egl-llvmpipe", 1, 1, LLVMPIPE_26_2, "26.2"},
-    {"polygon-offset", "egl-llvmpipe", 6, 154,
-     "Mesa 26.2's polygon offset rounds a depth otherwise (measured: the depth hashes of polygon-offset-depths "
-     "still agree, these 6 pixels of coplanar squares flip by the depth test; not yet traced)", "26.2"},
+    // ---- Mesa 26.2 (Debian unstable), measured there. Its llvmpipe fuses
+    // the fixed-function vertex program's multiply-adds, and the reference
+    // follows it (reference/float_ops.h mad_vp): every llvmpipe program is
+    // bit-identical there too, but one more pixel of polyhedra. softpipe
+    // runs the same program unfused, so where the fused rounding moves a
+    // vertex or a colour by an ulp, a few more of its pixels differ.
+#define SOFTPIPE_26_2(n)                                                                                     \
+    "measured on Mesa 26.2: " n " more than on 22.3, where the reference fuses the vertex program's "           \
+    "multiply-adds as 26.2's llvmpipe does and softpipe does not (1 LSB each); otherwise as on 22.3"
+    {"attenuation", "egl-softpipe", 1, 1, SOFTPIPE_26_2("1 pixel"), "26.2"},
+    {"local-viewer", "egl-softpipe", 5, 1, SOFTPIPE_26_2("1 pixel"), "26.2"},
+    {"perspective-clip", "egl-softpipe", 3, 1, SOFTPIPE_26_2("1 pixel"), "26.2"},
+    {"spot-cutoffs", "egl-softpipe", 15, 1, SOFTPIPE_26_2("2 pixels"), "26.2"},
+    {"polygon-offset", "egl-softpipe", 2323, 216, SOFTPIPE_26_2("4 pixels"), "26.2"},
+    {"teapots", "egl-softpipe", 421, 191, SOFTPIPE_26_2("2 pixels"), "26.2"},
+    {"tea-set", "egl-softpipe", 334, 199, SOFTPIPE_26_2("2 pixels"), "26.2"},
     {"quirks", "egl-softpipe", 17437, 255,
      "softpipe through egl on Mesa 26.2, measured: panel 8's unoffset square and its lines as on 22.3, and 2 "
-     "pixels more where 26.2's llvmpipe-side rounding moves the reference's (see LLVMPIPE_26_2)", "26.2"},
+     "pixels more where the reference fuses the vertex program's multiply-adds (see SOFTPIPE_26_2)", "26.2"},
 #define POLYHEDRA_GAP                                                                                          \
     "one pixel of the lit icosahedron (532,89), where the reference's green is 169.500015/255 and rounds up: "  \
     "llvmpipe's is a hair under the half and rounds down, the kind of 1-ulp lighting difference random "        \
     "programs still find (lightlab-fuzz); not yet traced to its stage"
     {"polyhedra", "osmesa-llvmpipe", 1, 1, POLYHEDRA_GAP},
     {"polyhedra", "egl-llvmpipe", 1, 1, POLYHEDRA_GAP},
+    {"polyhedra", "egl-llvmpipe", 2, 1,
+     "measured on Mesa 26.2: (532,89) as on 22.3, and one more pixel of the lit icosahedron, (398,196), 1 LSB "
+     "the other way (the reference's green 168, llvmpipe's 169): a colour near a half-integer again; not yet "
+     "traced to its stage", "26.2"},
     // ---- softpipe
     {"light-position", "osmesa-softpipe", 8, 1, SOFTPIPE_EDGES},
     {"light-colors", "osmesa-softpipe", 5, 1, SOFTPIPE_EDGES},
@@ -267,9 +261,6 @@ const Expected kExpected[] = {
 // pixels of some programs, since its exp2 and log2 are not gallivm's.
 #define SOFTPIPE_PHONG "softpipe: 1 LSB where 255·c is near a half-integer (per-quad interpolation, its own exp2 and log2)"
 const Expected kPhongExpected[] = {
-    {"polygon-offset", "egl-llvmpipe", 6, 154,
-     "Mesa 26.2's polygon offset rounds a depth otherwise (measured, as without Phong: 6 pixels of coplanar squares "
-     "flip by the depth test; not yet traced)", "26.2"},
     {"polyhedra", "osmesa-llvmpipe", 3, 1, PHONG_HALF_ULP},
     {"polyhedra", "egl-llvmpipe", 3, 1, PHONG_HALF_ULP},
     {"clip-plane", "osmesa-llvmpipe", 3, 1, PHONG_HALF_ULP},

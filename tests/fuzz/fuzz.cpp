@@ -616,32 +616,7 @@ int main(int argc, char **argv) {
     mkdir(g_out.c_str(), 0777);
     const std::string work = g_out + "/work";
     mkdir(work.c_str(), 0777);
-    // Seeds that differ on one Mesa release for a reason found and not yet
-    // followed by the reference, measured there: said, not failed.
-    struct KnownSeed {
-        const char *mesa;
-        bool errors;
-        unsigned seed;
-    };
-    static const KnownSeed kKnown[] = {
-        {"26.2", false, 59}, {"26.2", false, 152}, {"26.2", false, 210}, {"26.2", false, 279},
-        {"26.2", true, 59},  {"26.2", true, 152},  {"26.2", true, 210},  {"26.2", true, 217}, {"26.2", true, 279},
-    };
-    const char *kKnownReason =
-        "Mesa 26.2's fixed-function vertex program fuses its multiply-adds (NIR no longer lowers ffma for "
-        "llvmpipe), which the reference does not follow yet: a few pixels by a few LSB";
-    const char *here = std::getenv("LIGHTLAB_MESA_VERSION");
-    auto known = [&](unsigned seed) {
-        if (!here || g_reference != "mesa" || g_shading != "gouraud") return false;
-        for (const KnownSeed &k : kKnown) {
-            const std::string r = k.mesa, v = here;
-            if (k.errors == g_errors && k.seed == seed && v.compare(0, r.size(), r) == 0 &&
-                (v.size() == r.size() || v[r.size()] == '.'))
-                return true;
-        }
-        return false;
-    };
-    int passed = 0, failed = 0, not_run = 0, known_differing = 0;
+    int passed = 0, failed = 0, not_run = 0;
     for (unsigned seed = first; seed <= last; seed++) {
         const std::vector<Call> calls = g_errors ? generate_with_errors(seed) : generate(seed);
         const Outcome o = compare(calls, work);
@@ -653,17 +628,6 @@ int main(int argc, char **argv) {
                 not_run++;
                 std::printf("seed %u: not compared: %s\n", seed, o.why.c_str());
             }
-            continue;
-        }
-        if (known(seed)) {
-            known_differing++;
-            std::printf("seed %u: known on Mesa %s: %s (%s)\n", seed, here,
-                        o.why.empty() ? (std::to_string(o.pixels) + " pixels differ, up to " + std::to_string(o.max_lsb) +
-                                         " LSB")
-                                            .c_str()
-                                      : o.why.c_str(),
-                        kKnownReason);
-            passed++;
             continue;
         }
         failed++;
@@ -684,7 +648,6 @@ int main(int argc, char **argv) {
                 last, g_errors ? " with invalid calls" : "", g_shading == "phong" ? " under --shading phong" : "",
                 g_reference == "spec" ? " (--reference spec)" : "", g_backend.c_str(), passed, failed);
     if (not_run) std::printf(", %d not compared (both sides failed to run)", not_run);
-    if (known_differing) std::printf(" (%d of the passed: known on this Mesa release, above)", known_differing);
     std::printf("\n");
     if (g_errors) {
         std::printf("glGetError answers compared (shrinking runs included):");
