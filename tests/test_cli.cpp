@@ -322,6 +322,16 @@ TEST(CliInfo, PrintsBackendAndGlStrings) {
     auto ref = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--info", "--output", dir + "/r.png"});
     EXPECT_EQ(ref.exit_code, 0) << ref.err;
     EXPECT_NE(ref.err.find("quirks: mesa-"), std::string::npos) << ref.err;
+    // Asked of Mesa itself (ci/test names the version for the whole suite,
+    // in LIGHTLAB_MESA_VERSION): the same set as the Mesa backend's --info.
+    auto asked = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--info", "--output", dir + "/a.png"},
+                             dir, {{"LIGHTLAB_MESA_VERSION", "<unset>"}});
+    EXPECT_EQ(asked.exit_code, 0) << asked.err;
+    const size_t at = r.err.find("quirks: the reference copies mesa-");
+    if (at != std::string::npos) {
+        const std::string set = r.err.substr(at + 28, r.err.find_first_of(" \n", at + 28) - at - 28);
+        EXPECT_NE(asked.err.find("quirks: " + set), std::string::npos) << set << " not in:\n" << asked.err;
+    }
     auto named = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--reference", "mesa-25.0", "--info",
                               "--output", dir + "/n.png"});
     EXPECT_NE(named.err.find("quirks: mesa-25.0 (--reference mesa-25.0)"), std::string::npos) << named.err;
