@@ -37,7 +37,8 @@ else()
 endif()
 option(LIGHTLAB_DEMOS "Build the lecture's demos" ${LIGHTLAB_TOP_LEVEL})
 option(LIGHTLAB_TESTS "Build the test suite" ${LIGHTLAB_TOP_LEVEL})
-# Programs link the runtime statically (the fast start issue 1 measured).
+# Programs link the runtime statically (nothing of lightlab for the dynamic
+# loader to do at each of the suite's thousands of starts).
 # ON makes it liblightlab.so instead: ci/test-sanitize's build, where every
 # program carrying its own sanitized copy of the runtime took 20 MB each,
 # 2.8 GB in all, and ran a CI machine's disk full.
@@ -87,6 +88,11 @@ if(NOT LIGHTLAB_BACKENDS)
 endif()
 message(STATUS "lightlab: backends: ${LIGHTLAB_BACKENDS}")
 
+# The layers, lowest first: the GL list and table (gl/), the reference GL
+# (reference/), the runtime every program links (common/).
+set(LIGHTLAB_GL_LIST_DIR ${CMAKE_CURRENT_BINARY_DIR}/gl/generated)
+add_subdirectory(gl)
+add_subdirectory(reference)
 add_subdirectory(common)
 
 # lightlab_add_demo(<name> <source.c>): one line registers a program for the

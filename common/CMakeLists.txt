@@ -1,25 +1,7 @@
 # The runtime every lightlab program links: GLUT, GLU, the GL dispatch table,
 # options, images and the backends.
 
-# The one list of GL entry points (DESIGN.md: every entry point comes from one
-# generated list): GL 1.0 to 1.3 and GL 1.4's glWindowPos*, generated from the
-# Khronos registry at build time.
-find_file(LIGHTLAB_GL_XML gl.xml PATHS /usr/share/khronos-api /usr/local/share/khronos-api
-          DOC "the Khronos GL registry (Debian: khronos-api)")
-if(NOT LIGHTLAB_GL_XML)
-  message(FATAL_ERROR "lightlab: gl.xml, the Khronos GL registry, not found: install the package khronos-api "
-                      "(ci/setup does), or pass -DLIGHTLAB_GL_XML=/path/to/gl.xml")
-endif()
-add_executable(gen-gl-entry-points gen_gl_entry_points.cpp)
-set_target_properties(gen-gl-entry-points PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set(LIGHTLAB_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_command(
-  OUTPUT ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${LIGHTLAB_GENERATED_DIR}
-  COMMAND gen-gl-entry-points ${LIGHTLAB_GL_XML} ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
-          ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
-  DEPENDS gen-gl-entry-points ${LIGHTLAB_GL_XML}
-  COMMENT "Generating the GL entry points from ${LIGHTLAB_GL_XML}")
 
 # GLUT's bitmap fonts, derived at build time from the X11 fonts GLUT's were
 # made from (gen_bitmap_fonts.cpp says how, and how close that comes).
@@ -59,8 +41,6 @@ else()
   set(LIGHTLAB_RUNTIME_KIND STATIC)
 endif()
 add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
-  ${LIGHTLAB_GENERATED_DIR}/gl_entry_points.h
-  ${LIGHTLAB_GENERATED_DIR}/gl_enum_names.h
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h
   glut_font.cpp
   ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
@@ -87,45 +67,18 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   compare.cpp
   backends/registry.cpp
   backends/reference.cpp
-  # The reference GL, one stage a file (reference/context.h lists them).
-  ../reference/api.cpp
-  ../reference/state.cpp
-  ../reference/attrib.cpp
-  ../reference/api_vertex.cpp
-  ../reference/api_transform.cpp
-  ../reference/api_lighting.cpp
-  ../reference/api_raster.cpp
-  ../reference/api_fragment.cpp
-  ../reference/quirks.cpp
-  ../reference/explain.cpp
-  ../reference/display_list.cpp
-  ../reference/matrix.cpp
-  ../reference/vertex.cpp
-  ../reference/transform.cpp
-  ../reference/lighting.cpp
-  ../reference/primitive.cpp
-  ../reference/clip.cpp
-  ../reference/raster.cpp
-  ../reference/raster_dispatch.cpp
-  ../reference/fragment.cpp
-  ../reference/framebuffer.cpp
-  ../reference/float_ops.cpp)
+  # The GL layer and the reference GL (gl/, reference/: libraries of their own).
+  $<TARGET_OBJECTS:lightlab_gl>
+  $<TARGET_OBJECTS:lightlab_reference_objects>)
 add_library(lightlab::runtime ALIAS lightlab_runtime)
 target_include_directories(lightlab_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   # <GL/glut.h>, <GL/freeglut.h>, <GL/glu.h>: lightlab's, for unchanged programs
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/lightlab/compat>
-  # runtime.h's table comes from the generated list; tests include runtime.h.
-  PUBLIC $<BUILD_INTERFACE:${LIGHTLAB_GENERATED_DIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The rasterizer's fused build (used only on CPUs with FMA, checked at run time).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  target_sources(lightlab_runtime PRIVATE ../reference/raster_fma.cpp)
-  set_source_files_properties(../reference/raster_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma")
-else()
-  # Elsewhere one build; fmaf is the CPU's own instruction on AArch64.
-  target_sources(lightlab_runtime PRIVATE ../reference/raster_fma.cpp)
-endif()
+  # runtime.h's table is the GL layer's; tests include runtime.h.
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/gl> $<BUILD_INTERFACE:${LIGHTLAB_GL_LIST_DIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LIGHTLAB_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/reference)
+add_dependencies(lightlab_runtime lightlab_gl lightlab_reference_objects)
 # Bit-exact arithmetic: no fused multiply-add, no fast-math (geometry.cpp and
 # glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is
 # built) lets sqrt and lrint be single instructions; it changes no result.

@@ -1,7 +1,6 @@
 // The dispatch table and the exported gl* functions, both expanded from the
 // one list in gl_entry_points.h.
 #include "parameters.h"
-#include "../reference/explain.h"
 #include "runtime.h"
 
 #include <cstdio>
@@ -13,6 +12,18 @@
 namespace ll {
 
 GlTable gl;
+
+namespace {
+CallObserver g_observer;  // --explain's (runtime.h); empty: no labels
+}  // namespace
+void set_call_observer(CallObserver observer) { g_observer = std::move(observer); }
+bool observing_calls() { return static_cast<bool>(g_observer.draw); }
+void observe_draw(const std::string &call) {
+    if (g_observer.draw) g_observer.draw(call);
+}
+void observe_new_frame() {
+    if (g_observer.new_frame) g_observer.new_frame();
+}
 
 const std::vector<const char *> &gl_entry_names() {
     static const std::vector<const char *> names = {
@@ -225,7 +236,7 @@ inline void explain_label(A... a) {
                   Entry == k_CallLists || Entry == k_Rectf || Entry == k_Rectd || Entry == k_Recti ||
                   Entry == k_Rects || Entry == k_Rectfv || Entry == k_Rectdv || Entry == k_Rectiv ||
                   Entry == k_Rectsv || Entry == k_Bitmap || Entry == k_DrawPixels) {
-        if (!ref::explaining() || g_inside_begin_end) return;
+        if (!observing_calls() || g_inside_begin_end) return;
         static const char *const names[] = {
 #define LL_GL(ret, name, params, args) "gl" #name,
 #include "gl_entry_points.h"
@@ -238,7 +249,7 @@ inline void explain_label(A... a) {
         };
         std::string call = call_text(names[Entry], params[Entry], {arg_of(a)...});
         if constexpr (Entry == k_Begin) call += " #" + std::to_string(explain_begin_count());
-        ref::explain_call(call);
+        observe_draw(call);
     }
 }
 

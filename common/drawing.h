@@ -1,6 +1,6 @@
 // A drawing made with cairo, written as PNG, SVG or PDF by the file's
 // extension (plots.cpp, diagrams.cpp): to a temporary name, then renamed
-// (DESIGN.md rule 5), the same bytes every run (the PDF's dates are fixed).
+// (docs/ARCHITECTURE.md, rule 5), the same bytes every run (the PDF's dates are fixed).
 #pragma once
 
 #include <cairo.h>

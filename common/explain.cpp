@@ -307,7 +307,7 @@ Explained explain(int x, int y, const Image &frame) {
               << " give " << vec(&interpolated[0], 3) << "\n";
             j << "      \"weights\": " << json_weights(f.weights, f.count) << ", \"provoking_vertex\": null,\n";
             how = "Gouraud-interpolated from " + std::to_string(f.count) + " vertices";
-            if (ref::phong_shading() && first_lit && f.primitive == "triangle") {
+            if (ref::current().config.phong && first_lit && f.primitive == "triangle") {
                 t << "  --shading phong: the fragment is lit at the interpolated position and normal instead\n";
                 how = "Phong-shaded: the equation at the interpolated position and normal";
             }
@@ -421,15 +421,15 @@ Explained explain(int x, int y, const Image &frame) {
 int explain_begin_count() { return ++g_begins; }
 
 void explain_draw(const std::string &function, const std::vector<double> &args) {
-    if (!ref::explaining()) return;
+    if (!observing_calls()) return;
     std::string s = function + "(";
     for (size_t i = 0; i < args.size(); i++) s += (i ? ", " : "") + num(args[i]);
-    ref::explain_call(s + ")");
+    observe_draw(s + ")");
 }
 
 void explain_frame_start() {
     g_begins = 0;
-    if (ref::explaining()) ref::explain_new_frame();
+    observe_new_frame();
 }
 
 void explain_report_reference(const Options &o, const Image &frame) {

@@ -195,18 +195,4 @@ GLenum take_gl_error() {
     return e;
 }
 
-std::string gl_enum_name(GLenum e) {
-    switch (e) {
-#define LL_GL_ENUM(value, name) \
-    case value: return name;
-#include "gl_enum_names.h"
-#undef LL_GL_ENUM
-    default: {
-        char buf[16];
-        std::snprintf(buf, sizeof buf, "0x%04X", e);
-        return buf;
-    }
-    }
-}
-
 }  // namespace ll

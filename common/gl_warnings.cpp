@@ -1,4 +1,4 @@
-// Warnings a teaching assistant would give (issue 8), each once, from what
+// Warnings a teaching assistant would give, each once, from what
 // the program's GL calls say (dispatch.cpp hands them here; lightlab never
 // queries GL for them, since a query can change when Mesa draws):
 //   - a lit draw with GL_LIGHTING enabled and no light enabled;

@@ -8,9 +8,6 @@
 #include "geometry.h"
 #include "parameters.h"
 #include "runtime.h"
-#include "../reference/explain.h"
-#include "../reference/pipeline.h"
-#include "../reference/quirks.h"
 
 #include <algorithm>
 #include <chrono>
@@ -363,7 +360,6 @@ void glutInit(int *argcp, char **argv) {
         for (const std::string &text : g.options.sets)
             for (const Setting &s : parse_setting(text)) settings.push_back(s);
         set_overrides(settings);
-        ref::set_phong_shading(g.options.shading == "phong");
         if (!g.options.output.empty()) check_output_path(frame_file(g.options.output, 0));
         if (!g.options.diff_path.empty()) check_output_path(g.options.diff_path, "--diff");
         if (!g.initialised) std::atexit(at_exit);
@@ -421,7 +417,6 @@ int glutCreateWindow(const char *title) {
                                  "its clear colour\n",
                          program_name().c_str(), r.width, r.height, g.pad_width, g.pad_height);
         if (g.options.explain_x >= 0) {
-            if (name == "reference") ref::set_explain_pixel(g.options.explain_x, g.options.explain_y);
             if (g.options.output.empty()) {  // a window: its first frame, in a file of lightlab's own
                 char path[] = "/tmp/lightlab-explain-window-XXXXXX.png";
                 const int fd = mkstemps(path, 4);
@@ -433,6 +428,7 @@ int glutCreateWindow(const char *title) {
         }
         std::string reference_target;  // --info's line: which Mesa's quirks the reference copies
         if (name == "reference") reference_target = resolve_reference_target(g.options.reference, g.options.quiet);
+        r.options = &g.options;
         backend->create(r);
         g.backend = std::move(backend);
         // --shading phong off the reference: lightlab's GLSL program (phong_glsl.cpp).

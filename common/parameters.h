@@ -1,4 +1,4 @@
-// The GL state a student can name: one table (DESIGN.md, "Names of
+// The GL state a student can name: one table (docs/ARCHITECTURE.md, "Names of
 // parameters") that `--set`, and after it the window's parameter panel, the
 // sweeps' axes and --explain's labels, all read. A name follows the GL call
 // on the slide: GL_LIGHT1.GL_SPOT_CUTOFF is glLightf(GL_LIGHT1,

@@ -1,5 +1,5 @@
 // The lecture's plots, drawn with cairo from the reference's own functions
-// (DESIGN.md: the cos^n_s curves use the same pow the reference lights with,
+// (docs/ARCHITECTURE.md, shared pieces: the cos^n_s curves use the same pow the reference lights with,
 // llvmpipe's exp2/log2 polynomial; the attenuation curves the same formula,
 // in float as the reference computes it): PNG, SVG or PDF by the file's
 // extension, the same bytes every run (the PDF's date is fixed).

@@ -4,6 +4,7 @@
 
 #include <lightlab/glut.h>
 
+#include "gl_table.h"
 #include "image.h"
 
 #include <functional>
@@ -103,9 +104,7 @@ void explain_draw(const std::string &function, const std::vector<double> &args =
 void gl_error_from(const char *call);
 // What the program's glGetError returns: the error kept, else the backend's.
 GLenum take_gl_error();
-// GL's name for an enum ("GL_SHININESS"), from the registry (its first
-// name for the value); else 0x and four hex digits.
-std::string gl_enum_name(GLenum e);
+// gl_enum_name(): GL's name for an enum (gl/gl_table.h).
 
 // process.cpp: runs the program at `path` with argv (argv[0] its name, as
 // it will say it) and waits; its exit status, or -1 when it could not start
@@ -166,13 +165,9 @@ void panel_draw(int width, int height);
 int bitmap_font_descent(void *font);
 
 // ---------------------------------------------------------------- GL table
-// The single door to GL (DESIGN.md rule 2): one pointer per entry in
-// gl_entry_points.h. Backends fill it; the exported gl* functions call it.
-struct GlTable {
-#define LL_GL(ret, name, params, args) ret(APIENTRY *name) params;
-#include "gl_entry_points.h"
-#undef LL_GL
-};
+// The single door to GL (docs/ARCHITECTURE.md): the GL layer's table
+// (gl/gl_table.h), one pointer per entry of the generated list. Backends
+// fill it; the exported gl* functions call it.
 extern GlTable gl;
 
 // The names of all entries, in list order ("glClearColor", ...).
@@ -197,6 +192,20 @@ void clear_new_framebuffer();
 
 // Installs an already-built table (the reference backend, test recorders).
 void set_gl_table(const GlTable &table);
+
+// --explain's call labels: the backend that explains a pixel (the
+// reference) installs an observer; the exported gl* draw calls and
+// lightlab's GLUT and GLU then name each draw to it ("glBegin(GL_QUADS) #3",
+// "glutSolidSphere(1, 40, 40)", dispatch.cpp and explain.cpp), and say
+// where each frame starts. No observer: nothing is labelled.
+struct CallObserver {
+    std::function<void(const std::string &call)> draw;
+    std::function<void()> new_frame;
+};
+void set_call_observer(CallObserver observer);
+bool observing_calls();
+void observe_draw(const std::string &call);
+void observe_new_frame();
 
 // --shading phong on a backend with GLSL (phong_glsl.cpp). fill_gl_table
 // also loads, from the same loader, the GL 2.0 shader entries into a table
@@ -263,6 +272,9 @@ struct WindowRequest {
     int x = -1, y = -1;              // -1: let the window system choose
     unsigned int mode = GLUT_RGB | GLUT_SINGLE;
     std::string title;
+    // lightlab's options, for what a backend reads of them (the reference:
+    // --shading, --explain); null outside a program's glutCreateWindow.
+    const Options *options = nullptr;
 };
 
 // What a windowed backend calls back into GLUT with.

@@ -9,21 +9,27 @@
 
 #include "display_list.h"
 
-#include "../common/runtime.h"
-
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace ll::ref {
 
-namespace {
-Context *g_current = nullptr;
-}  // namespace
+Context *g_current_context = nullptr;
+
+// The host's failure hook (config.h); without one, the sentence on stderr
+// and exit status 1, as the runtime's own failures.
+[[noreturn]] void fail(const std::string &sentence) {
+    const Context *c = current_or_null();
+    if (c && c->config.fail) c->config.fail(sentence);
+    std::fprintf(stderr, "%s\n", sentence.c_str());
+    std::exit(1);
+}
 
 // A GL feature the reference does not implement stops the program with a
 // sentence: a silent no-op would make a wrong image look right.
 [[noreturn]] void unsupported(const std::string &what) {
-    die(kRuntimeFailure, what + ": not implemented by the reference backend (use --backend osmesa or egl)");
+    fail(what + ": not implemented by the reference backend (use --backend osmesa or egl)");
 }
 
 std::string hex(GLenum e) {
@@ -32,7 +38,7 @@ std::string hex(GLenum e) {
     return buf;
 }
 
-std::string enum_name(GLenum e) { return gl_enum_name(e); }  // the runtime's (common/gl_errors.cpp)
+std::string enum_name(GLenum e) { return gl_enum_name(e); }  // the GL layer's (gl/enum_names.cpp)
 
 // §2.6.3: most commands are errors between glBegin and glEnd. Without
 // flushing: for the commands Mesa draws buffered vertices for only when
@@ -59,8 +65,7 @@ Light *light_for(Context &c, GLenum light) {
     return &c.lights[light - GL_LIGHT0];
 }
 
-Context &current() { return *g_current; }
-void make_current(Context *ctx) { g_current = ctx; }
+void make_current(Context *ctx) { g_current_context = ctx; }
 
 void set_error(Context &ctx, GLenum error) {
     if (ctx.error == GL_NO_ERROR) ctx.error = error;

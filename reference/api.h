@@ -1,7 +1,9 @@
-// The reference's entry into lightlab: its GL commands for the dispatch table.
+// The reference's commands as a host calls them: a GL layer table
+// (gl/gl_table.h) whose every entry is the reference's implementation, or
+// refuses by name (Config::fail) where the reference has none.
 #pragma once
 
-#include "../common/runtime.h"
+#include "gl_table.h"
 
 namespace ll::ref {
 

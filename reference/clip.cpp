@@ -22,10 +22,10 @@ constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0,
 
 // The user clip planes of the draw in progress (UserClipPlanes), after the
 // six (planes 6...); none outside a draw.
-const std::vector<Vec4> *g_user_planes = nullptr;
 const std::vector<Vec4> &user_planes() {
     static const std::vector<Vec4> none;
-    return g_user_planes ? *g_user_planes : none;
+    const std::vector<Vec4> *planes = current().drawing_user_planes;
+    return planes ? *planes : none;
 }
 int plane_count() { return 6 + static_cast<int>(user_planes().size()); }
 
@@ -94,8 +94,10 @@ ProcessedVertex crossing(const ProcessedVertex &prev, float dp_prev, const Proce
 
 }  // namespace
 
-UserClipPlanes::UserClipPlanes(const std::vector<Vec4> &planes) : previous_(g_user_planes) { g_user_planes = &planes; }
-UserClipPlanes::~UserClipPlanes() { g_user_planes = previous_; }
+UserClipPlanes::UserClipPlanes(const std::vector<Vec4> &planes) : previous_(current().drawing_user_planes) {
+    current().drawing_user_planes = &planes;
+}
+UserClipPlanes::~UserClipPlanes() { current().drawing_user_planes = previous_; }
 
 std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &poly, std::vector<bool> *edge_flags) {
     unsigned mask = 0, all = ~0u;

@@ -10,7 +10,7 @@
 #include "pipeline.h"
 #include "vertex.h"
 
-#include "../common/runtime.h"
+#include "gl_table.h"
 
 #include <string>
 

@@ -18,6 +18,8 @@
 //   framebuffer.cpp  colour and depth buffers, clear, ReadPixels (§4.2.3, §4.3.2)
 #pragma once
 
+#include "config.h"
+
 #include <GL/gl.h>
 
 #include <array>
@@ -320,11 +322,21 @@ struct Context {
     std::vector<std::shared_ptr<const struct SavedAttribs>> attrib_stack;
     std::vector<std::shared_ptr<const struct SavedClientAttribs>> client_attrib_stack;
 
-    Context(int w, int h, bool depth_buffer, bool stencil_buffer = false);
+    // ---- the host's settings (config.h), and what they make the context keep
+    Config config;
+    std::shared_ptr<struct ExplainRecords> explain;  // --explain's records (explain.h), when config asks
+    std::vector<bool> quirks_applied;                // by QuirkId: a copied departure made a difference
+    // The user clip planes of the draw in progress (pipeline.h UserClipPlanes), or null.
+    const std::vector<Vec4> *drawing_user_planes = nullptr;
+
+    Context(int w, int h, bool depth_buffer, bool stencil_buffer = false, Config config = {});
 };
 
-// The context the gl* entry points act on (GL's "current context").
-Context &current();
+// The context the gl* entry points act on (GL's "current context"; null
+// before the host makes one current).
+extern Context *g_current_context;
+inline Context &current() { return *g_current_context; }
+inline Context *current_or_null() { return g_current_context; }
 void make_current(Context *ctx);
 
 // §2.5: records the first error; later ones are dropped until glGetError.

@@ -3,7 +3,6 @@
 
 #include "vertex.h"
 
-#include "../common/runtime.h"
 
 #include <algorithm>
 #include <cctype>
@@ -121,9 +120,8 @@ std::vector<GLuint> call_lists_names(GLsizei n, GLenum type, const GLvoid *lists
 
 namespace detail {
 void unknown_length(const char *name) {
-    die(kRuntimeFailure, std::string("gl") + name +
-                             " in a display list: not implemented by the reference backend (use --backend osmesa "
-                             "or egl)");
+    fail(std::string("gl") + name +
+         " in a display list: not implemented by the reference backend (use --backend osmesa or egl)");
 }
 }  // namespace detail
 

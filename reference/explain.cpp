@@ -7,54 +7,41 @@
 
 namespace ll::ref {
 
-int g_explain_x = -1, g_explain_y = -1;
-
 namespace {
-std::vector<VertexRecord> g_vertices;
-std::vector<FragmentRecord> g_fragments;
-std::string g_call = "a GL call before the first frame";
-int g_ordinal = 0;
-int g_array_index = -1;
-bool g_pending = false;  // explain_primitive's record waits for its fragment
+ExplainRecords &records() { return *current().explain; }
 }  // namespace
 
-void set_explain_pixel(int x, int y) {
-    g_explain_x = x;
-    g_explain_y = y;
-}
-
-ClearRecord &explain_clear() {
-    static ClearRecord c;
-    return c;
-}
+ClearRecord &explain_clear() { return records().clear; }
 
 void explain_new_frame() {
-    explain_clear() = ClearRecord();
-    g_vertices.clear();
-    g_fragments.clear();
-    g_pending = false;
+    ExplainRecords &e = records();
+    e.clear = ClearRecord();
+    e.vertices.clear();
+    e.fragments.clear();
+    e.pending = false;
 }
 
-std::vector<VertexRecord> &explain_vertices() { return g_vertices; }
-std::vector<FragmentRecord> &explain_fragments() { return g_fragments; }
+std::vector<VertexRecord> &explain_vertices() { return records().vertices; }
+std::vector<FragmentRecord> &explain_fragments() { return records().fragments; }
 
-void explain_array_index(int index) { g_array_index = index; }
+void explain_array_index(int index) { records().array_index = index; }
 
 void explain_call(const std::string &call) {
-    g_call = call;
-    g_ordinal = 0;
+    records().call = call;
+    records().ordinal = 0;
 }
 
 int explain_new_vertex() {
+    ExplainRecords &e = records();
     VertexRecord r;
-    r.call = g_call;
-    r.ordinal = g_ordinal++;
-    r.array_index = g_array_index;
-    g_vertices.push_back(r);
-    return static_cast<int>(g_vertices.size()) - 1;
+    r.call = e.call;
+    r.ordinal = e.ordinal++;
+    r.array_index = e.array_index;
+    e.vertices.push_back(r);
+    return static_cast<int>(e.vertices.size()) - 1;
 }
 
-void explain_primitive(const Context &, const char *primitive, const WindowVertex *const *v, int count, int face,
+void explain_primitive(const Context &ctx, const char *primitive, const WindowVertex *const *v, int count, int face,
                        bool flat, int provoking, int px, int py) {
     FragmentRecord r;
     r.primitive = primitive;
@@ -69,7 +56,8 @@ void explain_primitive(const Context &, const char *primitive, const WindowVerte
         r.window[i][2] = v[i]->z;
     }
     const int first = v[0]->record;
-    r.call = first >= 0 ? g_vertices[first].call : g_call;
+    ExplainRecords &e = *ctx.explain;
+    r.call = first >= 0 ? e.vertices[first].call : e.call;
     // The weights of the pixel centre (px + ½, py + ½): barycentric in
     // window coordinates, then each times 1/w_c and normalised (§3.5.1's
     // perspective-correct interpolation), in double.
@@ -94,19 +82,20 @@ void explain_primitive(const Context &, const char *primitive, const WindowVerte
     double sum = 0;
     for (int i = 0; i < count; i++) sum += b[i] * v[i]->inv_w;
     for (int i = 0; i < count; i++) r.weights[i] = sum != 0 ? b[i] * v[i]->inv_w / sum : b[i];
-    g_fragments.push_back(r);
-    g_pending = true;
+    e.fragments.push_back(r);
+    e.pending = true;
 }
 
 FragmentRecord &explain_fragment_record() {
-    if (!g_pending) {
+    ExplainRecords &e = records();
+    if (!e.pending) {
         FragmentRecord r;
-        r.call = g_call;
+        r.call = e.call;
         r.primitive = "pixel rectangle";  // glBitmap, glDrawPixels
-        g_fragments.push_back(r);
+        e.fragments.push_back(r);
     }
-    g_pending = false;
-    return g_fragments.back();
+    e.pending = false;
+    return e.fragments.back();
 }
 
 }  // namespace ll::ref

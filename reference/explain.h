@@ -1,5 +1,5 @@
 // --explain X,Y: the reference's own intermediate values for one pixel,
-// kept as the stages compute them (DESIGN.md: "the explanation is the
+// kept as the stages compute them (docs/ARCHITECTURE.md: "the explanation is the
 // reference's own intermediate values, not a second computation"). While
 // a pixel is explained, every vertex the vertex stage lights keeps its
 // terms here, and every fragment that reaches the pixel keeps its
@@ -100,12 +100,30 @@ struct ClearRecord {
     bool cleared = false;
     Vec4 colour{};
 };
-ClearRecord &explain_clear();
 
-// The pixel explained (image coordinates, top row 0), or (−1, −1).
-extern int g_explain_x, g_explain_y;
-inline bool explaining() { return g_explain_x >= 0; }
-void set_explain_pixel(int x, int y);
+// What a context keeps for --explain (Context::explain, made when its
+// Config names a pixel): the last frame's records, and where the next
+// vertex comes from.
+struct ExplainRecords {
+    ClearRecord clear;
+    std::vector<VertexRecord> vertices;
+    std::vector<FragmentRecord> fragments;
+    std::string call = "a GL call before the first frame";
+    int ordinal = 0;
+    int array_index = -1;
+    bool pending = false;  // explain_primitive's record waits for its fragment
+};
+
+// Whether the current context explains a pixel (Config::explain_x, _y).
+inline bool explaining() {
+    const Context *c = current_or_null();
+    return c && c->explain;
+}
+// Whether (x, y) is the pixel the context explains.
+inline bool explained_pixel(const Context &ctx, long long x, long long y) {
+    return x == ctx.config.explain_x && y == ctx.config.explain_y;
+}
+ClearRecord &explain_clear();
 
 // Each frame's records start again (the explanation is of the last frame).
 void explain_new_frame();

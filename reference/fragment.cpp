@@ -92,7 +92,7 @@ void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
 void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
     const size_t at = static_cast<size_t>(y) * ctx.width + x;
     FragmentRecord *rec = nullptr;  // --explain: what happens to this fragment
-    if (x == g_explain_x && y == g_explain_y) {
+    if (explained_pixel(ctx, x, y)) {
         rec = &explain_fragment_record();
         rec->colour = color;
         rec->depth = depth;

@@ -10,11 +10,13 @@
 
 namespace ll::ref {
 
-Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer)
+Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer, Config cfg)
     : width(w), height(h), has_depth(depth_buffer),
       color(static_cast<size_t>(w) * h * 4, 0),
       depth(depth_buffer ? static_cast<size_t>(w) * h : 0, 0xffffff),
       has_stencil(stencil_buffer), stencil(stencil_buffer ? static_cast<size_t>(w) * h : 0, 0) {
+    config = std::move(cfg);
+    if (config.explain_x >= 0) explain = std::make_shared<ExplainRecords>();
     modelview.stack.push_back(Mat4{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
     projection.stack = modelview.stack;
     texture.stack = modelview.stack;

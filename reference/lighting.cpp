@@ -23,12 +23,6 @@
 namespace ll::ref {
 
 namespace {
-bool g_phong = false;
-}
-void set_phong_shading(bool on) { g_phong = on; }
-bool phong_shading() { return g_phong; }
-
-namespace {
 
 // att_i's denominator, k_0 + k_1·d + k_2·d². Mesa's vertex program
 // (ffvertex_prog.c calculate_light_attenuation) takes
@@ -102,20 +96,22 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
             for (int k = 0; k < 3; k++) vp[k] = s.direction[k];
         }
         // spot_i (f_angatten) = (−VP_i·ŝ_dli)^s_rli when −VP_i·ŝ_dli > cos c_rli, else 0.
+        // (spot, cos_angle and radial are also --explain's terms, below.)
         bool has_att = false;
-        float att = 1.0f;
+        float att = 1.0f, spot = 1.0f, cos_angle = 0.0f, radial = 1.0f;
         if (s.spot) {
             const float neg_vp[3] = {-vp[0], -vp[1], -vp[2]};
-            const float cos_angle = dp3(neg_vp, s.spot_direction);
+            cos_angle = dp3(neg_vp, s.spot_direction);
             const float inside = s.cos_cutoff < cos_angle ? 1.0f : 0.0f;
-            att = inside * pow_llvmpipe(std::fabs(cos_angle), l.spot_exponent);
+            spot = inside * pow_llvmpipe(std::fabs(cos_angle), l.spot_exponent);
+            att = spot;
             has_att = true;
         }
         // att_i (f_radatten) = 1/(k_0 + k_1·d + k_2·d²), summed as
         // attenuation_denominator says.
         if (s.attenuated) {
-            const float rcp = 1.0f / attenuation_denominator(l, d2, vertex_program);
-            att = has_att ? rcp * att : rcp;
+            radial = 1.0f / attenuation_denominator(l, d2, vertex_program);
+            att = has_att ? radial * att : radial;
             has_att = true;
         }
 
@@ -182,20 +178,15 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
             }
             for (int k = 0; k < 4; k++) t.position[k] = s.position[k];
             t.distance = s.positional ? std::sqrt(std::fabs(d2)) : 0.0f;
-            t.attenuation = 1.0f;
-            if (s.attenuated) t.attenuation = 1.0f / attenuation_denominator(l, d2, vertex_program);
-            t.spot = 1.0f;
+            t.attenuation = radial;
+            t.spot = spot;
+            t.cos_angle = cos_angle;
             t.cos_cutoff = s.cos_cutoff;
             t.spot_exponent = l.spot_exponent;
             t.cutoff_degrees = l.spot_cutoff;
             t.k[0] = l.constant_attenuation;
             t.k[1] = l.linear_attenuation;
             t.k[2] = l.quadratic_attenuation;
-            if (s.spot) {
-                const float neg_vp[3] = {-vp[0], -vp[1], -vp[2]};
-                t.cos_angle = dp3(neg_vp, s.spot_direction);
-                t.spot = (s.cos_cutoff < t.cos_angle ? 1.0f : 0.0f) * pow_llvmpipe(std::fabs(t.cos_angle), l.spot_exponent);
-            }
             t.n_dot_l = n_dot_vp;
             t.n_dot_h = n_dot_h;
             terms->lights.push_back(t);

@@ -77,9 +77,8 @@ struct WindowVertex {
 };
 // --shading phong: each fragment of a lit, smooth-shaded triangle is lit by
 // light_vertex itself, at the perspective-correct interpolation of its
-// vertices' lighting-space position and normal (the normal renormalised).
-void set_phong_shading(bool on);
-bool phong_shading();
+// vertices' lighting-space position and normal (the normal renormalised),
+// when the context's Config::phong asks.
 WindowVertex to_window(const Context &ctx, const ProcessedVertex &v);
 // A filled triangle: facing, culling and two-sided colour are decided here,
 // on the snapped vertices, as llvmpipe decides them. `flat`: every vertex

@@ -268,7 +268,7 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
             // 25.0 splits every quad the pipeline's way (measured: a lit quad
             // of four colours, and lightlab-fuzz --shading phong; Mesa 22.3
             // splits as with fixed function; releases between unmeasured).
-            const bool glsl_quads = phong_shading() && ctx.lighting && llvmpipe_at_least({25, 0});
+            const bool glsl_quads = ctx.config.phong && ctx.lighting && llvmpipe_at_least({25, 0});
             const bool pipeline =
                 flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0 || glsl_quads;
             for (int i = first; i + 3 < end; i += 4) {

@@ -5,7 +5,7 @@
 // marked with the quirk's name.
 #include "quirks.h"
 
-#include "../common/runtime.h"
+#include "context.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -16,23 +16,10 @@ const MesaVersion kMeasuredMesa[kMeasuredReleases] = {{22, 3}, {25, 0}, {26, 2}}
 const char *const kMeasuredOn[kMeasuredReleases] = {"Debian 12", "Debian 13", "Debian unstable"};
 
 namespace {
-Target g_target = {true, kMeasuredMesa[kMeasuredReleases - 1]};
-std::vector<bool> g_applied;  // by QuirkId
-
 int release_index(MesaVersion v) {
     for (int i = 0; i < kMeasuredReleases; i++)
         if (kMeasuredMesa[i] == v) return i;
     return kMeasuredReleases - 1;
-}
-
-void print_applied() {
-    const auto &table = quirk_table();
-    for (size_t i = 0; i < g_applied.size(); i++)
-        if (g_applied[i])
-            std::fprintf(stderr,
-                         "%s: note: Mesa %s departs from GL 2.1 §%s here, and the reference copied it (quirk %s); "
-                         "--reference spec follows GL 2.1\n",
-                         program_name().c_str(), g_target.mesa.text().c_str(), table[i].section, table[i].name);
 }
 }  // namespace
 
@@ -122,9 +109,10 @@ std::string releases_text(const Quirk &q) {
     return out;
 }
 
-bool quirk(QuirkId id) {
-    return g_target.follow_mesa && quirk_table()[static_cast<size_t>(id)].present[release_index(g_target.mesa)];
+bool quirk_in(const Target &t, QuirkId id) {
+    return t.follow_mesa && quirk_table()[static_cast<size_t>(id)].present[release_index(t.mesa)];
 }
+bool quirk(QuirkId id) { return quirk_in(current().config.target, id); }
 
 MesaVersion parse_mesa_version(const std::string &gl_version) {
     const size_t at = gl_version.find("Mesa ");
@@ -145,17 +133,23 @@ MesaVersion measured_release_for(MesaVersion v, bool *exact) {
     return kMeasuredMesa[kMeasuredReleases - 1];
 }
 
-void set_target(const Target &t) { g_target = t; }
-const Target &target() { return g_target; }
-bool llvmpipe_at_least(MesaVersion v) { return g_target.mesa >= v; }
+bool llvmpipe_at_least(MesaVersion v) { return current().config.target.mesa >= v; }
 
 void quirk_applied(QuirkId id) {
-    const size_t i = static_cast<size_t>(id);
-    if (g_applied.empty()) {
-        g_applied.resize(quirk_table().size());
-        std::atexit(print_applied);
-    }
-    g_applied[i] = true;
+    std::vector<bool> &applied = current().quirks_applied;
+    if (applied.empty()) applied.resize(quirk_table().size());
+    applied[static_cast<size_t>(id)] = true;
+}
+
+std::vector<std::string> quirk_notes(const Context &ctx) {
+    std::vector<std::string> notes;
+    const auto &table = quirk_table();
+    for (size_t i = 0; i < ctx.quirks_applied.size(); i++)
+        if (ctx.quirks_applied[i])
+            notes.push_back("note: Mesa " + ctx.config.target.mesa.text() + " departs from GL 2.1 §" +
+                            table[i].section + " here, and the reference copied it (quirk " + table[i].name +
+                            "); --reference spec follows GL 2.1");
+    return notes;
 }
 
 }  // namespace ll::ref

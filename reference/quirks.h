@@ -38,15 +38,14 @@ MesaVersion parse_mesa_version(const std::string &gl_version);
 // `spec`), and that release's llvmpipe where GL leaves a choice.
 struct Target {
     bool follow_mesa = true;  // false: --reference spec
-    MesaVersion mesa;         // a measured release (kMeasuredMesa)
+    MesaVersion mesa = kMeasuredMesa[kMeasuredReleases - 1];  // a measured release (kMeasuredMesa)
 };
 // The measured release whose quirks a Mesa of version v gets: v itself when
 // measured; else the newest measured (*exact is then false: the host says so).
 MesaVersion measured_release_for(MesaVersion v, bool *exact);
-void set_target(const Target &t);
-const Target &target();
-// Whether the target's llvmpipe is of release v or newer (for what
-// llvmpipe itself changed between releases, such as wide points).
+// Whether the current context's target llvmpipe (Config::target) is of
+// release v or newer (for what llvmpipe itself changed between releases,
+// such as wide points).
 bool llvmpipe_at_least(MesaVersion v);
 
 enum class QuirkId {
@@ -80,14 +79,20 @@ const std::vector<Quirk> &quirk_table();
 // those that do not, for the report and the README's table.
 std::string releases_text(const Quirk &q);
 
-// Whether the reference copies this departure: the target release has it
-// (never under --reference spec).
+// Whether the reference copies this departure: the current context's
+// target release has it (never under --reference spec); quirk_in, for a
+// target of one's own (a host, a test, with no context).
 bool quirk(QuirkId id);
+bool quirk_in(const Target &target, QuirkId id);
 
 // The reference calls this where copying the departure made a difference
-// (a value GL 2.1 would not have): at exit, the program then says so on
-// stderr, one line a quirk, "<program>: note: ... (quirk NAME) ...", which
-// --compare users read and the conformance report shows beside the run.
+// (a value GL 2.1 would not have), and the context keeps it
+// (Context::quirks_applied). quirk_notes() gives one sentence a quirk
+// applied, "note: Mesa 22.3 departs from GL 2.1 §... (quirk NAME) ...",
+// which the host shows at exit (the runtime: on stderr, after the
+// program's name), --compare users read and the conformance report shows
+// beside the run.
 void quirk_applied(QuirkId id);
+std::vector<std::string> quirk_notes(const struct Context &ctx);
 
 }  // namespace ll::ref

@@ -152,7 +152,7 @@ struct PhongPlanes {
 template <class PlaneOf>
 PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int face, PlaneOf plane_of) {
     PhongPlanes ph;
-    ph.on = phong_shading() && ctx.lighting && !gouraud.flat;
+    ph.on = ctx.config.phong && ctx.lighting && !gouraud.flat;
     if (!ph.on) return ph;
     ph.ctx = &ctx;
     ph.face = face;
@@ -377,7 +377,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
             for (int px = static_cast<int>(lo); px <= hi; px++) {
                 const float fx = static_cast<float>(px);
                 const uint32_t depth = depth24(z_plane.at(fx, fy) + z_offset);
-                if (px == g_explain_x && py == g_explain_y) {
+                if (explained_pixel(ctx, px, py)) {
                     // --explain's pixel: the slow path, which keeps what it does.
                     explain_primitive(ctx, "triangle", v, 3, face, gouraud.flat, 2, px, py);
                     fragment(ctx, px, py, depth, colors.at(fx, fy));
@@ -552,7 +552,7 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
             if (!inside) continue;
             const float fx = static_cast<float>(px), fy = static_cast<float>(py);
             const Vec4 col = colors.at(fx, fy);
-            if (px == g_explain_x && py == g_explain_y) {
+            if (explained_pixel(ctx, px, py)) {
                 const WindowVertex *ends[2] = {&a, &b};
                 explain_primitive(ctx, "line", ends, 2, face, colors.flat, 1, px, py);
             }
@@ -588,7 +588,7 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     const uint32_t depth = depth24(p.z);
     for (long long py = std::max(0LL, y0); py < std::min<long long>(ctx.height, y0 + n); py++)
         for (long long px = std::max(0LL, x0); px < std::min<long long>(ctx.width, x0 + n); px++) {
-            if (px == g_explain_x && py == g_explain_y) {
+            if (explained_pixel(ctx, px, py)) {
                 const WindowVertex *one[1] = {&p};
                 explain_primitive(ctx, "point", one, 1, face, true, 0, static_cast<int>(px), static_cast<int>(py));
             }

@@ -134,7 +134,7 @@ Vec4 transform_vp(const Mat4 &m, const Vec4 &v, bool fused) {
 // an array draw's vertices are taken to be filled ones (their mode reaches
 // the vertex stage only after it: vertex.cpp draw_indices).
 bool phong_program_vertex(const Context &ctx) {
-    if (!phong_shading() || !ctx.lighting || ctx.shade_model != GL_SMOOTH) return false;
+    if (!ctx.config.phong || !ctx.lighting || ctx.shade_model != GL_SMOOTH) return false;
     if (ctx.polygon_mode[0] != GL_FILL && ctx.polygon_mode[1] != GL_FILL) return false;
     return !ctx.in_begin_end || (ctx.begin_mode >= GL_TRIANGLES && ctx.begin_mode <= GL_POLYGON);
 }

@@ -46,6 +46,14 @@ std::string mesa_here() {
     const char *v = std::getenv("LIGHTLAB_MESA_VERSION");
     return v ? v : "";
 }
+// What the reference copies for this Mesa (the measured release, "25.0").
+ll::ref::Target this_target() {
+    bool exact = false;
+    ll::ref::Target t;
+    t.mesa = ll::ref::measured_release_for(ll::ref::parse_mesa_version("Mesa " + mesa_here()), &exact);
+    return t;
+}
+std::string this_release() { return this_target().mesa.text(); }
 // Whether version ("25.0.7") is of one of the releases ("25.0", or several
 // separated by spaces: "25.0 26.2").
 bool same_release(const char *releases, const std::string &version) {
@@ -57,7 +65,7 @@ bool same_release(const char *releases, const std::string &version) {
 }
 
 // softpipe is a float scanline rasterizer with its own edge rule that steps
-// attributes per quad and blends in float (DESIGN.md); the reference follows
+// attributes per quad and blends in float; the reference follows
 // llvmpipe, so against softpipe a few pixels differ by 1 LSB wherever the
 // colour lies near a rounding boundary, and edge pixels may belong to the
 // other triangle.
@@ -457,7 +465,7 @@ TEST(Conformance, MatchesTheReference) {
 int main(int argc, char **argv) {
     ::testing::InitGoogleTest(&argc, argv);
     // The quirks of the Mesa on this machine (LIGHTLAB_MESA_VERSION for the
-    // programs started here, and ll::ref::quirk() for this test's own
+    // programs started here, and this_target() for this test's own
     // expectations).
     ll::resolve_reference_target("mesa", true);
     if (argc == 2 && std::string(argv[1]) == "gl-errors") {
@@ -594,7 +602,7 @@ int main(int argc, char **argv) {
             if (mark != std::string::npos) name = a[i].substr(mark + 8, a[i].size() - mark - 9);
             bool known = false, here = false;  // here: this release of Mesa has the quirk
             for (const auto &q : ll::ref::quirk_table())
-                if (name == q.name) known = true, here = ll::ref::quirk(q.id);
+                if (name == q.name) known = true, here = ll::ref::quirk_in(this_target(), q.id);
             const bool same_as_mesa = b[i] == a[i], spec_differs = c[i] != a[i];
             if (!name.empty()) {
                 marked[name]++;
@@ -665,7 +673,7 @@ int main(int argc, char **argv) {
             const bool quirk = panel < static_cast<int>(table.size());
             // A quirk this release of Mesa does not have: Mesa follows GL
             // 2.1 in its panel, as --reference spec does.
-            const bool here = quirk && ll::ref::quirk(table[panel].id);
+            const bool here = quirk && ll::ref::quirk_in(this_target(), table[panel].id);
             const bool ok = here ? differing[panel] > 0 : differing[panel] == 0;
             failures += !ok;
             if (quirk) {
@@ -693,7 +701,7 @@ int main(int argc, char **argv) {
                         ok ? "ok" : "FAIL", panel + 1, quirk ? table[panel].name : "no quirk", differing[panel],
                         backend.c_str(),
                         here    ? "Mesa departs from GL 2.1 here: some must"
-                        : quirk ? ("Mesa " + ll::ref::target().mesa.text() + " follows GL 2.1 here: none may").c_str()
+                        : quirk ? ("Mesa " + this_release() + " follows GL 2.1 here: none may").c_str()
                                 : "none may");
         }
         if (evidence) std::fclose(evidence);

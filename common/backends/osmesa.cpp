@@ -3,7 +3,7 @@
 //
 // libOSMesa is opened with dlopen, not linked: the program then runs (on the
 // other backends) where it is missing, says which package brings it, and its
-// gl* symbols can never capture a demo's calls (DESIGN.md rule 2).
+// gl* symbols can never capture a demo's calls (docs/ARCHITECTURE.md, rule 2).
 #include "../runtime.h"
 
 #include <GL/osmesa.h>

@@ -4,6 +4,7 @@
 
 #include "../../reference/api.h"
 #include "../../reference/context.h"
+#include "../../reference/explain.h"
 #include "../../reference/quirks.h"
 
 #include <cstdlib>
@@ -32,6 +33,17 @@ std::string installed_mesa_gl_version() {
 
 constexpr int kMaxSize = 16384;
 
+// What resolve_reference_target chose, for the next context.
+ref::Target g_target;
+
+// The context this process draws on: its quirk notes are said at exit.
+const ref::Context *g_drawn = nullptr;
+void say_quirk_notes() {
+    if (!g_drawn) return;
+    for (const std::string &note : ref::quirk_notes(*g_drawn))
+        std::fprintf(stderr, "%s: %s\n", program_name().c_str(), note.c_str());
+}
+
 class ReferenceBackend final : public Backend {
 public:
     const char *name() const override { return "reference"; }
@@ -46,12 +58,36 @@ public:
             throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
                                          ": larger than the reference backend allows (at most " +
                                          std::to_string(kMaxSize) + "x" + std::to_string(kMaxSize) + ")");
+        // The reference's settings (reference/config.h), from lightlab's options.
+        ref::Config config;
+        config.target = g_target;
+        if (r.options) {
+            config.phong = r.options->shading == "phong";
+            config.explain_x = r.options->explain_x;
+            config.explain_y = r.options->explain_y;
+        }
+        config.fail = [](const std::string &sentence) { die(kRuntimeFailure, sentence); };
         ctx_ = std::make_unique<ref::Context>(r.width, r.height, (r.mode & GLUT_DEPTH) != 0,
-                                              (r.mode & GLUT_STENCIL) != 0);
+                                              (r.mode & GLUT_STENCIL) != 0, std::move(config));
         ref::make_current(ctx_.get());
+        if (!g_drawn) {
+            // The quirk table (a function's static) is made before the
+            // handler is registered, so it is destroyed after the handler runs.
+            (void)ref::quirk_table();
+            std::atexit(say_quirk_notes);
+        }
+        g_drawn = ctx_.get();
         GlTable t{};
         ref::fill_table(t);
         set_gl_table(t);
+        // --explain: the draw calls' labels (dispatch.cpp, lightlab's GLUT
+        // and GLU) go to the context's records.
+        if (ctx_->explain) {
+            CallObserver o;
+            o.draw = [](const std::string &call) { ref::explain_call(call); };
+            o.new_frame = [] { ref::explain_new_frame(); };
+            set_call_observer(std::move(o));
+        }
     }
 
 private:
@@ -76,7 +112,7 @@ std::string resolve_reference_target(const std::string &mode, bool quiet) {
         if (!exact) {  // options.cpp accepts only measured releases
             throw Error(kUsageError, "--reference " + mode + ": not a Mesa release the quirk table has measured");
         }
-        ref::set_target(t);
+        g_target = t;
         return mode;
     }
     // The Mesa on this machine: named by the environment (as this runtime
@@ -91,7 +127,7 @@ std::string resolve_reference_target(const std::string &mode, bool quiet) {
     const ref::MesaVersion v = ref::parse_mesa_version("Mesa " + version);
     bool exact = false;
     t.mesa = ref::measured_release_for(v, &exact);
-    ref::set_target(t);
+    g_target = t;
     if (!exact && !quiet) {
         std::string measured;
         for (const ref::MesaVersion &m : ref::kMeasuredMesa) measured += (measured.empty() ? "" : ", ") + m.text();

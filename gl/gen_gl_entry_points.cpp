@@ -4,8 +4,9 @@
 // glWindowPos* of GL 1.4 (courses use them for text). One line each,
 //   LL_GL(return type, name without "gl", (parameters), (arguments))
 // in the registry's order, grouped by the version that added it. The build
-// runs it (common/CMakeLists.txt); dispatch.cpp expands OUT into the
-// dispatch table and the exported gl* functions, and every backend fills the
+// runs it (gl/CMakeLists.txt); gl_table.h expands OUT into the
+// dispatch table, common/dispatch.cpp into the exported gl* functions, the
+// reference (reference/commands.h) into its commands, and every backend fills the
 // table by name. Only what the registry says is read: <command> (<proto>,
 // <param>) and <feature api="gl"> (<require><command name=...>).
 //
