@@ -167,7 +167,7 @@ set(LIGHTLAB_CONFORMANCE_PROGRAMS
   colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
   quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
   integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset fog polygon-offset-modes polygon-offset-depths phong-lists)
+  polygon-offset fog polygon-offset-modes polygon-offset-depths phong-lists ambient-emission)
 foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
   add_executable(${p} conformance/${p}.c)
   target_link_libraries(${p} PRIVATE lightlab::runtime m)
@@ -342,11 +342,28 @@ foreach(backend ${LIGHTLAB_MESA_BACKENDS})
   set_tests_properties(conformance.vertex-forms-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 add_test(NAME docs.readme-quirks COMMAND $<TARGET_FILE:test_conformance> readme-quirks)
+# docs/ARCHITECTURE.md's layer rules, read from the code.
+add_test(NAME docs.architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.architecture PROPERTIES LABELS demo)
 set_tests_properties(docs.readme-quirks PROPERTIES LABELS unit)
 add_test(NAME conformance.gl-errors COMMAND $<TARGET_FILE:test_conformance> gl-errors)
 set_tests_properties(conformance.gl-errors PROPERTIES LABELS conformance)
 
 # --- the reference's stages, in process ---------------------------------------
+# --- the reference as a library: a program on lightlab_reference alone (no
+# runtime, Mesa, GLUT or OpenImageIO) draws the whole build's pixels.
+add_executable(reference-alone reference-alone/reference-alone.cpp)
+target_link_libraries(reference-alone PRIVATE lightlab_reference)
+target_compile_options(reference-alone PRIVATE -ffp-contract=off)
+add_executable(lit-sphere reference-alone/lit-sphere.c)
+target_link_libraries(lit-sphere PRIVATE lightlab::runtime)
+target_compile_options(lit-sphere PRIVATE -ffp-contract=off)
+add_test(NAME unit.reference-alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference-alone/check.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_BINARY_DIR}/test-output/reference-alone)
+set_tests_properties(unit.reference-alone PROPERTIES LABELS unit)
+add_dependencies(reference-alone lit-sphere lightlab-diff)
+
 add_executable(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE lightlab_runtime GTest::gtest_main)
 add_test(NAME unit.reference COMMAND $<TARGET_FILE:test_reference>)

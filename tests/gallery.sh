@@ -30,7 +30,7 @@ for f in "${listed[@]}"; do
   fi
 done
 echo "ok: the manifest lists ${#listed[@]} figures, each an image"
-# The lecture has about 55 figures; issue 9 asks for 40 or more of them.
+# The lecture has about 55 places for a figure; the gallery has 40 or more.
 if [ "${#listed[@]}" -ge 40 ]; then echo "ok: ${#listed[@]} figures, 40 or more"
 else echo "FAIL: ${#listed[@]} figures in the manifest, wanted 40 or more"; fail=1; fi
 # The drawn figures' vector files (plots, diagrams, profiles), as the

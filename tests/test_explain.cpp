@@ -1,4 +1,4 @@
-// --explain: the numbers add up (issue 8, "Done when"). For a demo, at its
+// --explain: the numbers add up. For a demo, at its
 // probe pixels (probes.h) and at 20 random pixels the program drew on (a
 // fixed seed), on osmesa, egl and the reference, --explain-json's file:
 //  1. each lit vertex: its terms, emission + global ambient + Σ attenuation

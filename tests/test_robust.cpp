@@ -202,7 +202,7 @@ TEST(Robust, OffscreenTimeIsVirtual) {
     }
 }
 
-// Virtual time offscreen (issue 8, item 4): frame k of --frames N is at
+// Virtual time offscreen: frame k of --frames N is at
 // k/F seconds; in each frame freeglut's order: the timers due (each at its
 // due time), the display callback when a redisplay is pending, then idle.
 // animated's timer (every 50 ms) moves a square and posts a redisplay.

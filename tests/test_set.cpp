@@ -1,5 +1,5 @@
 // --set changes the image exactly as the same change made in the source
-// does (issue 8, "Done when"). The cases are tests/set/cases.txt; the build
+// does. The cases are tests/set/cases.txt; the build
 // made each changed program (set-<case>) from its source. Per case and
 // backend: the program with --set and the changed program without it give
 // the same pixels, every one, and not the pixels of the unchanged program

@@ -1,4 +1,4 @@
-// --shading phong (issue 9, item 3): materials' highlight, Gouraud against
+// --shading phong: materials' highlight, Gouraud against
 // Phong, on each backend: the reference (light_vertex per fragment) and
 // Mesa's osmesa and egl (lightlab's GLSL program, common/phong_glsl.cpp,
 // against GL's own Gouraud there). Measured (900x900, the 200x200 window

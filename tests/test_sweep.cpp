@@ -1,4 +1,4 @@
-// lightlab-sweep (issue 9, "Done when"): the sweep of materials over
+// lightlab-sweep: the sweep of materials over
 // GL_FRONT.GL_SHININESS=5,10,20,65,128 gives, cell by cell, the pixels of
 // five builds of the slide program with those shininess values
 // (tests/sweep/cases.txt), on osmesa and the reference; the grid holds each
