@@ -77,7 +77,7 @@ target_include_directories(lightlab_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/lightlab/compat>
   # runtime.h's table is the GL layer's; tests include runtime.h.
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/gl> $<BUILD_INTERFACE:${LIGHTLAB_GL_LIST_DIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LIGHTLAB_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/reference)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LIGHTLAB_GENERATED_DIR})
 add_dependencies(lightlab_runtime lightlab_gl lightlab_reference_objects)
 # Bit-exact arithmetic: no fused multiply-add, no fast-math (geometry.cpp and
 # glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is

@@ -444,17 +444,10 @@ void explain_report_mesa(const Options &o, const char *backend, const Image &fra
     char dir[] = "/tmp/lightlab-explain-XXXXXX";
     if (!mkdtemp(dir)) throw Error(kRuntimeFailure, "--explain: cannot make a temporary directory");
     const std::string ref_png = std::string(dir) + "/reference.png", ref_json = std::string(dir) + "/explain.json";
-    std::vector<std::string> args = o.program_args;
-    for (const std::string &a :
-         {std::string("--backend"), std::string("reference"), std::string("--reference"), o.reference,
-          std::string("--output"), ref_png, std::string("--size"),
-          std::to_string(frame.width) + "x" + std::to_string(frame.height), std::string("--explain"),
-          std::to_string(o.explain_x) + "," + std::to_string(o.explain_y), std::string("--explain-json"), ref_json,
-          std::string("--frames"), std::to_string(o.frames), std::string("--quiet")})
+    std::vector<std::string> args = rerun_arguments(o, "reference", ref_png, frame.width, frame.height);
+    for (const std::string &a : {std::string("--explain"), std::to_string(o.explain_x) + "," + std::to_string(o.explain_y),
+                                 std::string("--explain-json"), ref_json, std::string("--quiet")})
         args.push_back(a);
-    for (const std::string &set : o.sets) args.push_back("--set=" + set);
-    if (o.fps != 30) args.push_back("--fps=" + num(o.fps));
-    if (o.shading != "gouraud") args.push_back("--shading=" + o.shading);
     const int status = run_and_wait("/proc/self/exe", args);
     auto cleanup = [&] {
         std::remove(ref_png.c_str());

@@ -175,14 +175,7 @@ int run_compare() {
     const std::string other = out.substr(0, dot) + "." + o.compare_backend + out.substr(dot);
     int w = 0, h = 0;
     g.backend->size(&w, &h);
-    std::vector<std::string> args = o.program_args;
-    for (const char *a : {"--reference", o.reference.c_str(), "--backend", o.compare_backend.c_str(), "--output",
-                          other.c_str(), "--size"})
-        args.push_back(a);
-    args.push_back(std::to_string(w) + "x" + std::to_string(h));
-    for (const std::string &set : o.sets) args.push_back("--set=" + set);
-    args.push_back("--shading=" + o.shading);
-    if (run_and_wait("/proc/self/exe", args) != 0)
+    if (run_and_wait("/proc/self/exe", rerun_arguments(o, o.compare_backend, other, w, h)) != 0)
         throw Error(kRuntimeFailure, "--compare " + o.compare_backend + ": the run on " + o.compare_backend +
                                          " failed (its message is above)");
     const Image a = read_image(out), b = read_image(other);

@@ -393,4 +393,22 @@ void check_output_path(const std::string &path, const std::string &option) {
         throw Error(kRuntimeFailure, option + " " + path + ": is a directory");
 }
 
+std::vector<std::string> rerun_arguments(const Options &o, const std::string &backend, const std::string &output,
+                                         int width, int height) {
+    std::vector<std::string> args = o.program_args;
+    for (const std::string &a : {std::string("--backend"), backend, std::string("--reference"), o.reference,
+                                 std::string("--output"), output, std::string("--size"),
+                                 std::to_string(width) + "x" + std::to_string(height)})
+        args.push_back(a);
+    for (const std::string &set : o.sets) args.push_back("--set=" + set);
+    if (o.shading != "gouraud") args.push_back("--shading=" + o.shading);
+    if (o.frames != 1) args.push_back("--frames=" + std::to_string(o.frames));
+    if (o.fps != 30) {
+        char fps[32];
+        std::snprintf(fps, sizeof fps, "%.17g", o.fps);
+        args.push_back(std::string("--fps=") + fps);
+    }
+    return args;
+}
+
 }  // namespace ll

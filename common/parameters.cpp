@@ -2,6 +2,8 @@
 // (parameters.h says what each part is for).
 #include "parameters.h"
 
+#include "../reference/ranges.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -194,9 +196,8 @@ void take_numbers(const std::string &text, const ParamInfo &p, const std::string
         if (!number(parts[i], &d))
             bad(text, "'" + parts[i] + "' is not a number (write decimals: 0.5, 30, 1e-3)");
         const bool cutoff = p.kind == ParamKind::Light && p.pname == GL_SPOT_CUTOFF;
-        if (d < p.lo || d > p.hi) {
-            if (!(cutoff && d == 180)) bad(text, std::string(p.name) + " (" + p.symbol + ") " + range_text(p));
-        }
+        if (cutoff ? !ref::spot_cutoff_valid(d) : (d < p.lo || d > p.hi))
+            bad(text, std::string(p.name) + " (" + p.symbol + ") " + range_text(p));
         if (std::fabs(d) > std::numeric_limits<float>::max()) bad(text, "'" + parts[i] + "' is too large for GL");
         s->v[i] = static_cast<float>(d);
     }

@@ -242,6 +242,13 @@ struct Options {
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 
+// The arguments that run this program again as it runs now (the same
+// program arguments, --reference, --set, --shading, --frames and --fps),
+// on `backend` at width x height into `output`: --compare's second run and
+// --explain's run on the reference (options.cpp).
+std::vector<std::string> rerun_arguments(const Options &o, const std::string &backend, const std::string &output,
+                                         int width, int height);
+
 // Takes lightlab's options out of argv (as glutInit takes -display). Throws
 // Error(kUsageError) for anything malformed; prints usage and exits 0 on --help.
 Options parse_options(int *argcp, char **argv);
@@ -342,6 +349,10 @@ public:
     // One pass of run_loop (glutMainLoopEvent); false once the window closed.
     virtual bool run_once(Callbacks &, bool &redisplay, bool &leave) { (void)redisplay; (void)leave; return true; }
 };
+
+// Throws Error(kUsageError) when the request is larger than `backend`
+// allows: "--size WxH: larger than the egl backend allows (at most MxN)".
+void check_size(const char *backend, const WindowRequest &r, int max_width, int max_height);
 
 // Each returns nullptr when this build has no such backend.
 std::unique_ptr<Backend> make_osmesa_backend();

@@ -3,6 +3,7 @@
 // Each command has its entry's signature (commands.h); api.cpp puts them
 // into the dispatch table.
 #include "commands.h"
+#include "ranges.h"
 
 #include "display_list.h"
 #include "matrix.h"
@@ -44,7 +45,7 @@ void APIENTRY Lightfv(GLenum light, GLenum pname, const GLfloat *p) {
         l->spot_exponent = p[0];
         break;
     case GL_SPOT_CUTOFF:
-        if ((p[0] < 0 || p[0] > 90) && p[0] != 180) return set_error(c, GL_INVALID_VALUE);
+        if (!spot_cutoff_valid(p[0])) return set_error(c, GL_INVALID_VALUE);
         l->spot_cutoff = p[0];
         break;
     case GL_CONSTANT_ATTENUATION:

@@ -145,11 +145,7 @@ public:
         EGLint max_w = 0, max_h = 0;
         get_config_attrib(dpy_, config, EGL_MAX_PBUFFER_WIDTH, &max_w);
         get_config_attrib(dpy_, config, EGL_MAX_PBUFFER_HEIGHT, &max_h);
-        if (r.width > max_w || r.height > max_h)
-            throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" +
-                                         std::to_string(r.height) +
-                                         ": larger than the egl backend allows (at most " +
-                                         std::to_string(max_w) + "x" + std::to_string(max_h) + ")");
+        check_size("egl", r, max_w, max_h);
         width_ = r.width;
         height_ = r.height;
         const EGLint pbuffer_attribs[] = {EGL_WIDTH, width_, EGL_HEIGHT, height_, EGL_NONE};

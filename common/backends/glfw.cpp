@@ -75,12 +75,7 @@ public:
         fill_gl_table("glfw", [](const char *n) { return reinterpret_cast<void *>(glfwGetProcAddress(n)); });
         GLint max_vp[2] = {0, 0};
         gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_vp);
-        if (r.width > max_vp[0] || r.height > max_vp[1])
-            throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" +
-                                         std::to_string(r.height) +
-                                         ": larger than the glfw backend allows (at most " +
-                                         std::to_string(max_vp[0]) + "x" +
-                                         std::to_string(max_vp[1]) + ")");
+        check_size("glfw", r, max_vp[0], max_vp[1]);
         glfwSetWindowUserPointer(window_, this);
         glfwSetFramebufferSizeCallback(window_, [](GLFWwindow *w, int, int) {
             self(w)->resized_ = true;

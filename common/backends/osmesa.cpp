@@ -70,11 +70,7 @@ public:
         get_integer(OSMESA_MAX_WIDTH, &max_w);
         get_integer(OSMESA_MAX_HEIGHT, &max_h);
         if (max_w <= 0 || max_h <= 0) max_w = max_h = 16384;  // llvmpipe's limit
-        if (r.width > max_w || r.height > max_h)
-            throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" +
-                                         std::to_string(r.height) +
-                                         ": larger than the osmesa backend allows (at most " +
-                                         std::to_string(max_w) + "x" + std::to_string(max_h) + ")");
+        check_size("osmesa", r, max_w, max_h);
         width_ = r.width;
         height_ = r.height;
         buffer_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 4, 0);

@@ -54,10 +54,7 @@ public:
         *h = ctx_ ? ctx_->height : 0;
     }
     void create(const WindowRequest &r) override {
-        if (r.width > kMaxSize || r.height > kMaxSize)
-            throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                                         ": larger than the reference backend allows (at most " +
-                                         std::to_string(kMaxSize) + "x" + std::to_string(kMaxSize) + ")");
+        check_size("reference", r, kMaxSize, kMaxSize);
         // The reference's settings (reference/config.h), from lightlab's options.
         ref::Config config;
         config.target = g_target;

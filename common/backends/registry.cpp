@@ -49,4 +49,11 @@ std::string default_mesa_backend() {
     return "reference";
 }
 
+void check_size(const char *backend, const WindowRequest &r, int max_width, int max_height) {
+    if (r.width <= max_width && r.height <= max_height) return;
+    throw Error(kUsageError, "--size " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                                 ": larger than the " + backend + " backend allows (at most " +
+                                 std::to_string(max_width) + "x" + std::to_string(max_height) + ")");
+}
+
 }  // namespace ll
