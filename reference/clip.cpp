@@ -24,7 +24,8 @@ constexpr float kPlanes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0,
 // six (planes 6...); none outside a draw.
 const std::vector<Vec4> &user_planes() {
     static const std::vector<Vec4> none;
-    const std::vector<Vec4> *planes = current().drawing_user_planes;
+    const Context *c = current_or_null();  // a stage may run with no context (the unit tests)
+    const std::vector<Vec4> *planes = c ? c->drawing_user_planes : nullptr;
     return planes ? *planes : none;
 }
 int plane_count() { return 6 + static_cast<int>(user_planes().size()); }

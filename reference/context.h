@@ -330,6 +330,11 @@ struct Context {
     const std::vector<Vec4> *drawing_user_planes = nullptr;
 
     Context(int w, int h, bool depth_buffer, bool stencil_buffer = false, Config config = {});
+    // A context destroyed while current is current no more (a host that
+    // makes contexts on its stack, as the tests do, leaves no dangling one).
+    ~Context();
+    Context(const Context &) = default;
+    Context &operator=(const Context &) = default;
 };
 
 // The context the gl* entry points act on (GL's "current context"; null

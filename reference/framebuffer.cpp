@@ -10,6 +10,10 @@
 
 namespace ll::ref {
 
+Context::~Context() {
+    if (g_current_context == this) g_current_context = nullptr;
+}
+
 Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer, Config cfg)
     : width(w), height(h), has_depth(depth_buffer),
       color(static_cast<size_t>(w) * h * 4, 0),

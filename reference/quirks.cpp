@@ -112,7 +112,16 @@ std::string releases_text(const Quirk &q) {
 bool quirk_in(const Target &t, QuirkId id) {
     return t.follow_mesa && quirk_table()[static_cast<size_t>(id)].present[release_index(t.mesa)];
 }
-bool quirk(QuirkId id) { return quirk_in(current().config.target, id); }
+namespace {
+// The current context's target; a stage run with no context (the unit
+// tests) gets Target's default, the newest measured release's.
+const Target &current_target() {
+    static const Target none;
+    const Context *c = current_or_null();
+    return c ? c->config.target : none;
+}
+}  // namespace
+bool quirk(QuirkId id) { return quirk_in(current_target(), id); }
 
 MesaVersion parse_mesa_version(const std::string &gl_version) {
     const size_t at = gl_version.find("Mesa ");
@@ -133,7 +142,7 @@ MesaVersion measured_release_for(MesaVersion v, bool *exact) {
     return kMeasuredMesa[kMeasuredReleases - 1];
 }
 
-bool llvmpipe_at_least(MesaVersion v) { return current().config.target.mesa >= v; }
+bool llvmpipe_at_least(MesaVersion v) { return current_target().mesa >= v; }
 
 void quirk_applied(QuirkId id) {
     std::vector<bool> &applied = current().quirks_applied;
