@@ -3,11 +3,12 @@
 #   cmake -DLIGHTLAB_DIR=<src> -DWORK=<dir> -DOIIOTOOL=<oiiotool> -P run.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-# Debug: what this checks (the project configures, builds, runs, draws a
-# red cone and writes a TIFF through the plugin) does not depend on the
-# optimizer, and -O0 compiles lightlab in about half Release's time.
+# None (no flags: -O0, no debug information): what this checks (the project
+# configures, builds, runs, draws a red cone and writes a TIFF through the
+# plugin) depends on neither, -O0 compiles lightlab in about half Release's
+# time, and leaving out -g took the test from 42 s to 37 s here.
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${LIGHTLAB_DIR}/tests/student" -B "${WORK}/build"
-                        -DLIGHTLAB_DIR=${LIGHTLAB_DIR} -DCMAKE_BUILD_TYPE=Debug
+                        -DLIGHTLAB_DIR=${LIGHTLAB_DIR} -DCMAKE_BUILD_TYPE=None
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc)
   message(FATAL_ERROR "configuring the student project failed:\n${out}\n${err}")
