@@ -157,8 +157,7 @@ struct Fog {
     Vec4 apply(const Vec4 &col, float c) const {
         const float f = factor(c);
         Vec4 out = col;
-        for (int k = 0; k < 3; k++)
-            out[k] = fused ? mad_vp(col[k], f, color[k] * (1.0f - f), true) : color[k] * (1.0f - f) + col[k] * f;
+        for (int k = 0; k < 3; k++) out[k] = mad_vp(col[k], f, color[k] * (1.0f - f), fused);
         return out;
     }
 };

@@ -6,6 +6,8 @@
 // formed in float, summing left to right, as src/mesa/math/m_matrix.c does.
 #include "matrix.h"
 
+#include "float_ops.h"
+
 #include <cmath>
 
 namespace ll::ref {
@@ -147,10 +149,13 @@ Vec4 row_times(const Vec4 &v, const Mat4 &m) {
     return u;
 }
 
-Vec4 transform(const Mat4 &m, const Vec4 &v) {
+Vec4 transform(const Mat4 &m, const Vec4 &v, bool fused) {
     Vec4 out;
-    for (int i = 0; i < 4; i++)
-        out[i] = M(m, i, 0) * v[0] + M(m, i, 1) * v[1] + M(m, i, 2) * v[2] + M(m, i, 3) * v[3];
+    for (int i = 0; i < 4; i++) {
+        float q = M(m, i, 0) * v[0];
+        for (int j = 1; j < 4; j++) q = mad_vp(M(m, i, j), v[j], q, fused);
+        out[i] = q;
+    }
     return out;
 }
 

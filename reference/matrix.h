@@ -19,8 +19,10 @@ Mat4 inverse(const Mat4 &m);
 
 // M·v for a column vector, each row summed left to right: Q_i = M[i]·v0 +
 // M[4+i]·v1 + M[8+i]·v2 + M[12+i]·v3 (Mesa's TRANSFORM_POINT, and the
-// order of the vertex program's MUL/MAD chain).
-Vec4 transform(const Mat4 &m, const Vec4 &v);
+// order of the vertex program's MUL/MAD chain, ffvertex_prog.c
+// emit_transpose_matrix_transform_vec4). `fused`: each MAD with one
+// rounding, as Mesa 26.2's vertex program does it (float_ops.h mad_vp).
+Vec4 transform(const Mat4 &m, const Vec4 &v, bool fused = false);
 
 // v·M for a row vector: component j is v · (column j of M), summed left to
 // right (Mesa's _mesa_transform_vector, for clip planes).

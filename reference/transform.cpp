@@ -112,21 +112,6 @@ float fog_coordinate(const Context &ctx, const Vec4 &v, const Vec4 &eye) {
     return std::fabs(((m[14] * v[3] + m[10] * v[2]) + m[6] * v[1]) + m[2] * v[0]);
 }
 
-// m·v as the vertex program's MUL/MAD chain (ffvertex_prog.c
-// emit_transpose_matrix_transform_vec4, st_nir_lower_position_invariant):
-// ((x·C0 + y·C1) + z·C2) + w·C3, C the columns of m (matrix.cpp transform);
-// on Mesa 26.2 each MAD fused (float_ops.h mad_vp).
-Vec4 transform_vp(const Mat4 &m, const Vec4 &v, bool fused) {
-    if (!fused) return transform(m, v);
-    Vec4 out;
-    for (int i = 0; i < 4; i++) {
-        float a = m[0 * 4 + i] * v[0];  // column-major: C_j's row i is m[4j + i]
-        for (int j = 1; j < 4; j++) a = mad_vp(m[j * 4 + i], v[j], a, true);
-        out[i] = a;
-    }
-    return out;
-}
-
 // Whether lightlab's GLSL program (not Mesa's fixed-function one) computes
 // this vertex under --shading phong: the program is in use for lit, smooth
 // draws of filled primitives with a face filled (common/phong_glsl.cpp
@@ -154,8 +139,8 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     // which draws lit, smooth, filled primitives there (measured: with
     // this vertex's position fused, 10 pixels of 7 Phong programs differ).
     const bool fused = llvmpipe_at_least({26, 2}) && !phong_program_vertex(ctx);
-    out.clip = transform_vp(d.mvp, v, fused);
-    out.eye = transform_vp(ctx.modelview.stack.back(), v, fused);
+    out.clip = transform(d.mvp, v, fused);
+    out.eye = transform(ctx.modelview.stack.back(), v, fused);
     out.fog_coord = fog_coordinate(ctx, v, out.eye);
     VertexRecord *rec = nullptr;  // --explain's record of this vertex
     if (explaining()) {

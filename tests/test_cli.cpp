@@ -327,11 +327,11 @@ TEST(CliInfo, PrintsBackendAndGlStrings) {
     auto asked = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--info", "--output", dir + "/a.png"},
                              dir, {{"LIGHTLAB_MESA_VERSION", "<unset>"}});
     EXPECT_EQ(asked.exit_code, 0) << asked.err;
-    const size_t at = r.err.find("quirks: the reference copies mesa-");
-    if (at != std::string::npos) {
-        const std::string set = r.err.substr(at + 28, r.err.find_first_of(" \n", at + 28) - at - 28);
-        EXPECT_NE(asked.err.find("quirks: " + set), std::string::npos) << set << " not in:\n" << asked.err;
-    }
+    const std::string copies = "quirks: the reference copies ";
+    const size_t from = r.err.find(copies) + copies.size();  // the line is there (checked above)
+    const std::string set = r.err.substr(from, r.err.find_first_of(" \n", from) - from);  // "mesa-22.3"
+    EXPECT_EQ(set.rfind("mesa-", 0), 0u) << set;
+    EXPECT_NE(asked.err.find("quirks: " + set + " (--reference mesa)"), std::string::npos) << set << " not in:\n" << asked.err;
     auto named = lltest::run({lltest::bin(kDemo), "--backend", "reference", "--reference", "mesa-25.0", "--info",
                               "--output", dir + "/n.png"});
     EXPECT_NE(named.err.find("quirks: mesa-25.0 (--reference mesa-25.0)"), std::string::npos) << named.err;

@@ -195,7 +195,7 @@ TEST(Images, TwoRunsGiveTheSameBytes) {
     EXPECT_EQ(lltest::list_dir(dir).size(), 2 * exts.size()) << "no temporary file may remain";
 }
 
-// Issue 9: an 8-bit render was written as half-float EXR holding the codes
+// Formerly an 8-bit render was written as half-float EXR holding the codes
 // /255, tagged linear. Now the EXR holds linear light, the sRGB curve
 // decoded (oiiotool --dumpdata's value against the PNG's code, decoded here
 // in double: half floats keep 11 bits, so 1e-3 relative), says Linear and

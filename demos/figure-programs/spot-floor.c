@@ -5,9 +5,9 @@
  * above at an angle: GL_LIGHT0 at (0,3,0,1) aims straight down, so the lit
  * disc's radius is 3·tan θ_l and its edge softens as a_l grows
  * (f_angatten = cos^a_l φ). Per-vertex lighting needs the 120 x 120 quads
- * to draw the cone's edge; no slide program has such a floor
- * (../shared/lecture/figures.md notes it). Not a slide's program: drawn
- * for the lecture's spotlight figures (demos/figures.txt).
+ * to draw the cone's edge; no slide program has such a floor. Not a
+ * slide's program: drawn for the lecture's spotlight figures
+ * (demos/figures.txt).
  */
 #include <lightlab/glut.h>
 
