@@ -47,7 +47,7 @@ option(LIGHTLAB_SHARED_RUNTIME "Build the runtime as a shared library" OFF)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO through pkg-config: Debian 12's CMake package config names
 # /usr/include/opencv4, which only exists once libopencv-dev is installed.
-# Only the plugin liblightlab-oiio.so links it (common/image.h says why).
+# Only the plugin liblightlab-oiio.so links it (common/image/image.h says why).
 pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
 if(NOT OIIO_FOUND)
   message(FATAL_ERROR "lightlab needs OpenImageIO for formats other than PNG and for comparisons: install libopenimageio-dev")

@@ -1,9 +1,9 @@
 // bench-png-settings --lightlab: prints lightlab's level and filter.
 // bench-png-settings FILE.png...: how long libpng takes to encode the given
 // images, and how large they get, for zlib levels and PNG row filters. The
-// measurement behind kPngSettings (common/png.cpp); ci/bench runs it on the
+// measurement behind kPngSettings (common/image/png.cpp); ci/bench runs it on the
 // lecture's figures. Times are the median of 5 passes over all the images.
-#include "../common/image.h"
+#include "../common/image/image.h"
 
 #include <png.h>
 #include <zlib.h>

@@ -4,7 +4,7 @@
 set(LIGHTLAB_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # GLUT's bitmap fonts, derived at build time from the X11 fonts GLUT's were
-# made from (gen_bitmap_fonts.cpp says how, and how close that comes).
+# made from (glut/gen_bitmap_fonts.cpp says how, and how close that comes).
 find_path(LIGHTLAB_X11_FONTS misc/8x13-ISO8859-1.pcf.gz PATHS /usr/share/fonts/X11
           DOC "the X11 fonts (Debian: xfonts-base, xfonts-75dpi)")
 if(NOT LIGHTLAB_X11_FONTS OR NOT EXISTS ${LIGHTLAB_X11_FONTS}/75dpi/helvR12-ISO8859-1.pcf.gz)
@@ -13,7 +13,7 @@ if(NOT LIGHTLAB_X11_FONTS OR NOT EXISTS ${LIGHTLAB_X11_FONTS}/75dpi/helvR12-ISO8
                       "-DLIGHTLAB_X11_FONTS=/path/to/fonts/X11")
 endif()
 find_package(ZLIB REQUIRED)
-add_executable(gen-bitmap-fonts gen_bitmap_fonts.cpp)
+add_executable(gen-bitmap-fonts glut/gen_bitmap_fonts.cpp)
 target_link_libraries(gen-bitmap-fonts PRIVATE ZLIB::ZLIB)
 set_target_properties(gen-bitmap-fonts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_custom_command(
@@ -23,16 +23,16 @@ add_custom_command(
   DEPENDS gen-bitmap-fonts
   COMMENT "Generating GLUT's bitmap fonts from ${LIGHTLAB_X11_FONTS}")
 
-# GLUT's stroke fonts, from the X11 PEX fonts kept in common/fonts/
-# (gen_stroke_fonts.cpp says how, and what differs from freeglut's).
-add_executable(gen-stroke-fonts gen_stroke_fonts.cpp)
+# GLUT's stroke fonts, from the X11 PEX fonts kept in common/glut/fonts/
+# (glut/gen_stroke_fonts.cpp says how, and what differs from freeglut's).
+add_executable(gen-stroke-fonts glut/gen_stroke_fonts.cpp)
 set_target_properties(gen-stroke-fonts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_custom_command(
   OUTPUT ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
   COMMAND ${CMAKE_COMMAND} -E make_directory ${LIGHTLAB_GENERATED_DIR}
-  COMMAND gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman_M.src
+  COMMAND gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/glut/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/glut/fonts/Roman_M.src
           ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
-  DEPENDS gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/fonts/Roman_M.src
+  DEPENDS gen-stroke-fonts ${CMAKE_CURRENT_SOURCE_DIR}/glut/fonts/Roman.src ${CMAKE_CURRENT_SOURCE_DIR}/glut/fonts/Roman_M.src
   COMMENT "Generating GLUT's stroke fonts from the PEX Roman fonts")
 
 if(LIGHTLAB_SHARED_RUNTIME)
@@ -41,30 +41,40 @@ else()
   set(LIGHTLAB_RUNTIME_KIND STATIC)
 endif()
 add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
+  # base/: errors as sentences, the command line, other processes, JSON
+  base/errors.cpp
+  base/options.cpp
+  base/process.cpp
+  # dispatch/: the table every gl* function calls, GL errors, the warnings
+  dispatch/dispatch.cpp
+  dispatch/gl_errors.cpp
+  dispatch/gl_warnings.cpp
+  # glut/: GLUT by API area (as freeglut's fg_*.c) and its solids
+  glut/glut.cpp
+  glut/devices.cpp
+  glut/menu.cpp
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h
-  glut_font.cpp
+  glut/font.cpp
   ${LIGHTLAB_GENERATED_DIR}/stroke_fonts.h
-  glut_stroke.cpp
-  dispatch.cpp
-  gl_errors.cpp
-  gl_warnings.cpp
-  options.cpp
-  explain.cpp
-  parameters.cpp
-  phong_glsl.cpp
-  process.cpp
-  parameter_panel.cpp
-  glut.cpp
-  glut_devices.cpp
-  glut_menu.cpp
-  glu.cpp
-  glu_quadric.cpp
-  geometry.cpp
-  polyhedra.cpp
-  teaset.cpp
-  image.cpp
-  png.cpp
-  compare.cpp
+  glut/stroke.cpp
+  glut/geometry.cpp
+  glut/polyhedra.cpp
+  glut/teaset.cpp
+  # glu/: matrices, projection, error strings, quadrics
+  glu/glu.cpp
+  glu/quadric.cpp
+  # exports/: the gl* functions a program links against, over the table
+  exports/gl.cpp
+  # image/: PNG (the hot path), OpenImageIO through a plugin, comparison
+  image/image.cpp
+  image/png.cpp
+  image/compare.cpp
+  # teach/: --explain, the parameter table (--set) and panel, --shading phong on GLSL
+  teach/explain.cpp
+  teach/parameters.cpp
+  teach/panel.cpp
+  teach/phong_glsl.cpp
+  # backends/: the registry and the reference (osmesa, egl, glfw below, where built)
   backends/registry.cpp
   backends/reference.cpp
   # The GL layer and the reference GL (gl/, reference/: libraries of their own).
@@ -75,12 +85,18 @@ target_include_directories(lightlab_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   # <GL/glut.h>, <GL/freeglut.h>, <GL/glu.h>: lightlab's, for unchanged programs
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/lightlab/compat>
-  # runtime.h's table is the GL layer's; tests include runtime.h.
+  # dispatch/dispatch.h's table is the GL layer's; tests include it.
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/gl> $<BUILD_INTERFACE:${LIGHTLAB_GL_LIST_DIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${LIGHTLAB_GENERATED_DIR})
+  # Inside: the layers by folder ("dispatch/dispatch.h", "reference/api.h").
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR} ${LIGHTLAB_GENERATED_DIR})
 add_dependencies(lightlab_runtime lightlab_gl lightlab_reference_objects)
-# Bit-exact arithmetic: no fused multiply-add, no fast-math (geometry.cpp and
-# glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is
+# The runtime's own headers, for its tools and tests (never for a program):
+# the layers name each other from common/ ("base/options.h") and the
+# reference from the top ("reference/float_ops.h").
+add_library(lightlab_internals INTERFACE)
+target_include_directories(lightlab_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# Bit-exact arithmetic: no fused multiply-add, no fast-math (glut/geometry.cpp and
+# glu/glu.cpp must round like freeglut and libGLU). -fno-math-errno (as Mesa is
 # built) lets sqrt and lrint be single instructions; it changes no result.
 target_compile_options(lightlab_runtime PRIVATE -ffp-contract=off -fno-math-errno -Wall)
 target_link_libraries(lightlab_runtime PUBLIC PNG::PNG m ${CMAKE_DL_LIBS})
@@ -111,7 +127,7 @@ endif()
 # and for comparisons. Programs never link it: linking OpenImageIO costs
 # ~0.45 s per process. It lands beside the programs (bin/), where the
 # runtime looks first; its build path is the runtime's fallback.
-add_library(lightlab-oiio MODULE oiio_plugin.cpp)
+add_library(lightlab-oiio MODULE image/oiio_plugin.cpp)
 set_target_properties(lightlab-oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set_target_properties(lightlab-oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
@@ -122,7 +138,7 @@ target_link_libraries(lightlab-oiio PRIVATE PkgConfig::OIIO)
 target_compile_options(lightlab-oiio PRIVATE -Wall)
 include(GNUInstallDirs)
 set(LIGHTLAB_INSTALLED_PLUGIN "${CMAKE_INSTALL_FULL_LIBDIR}/lightlab/liblightlab-oiio.so")
-set_source_files_properties(image.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(image/image.cpp PROPERTIES COMPILE_DEFINITIONS
   "LIGHTLAB_OIIO_PLUGIN_PATH=\"$<TARGET_FILE:lightlab-oiio>\";LIGHTLAB_OIIO_INSTALLED_PATH=\"${LIGHTLAB_INSTALLED_PLUGIN}\"")
 # Every program of this build can find the plugin once it is built.
 add_dependencies(lightlab_runtime lightlab-oiio)
@@ -142,23 +158,20 @@ endif()
 
 # lightlab-sweep: a parameter sweep of any program, one labelled grid (cairo).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_executable(lightlab-sweep sweep.cpp slide_text.cpp)
-target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime PkgConfig::CAIRO)
-target_include_directories(lightlab-sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(lightlab-sweep tools/sweep.cpp tools/slide_text.cpp)
+target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 
 # lightlab-figures: every figure of the lecture, with a manifest and a gallery.
-add_executable(lightlab-figures figures.cpp plots.cpp diagrams.cpp drawing.cpp slide_text.cpp)
-target_link_libraries(lightlab-figures PRIVATE lightlab_runtime PkgConfig::CAIRO)
-target_include_directories(lightlab-figures PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(lightlab-figures tools/figures.cpp tools/plots.cpp tools/diagrams.cpp tools/drawing.cpp tools/slide_text.cpp)
+target_link_libraries(lightlab-figures PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 # Its default --programs: the registry of the build it is part of (the
 # installed one takes --programs BUILD/figure-programs.txt).
 target_compile_definitions(lightlab-figures PRIVATE
   LIGHTLAB_FIGURE_PROGRAMS="${CMAKE_BINARY_DIR}/figure-programs.txt")
 
 # lightlab-diff: compare two images (OpenImageIO's ImageBufAlgo::compare).
-add_executable(lightlab-diff diff.cpp)
-target_link_libraries(lightlab-diff PRIVATE lightlab_runtime)
-target_include_directories(lightlab-diff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(lightlab-diff tools/diff.cpp)
+target_link_libraries(lightlab-diff PRIVATE lightlab_runtime lightlab_internals)
 
 # --- the prebuilt runtime: `cmake --install build --prefix P` puts lightlab
 # where a program can link it without building lightlab again:

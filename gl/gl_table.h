@@ -2,7 +2,7 @@
 // (gl_entry_points.h, from the Khronos registry: gl/gen_gl_entry_points.cpp),
 // and GL's names for enums. The runtime's backends fill a GlTable, the
 // reference fills one with its own commands (reference/api.h), and the
-// exported gl* functions of common/dispatch.cpp call through the one the
+// exported gl* functions of common/dispatch/dispatch.cpp call through the one the
 // program runs on (docs/ARCHITECTURE.md: the path of a GL call).
 #pragma once
 

@@ -4,7 +4,7 @@
 // a pixel is explained, every vertex the vertex stage lights keeps its
 // terms here, and every fragment that reaches the pixel keeps its
 // primitive's vertices, its weights and what the per-fragment operations
-// did. common/explain.cpp turns them into the text and the JSON.
+// did. common/teach/explain.cpp turns them into the text and the JSON.
 #pragma once
 
 #include "context.h"

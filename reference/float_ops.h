@@ -56,7 +56,7 @@ inline float dp3(const float *a, const float *b) {
 // are bit-identical with the MADs fused and not otherwise). The DP3 and DP4
 // of the same programs stay unfused (dp3 below: fusing them makes 34
 // pixels differ), and lightlab's GLSL program for --shading phong
-// (common/phong_glsl.cpp) is unaffected.
+// (common/teach/phong_glsl.cpp) is unaffected.
 inline float mad_vp(float a, float b, float c, bool fused) { return fused ? fmuladd(a, b, c) : a * b + c; }
 
 // RSQ: 1/sqrt(|x|), two roundings (lp_build_rsqrt = rcp(sqrt)).

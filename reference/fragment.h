@@ -138,7 +138,7 @@ inline int to_unorm8(float c) { return static_cast<int>(std::lrint(clamp01(c) * 
 // st_nir_lower_fog.c (GL_LINEAR's f, and C_r·f + (C_f·(1 − f))), fused on
 // Mesa 26.2 (`fused`, float_ops.h mad_vp: measured, phong-lists' fogged
 // pixel); not where lightlab's GLSL program for --shading phong fogs
-// (common/phong_glsl.cpp: PhongPlanes clears `fused`).
+// (common/teach/phong_glsl.cpp: PhongPlanes clears `fused`).
 struct Fog {
     bool on = false, fused = false;
     GLenum mode = GL_EXP;
@@ -180,7 +180,7 @@ inline Fog fog_of(const Context &ctx) {
 
 // --shading phong: the lighting of one fragment (raster.cpp PhongPlanes),
 // light_vertex's equation as lightlab's GLSL program computes it
-// (common/phong_glsl.cpp), with `material` the one at the fragment. It
+// (common/teach/phong_glsl.cpp), with `material` the one at the fragment. It
 // departs from light_vertex where Mesa's vertex program and that GLSL
 // program do (lighting.cpp attenuation_denominator).
 void light_fragment(const Context &ctx, const Derived &d, const Vec4 &eye, const float normal[3], int face,

@@ -3,7 +3,7 @@
  *
  * Every entry of the dispatch table comes from one generated list
  * (gl_entry_points.h, made at build time from the Khronos registry: GL 1.0
- * to 1.3, common/gen_gl_entry_points.cpp). The reference implements the
+ * to 1.3, gl/gen_gl_entry_points.cpp). The reference implements the
  * entries below, each in api.cpp with its entry's signature; fill_table()
  * puts them into the table, and every other entry refuses by name: the
  * program stops with "glFoo: not implemented by the reference backend (use

@@ -37,7 +37,7 @@ namespace {
 // source is the same in 25.0.7 and 26.1.6, the change is in NIR or in
 // llvmpipe's options for it (from 26.1, gallivm_nir_options in lp_screen.c
 // no longer asks for lower_fdot), not traced further. lightlab's GLSL
-// program for --shading phong (common/phong_glsl.cpp) writes the 25.0 form
+// program for --shading phong (common/teach/phong_glsl.cpp) writes the 25.0 form
 // itself, so per fragment that form stays on every release.
 float attenuation_denominator(const Light &l, float d2, bool vertex_program) {
     const float dist_y = std::sqrt(std::fabs(d2));  // d

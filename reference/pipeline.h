@@ -106,7 +106,7 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color);
 
 // display_list.cpp (§5.4): glCallLists' n names of `type`, before the list
 // base is added; none for a type GL rejects (GL_INVALID_ENUM). The GLSL
-// Phong program (common/phong_glsl.cpp) reads them too.
+// Phong program (common/teach/phong_glsl.cpp) reads them too.
 std::vector<GLuint> call_lists_names(GLsizei n, GLenum type, const GLvoid *lists);
 
 // framebuffer.cpp (§4.2.3): glClear.

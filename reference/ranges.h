@@ -1,7 +1,7 @@
 // The ranges GL 2.1 gives lighting parameters (§2.14.2, Table 2.8's
 // glLight and glMaterial rows), as one rule each for every place that
 // checks them: the reference's commands (GL_INVALID_VALUE), --set and the
-// panel (common/parameters.cpp), and the error lines (common/gl_errors.cpp).
+// panel (common/teach/parameters.cpp), and the error lines (common/dispatch/gl_errors.cpp).
 #pragma once
 
 namespace ll::ref {

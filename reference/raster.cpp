@@ -115,7 +115,7 @@ struct ColorPlanes {
 // w, as the colours'), and the fragment's colour from light_vertex there.
 // Under GL_COLOR_MATERIAL the vertices' colours are interpolated too, and
 // take the place of the tracked properties (as a GLSL program's gl_Color:
-// common/phong_glsl.cpp), where Gouraud lights each vertex with its own.
+// common/teach/phong_glsl.cpp), where Gouraud lights each vertex with its own.
 struct PhongPlanes {
     bool on = false;
     const Context *ctx = nullptr;

@@ -114,7 +114,7 @@ float fog_coordinate(const Context &ctx, const Vec4 &v, const Vec4 &eye) {
 
 // Whether lightlab's GLSL program (not Mesa's fixed-function one) computes
 // this vertex under --shading phong: the program is in use for lit, smooth
-// draws of filled primitives with a face filled (common/phong_glsl.cpp
+// draws of filled primitives with a face filled (common/teach/phong_glsl.cpp
 // phong_applies, before_draw). Inside glBegin/glEnd the primitive is known;
 // an array draw's vertices are taken to be filled ones (their mode reaches
 // the vertex stage only after it: vertex.cpp draw_indices).
@@ -135,7 +135,7 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     const Vec4 &v = in.position;
     // §2.11: clip = P·M·v. Mesa: ((x·C0 + y·C1) + z·C2) + w·C3 with C = P·M.
     // The program's MADs fused (float_ops.h mad_vp) on Mesa 26.2, but not in
-    // lightlab's GLSL program for --shading phong (common/phong_glsl.cpp),
+    // lightlab's GLSL program for --shading phong (common/teach/phong_glsl.cpp),
     // which draws lit, smooth, filled primitives there (measured: with
     // this vertex's position fused, 10 pixels of 7 Phong programs differ).
     const bool fused = llvmpipe_at_least({26, 2}) && !phong_program_vertex(ctx);

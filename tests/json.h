@@ -1,7 +1,7 @@
 // The tests read --explain-json's files with the runtime's JSON reader.
 #pragma once
 
-#include "../common/json.h"
+#include "../common/base/json.h"
 
 namespace lltest {
 using ll::Json;

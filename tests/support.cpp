@@ -2,7 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "../common/runtime.h"
+#include "../common/backends/backend.h"
+#include "../common/image/image.h"
 
 #include <cerrno>
 #include <chrono>

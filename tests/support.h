@@ -1,7 +1,7 @@
 // Test plumbing: run a program as a user would, read the images it wrote.
 #pragma once
 
-#include "../common/image.h"
+#include "../common/image/image.h"
 
 #include <map>
 #include <string>

@@ -11,12 +11,13 @@
 //
 // test_conformance phong <program> <backend> <driver>: the same with
 // --shading phong on both sides: Mesa's per-pixel shading (lightlab's GLSL
-// program, common/phong_glsl.cpp) against the reference's (light_vertex at
+// program, common/teach/phong_glsl.cpp) against the reference's (light_vertex at
 // every fragment, reference/raster.cpp); kPhongExpected holds its bounds.
-#include "../common/compare.h"
-#include "support.h"
-#include "../common/runtime.h"
+#include "../common/backends/backend.h"
+#include "../common/image/compare.h"
+#include "../common/image/image.h"
 #include "../reference/quirks.h"
+#include "support.h"
 
 #include <gtest/gtest.h>
 

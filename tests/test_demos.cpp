@@ -9,7 +9,7 @@
 //    under Xvfb gives an identical image.
 // A failing comparison leaves both images and an error image (green equal,
 // yellow 1 LSB, red more) in the build tree and prints their paths.
-#include "../common/compare.h"
+#include "../common/image/compare.h"
 #include "probes.h"
 #include "support.h"
 

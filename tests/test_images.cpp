@@ -11,7 +11,8 @@
 //    plugin) and report identical ones as such.
 #include "support.h"
 
-#include "../common/runtime.h"
+#include "../common/base/options.h"
+#include "../common/image/image.h"
 
 #include <gtest/gtest.h>
 

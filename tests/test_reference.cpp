@@ -2,7 +2,7 @@
 // approximation, matrix stacks and GL errors, and one lit value end to end.
 // They call the reference through lightlab's dispatch table, as a program
 // does, on a small framebuffer, with no backend and no files.
-#include "../common/runtime.h"
+#include "../common/dispatch/dispatch.h"
 #include "../reference/api.h"
 #include "../reference/context.h"
 #include "../reference/float_ops.h"

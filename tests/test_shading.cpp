@@ -1,6 +1,6 @@
 // --shading phong: materials' highlight, Gouraud against
 // Phong, on each backend: the reference (light_vertex per fragment) and
-// Mesa's osmesa and egl (lightlab's GLSL program, common/phong_glsl.cpp,
+// Mesa's osmesa and egl (lightlab's GLSL program, common/teach/phong_glsl.cpp,
 // against GL's own Gouraud there). Measured (900x900, the 200x200 window
 // around the brightest blue pixel; blue is the specular term alone there,
 // the material's diffuse blue being 0), the same on all three:

@@ -14,7 +14,10 @@
 //                           eglQueryDevicesEXT (a GPU, e.g. NVIDIA's EGL)
 //
 // libEGL is opened with dlopen for the same reasons as libOSMesa.
-#include "../runtime.h"
+#include "backend.h"
+#include "base/errors.h"
+#include "dispatch/dispatch.h"
+#include "teach/phong.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -160,7 +163,9 @@ public:
         if (!make_current_(dpy_, surface, surface, ctx))
             throw Error(kRuntimeFailure, "--backend egl: eglMakeCurrent failed");
 
-        fill_gl_table("egl", [&](const char *n) { return reinterpret_cast<void *>(get_proc(n)); });
+        const auto loader = [&](const char *n) { return reinterpret_cast<void *>(get_proc(n)); };
+        fill_gl_table("egl", loader);
+        load_shader_entries("egl", loader);
         clear_new_framebuffer();
     }
 

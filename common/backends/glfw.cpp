@@ -1,6 +1,10 @@
 // The glfw backend: a real window (also under Xvfb), GLUT's event loop.
-#include "../runtime.h"
+#include "backend.h"
+#include "base/errors.h"
+#include "dispatch/dispatch.h"
+#include "teach/phong.h"
 #include "glfw_menu.h"
+#include "teach/panel.h"
 
 #include <GLFW/glfw3.h>
 
@@ -72,7 +76,9 @@ public:
         if (r.x >= 0 && r.y >= 0) glfwSetWindowPos(window_, r.x, r.y);
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
-        fill_gl_table("glfw", [](const char *n) { return reinterpret_cast<void *>(glfwGetProcAddress(n)); });
+        const auto loader = [](const char *n) { return reinterpret_cast<void *>(glfwGetProcAddress(n)); };
+        fill_gl_table("glfw", loader);
+        load_shader_entries("glfw", loader);
         GLint max_vp[2] = {0, 0};
         gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_vp);
         check_size("glfw", r, max_vp[0], max_vp[1]);
@@ -155,6 +161,7 @@ private:
     // window was closed (its close callback has then run).
     bool step(Callbacks &cb, bool &redisplay, bool *displayed) {
         cb_ = &cb;
+        menus_->hooks = cb.menus;
         menus_->collect();
         redisplay_ = &redisplay;
         if (!shown_) {
@@ -350,8 +357,9 @@ private:
             b->menus_->button(action == GLFW_PRESS, wx + x, wy + y);
             return;
         }
-        if (action == GLFW_PRESS && menu_attached(glut_button)) {
-            b->menus_->show(menu_attached(glut_button), x, y);
+        const int menu = b->cb_ && b->cb_->menus.attached ? b->cb_->menus.attached(glut_button) : 0;
+        if (action == GLFW_PRESS && menu) {
+            b->menus_->show(menu, x, y);
             return;
         }
         if (b->cb_ && b->cb_->mouse) {

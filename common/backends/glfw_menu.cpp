@@ -1,7 +1,8 @@
 // The glfw backend's pop-up menus (glfw_menu.h says how they behave).
 #include "glfw_menu.h"
 
-#include "../runtime.h"
+#include "dispatch/dispatch.h"
+#include "backends/backend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,11 +35,11 @@ void MenuPopups::show(int id, int x, int y) {
     press_sy_ = wy + y;
     moved_ = false;
     open_level(id, wx + x, wy + y);
-    if (open()) menu_in_use(true, x, y);
+    if (open()) hooks.in_use(true, x, y);
 }
 
 void MenuPopups::open_level(int menu, int sx, int sy) {
-    const MenuView *v = menu_view(menu);
+    const MenuView *v = hooks.view(menu);
     if (!v) return;
     Level l{menu, nullptr, sx, sy, kMinWidth, 2 * kBorder};
     for (const MenuEntry &e : v->entries)
@@ -73,7 +74,7 @@ void MenuPopups::close() {
     if (levels_.empty()) return;
     while (!levels_.empty()) retire_last();
     glfwMakeContextCurrent(main_);
-    menu_in_use(false, opened_x_, opened_y_);
+    hooks.in_use(false, opened_x_, opened_y_);
 }
 
 // GLFW forbids destroying a window from a callback, and menus close from
@@ -103,7 +104,7 @@ int MenuPopups::level_at(double sx, double sy) const {
 }
 
 int MenuPopups::entry_at(const Level &l, double sy) const {
-    const MenuView *v = menu_view(l.menu);
+    const MenuView *v = hooks.view(l.menu);
     if (!v || v->entries.empty()) return -1;
     const int i = static_cast<int>(std::floor((sy - l.y) / entry_height(*v)));
     return i >= 0 && i < static_cast<int>(v->entries.size()) ? i : -1;
@@ -122,7 +123,7 @@ void MenuPopups::pointer(double sx, double sy) {
     Level &here = levels_[k];
     here.highlight = e;
     draw(here);
-    const MenuView *v = menu_view(here.menu);
+    const MenuView *v = hooks.view(here.menu);
     if (v && e >= 0 && v->entries[e].submenu > 0)
         open_level(v->entries[e].submenu, here.x + here.w - kBorder, here.y + e * entry_height(*v));
 }
@@ -141,15 +142,15 @@ void MenuPopups::button(bool press, double sx, double sy) {
     if (press || !moved_) return;
     const Level &l = levels_[k];
     const int e = entry_at(l, sy);
-    const MenuView *v = menu_view(l.menu);
+    const MenuView *v = hooks.view(l.menu);
     if (!v || e < 0 || v->entries[e].submenu != 0) return;  // a submenu entry: it is open beside
     const int menu = l.menu, value = v->entries[e].value;
     close();
-    menu_choose(menu, value);
+    hooks.choose(menu, value);
 }
 
 void MenuPopups::draw(const Level &l) {
-    const MenuView *v = menu_view(l.menu);
+    const MenuView *v = hooks.view(l.menu);
     if (!v) return;
     glfwMakeContextCurrent(l.window);
     int fw = 0, fh = 0;
@@ -162,7 +163,7 @@ void MenuPopups::draw(const Level &l) {
     gl.LoadIdentity();
     gl.ClearColor(0.70f, 0.70f, 0.70f, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT);
-    const int eh = entry_height(*v), descent = bitmap_font_descent(v->font);
+    const int eh = entry_height(*v), descent = hooks.font_descent(v->font);
     for (size_t i = 0; i < v->entries.size(); i++) {
         const MenuEntry &e = v->entries[i];
         const int top = static_cast<int>(i) * eh;

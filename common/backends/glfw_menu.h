@@ -12,6 +12,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "backend.h"
+
 #include <vector>
 
 namespace ll {
@@ -31,6 +33,8 @@ public:
     void close();
     // Destroys the windows of closed levels; call it outside GLFW's callbacks.
     void collect();
+    // GLUT's menus, as the loop's Callbacks give them.
+    MenuHooks hooks;
 
 private:
     struct Level {

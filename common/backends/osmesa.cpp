@@ -4,7 +4,10 @@
 // libOSMesa is opened with dlopen, not linked: the program then runs (on the
 // other backends) where it is missing, says which package brings it, and its
 // gl* symbols can never capture a demo's calls (docs/ARCHITECTURE.md, rule 2).
-#include "../runtime.h"
+#include "backend.h"
+#include "base/errors.h"
+#include "dispatch/dispatch.h"
+#include "teach/phong.h"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
@@ -77,9 +80,9 @@ public:
         if (!make_current(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
             throw Error(kRuntimeFailure, "--backend osmesa: OSMesaMakeCurrent failed for " +
                                              std::to_string(width_) + "x" + std::to_string(height_));
-        fill_gl_table("osmesa", [&](const char *n) {
-            return reinterpret_cast<void *>(get_proc(n));
-        });
+        const auto loader = [&](const char *n) { return reinterpret_cast<void *>(get_proc(n)); };
+        fill_gl_table("osmesa", loader);
+        load_shader_entries("osmesa", loader);
         clear_new_framebuffer();
     }
 

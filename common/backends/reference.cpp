@@ -1,11 +1,13 @@
 // The reference backend: lightlab's CPU implementation of the GL subset
 // (reference/), offscreen. Every GL call of the program runs in reference/.
-#include "../runtime.h"
+#include "backend.h"
+#include "base/errors.h"
+#include "dispatch/dispatch.h"
 
-#include "../../reference/api.h"
-#include "../../reference/context.h"
-#include "../../reference/explain.h"
-#include "../../reference/quirks.h"
+#include "reference/api.h"
+#include "reference/context.h"
+#include "reference/explain.h"
+#include "reference/quirks.h"
 
 #include <cstdlib>
 

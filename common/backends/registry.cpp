@@ -1,7 +1,8 @@
 // Which backends this build has. CMake defines LIGHTLAB_HAVE_<BACKEND> for
 // each one whose package it found; the others answer nullptr here, and the
 // runtime tells the user which package would bring them.
-#include "../runtime.h"
+#include "backend.h"
+#include "base/errors.h"
 
 #include <cstdlib>
 

@@ -1,7 +1,7 @@
 /*
  * phong-lists — conformance: display lists that change, inside them, the
  * state a --shading phong program depends on, as course code builds a scene
- * once (common/phong_glsl.cpp compiles its own choices into such lists).
+ * once (common/teach/phong_glsl.cpp compiles its own choices into such lists).
  * Eight panels of lit spheres, 4x2, each drawn by one glCallList:
  *   1. a list that only draws (the caller's state decides);
  *   2. lighting off for a wire sphere inside the list, on again for a solid;

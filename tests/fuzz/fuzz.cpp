@@ -19,8 +19,8 @@
 // Exit 0 when every seed agrees, 1 otherwise, 2 for usage errors.
 #include "calls.h"
 
-#include "../../common/image.h"
-#include "../../common/runtime.h"
+#include "../../common/backends/backend.h"
+#include "../../common/image/image.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // quadrics' GL calls at the recorder.
 #include <lightlab/glut.h>
 
-#include "../../common/runtime.h"
+#include "../../common/dispatch/dispatch.h"
 #include "glu_recorder.h"
 #include "quadric_cases.h"
 

@@ -3,7 +3,7 @@
 // stroke fonts' GL calls pointed at the printers.
 #include <lightlab/glut.h>
 
-#include "../../common/runtime.h"
+#include "../../common/dispatch/dispatch.h"
 
 extern "C" {
 #include "stroke_cases.h"

@@ -4,7 +4,7 @@
 // recorder and leaves every other entry failing loudly.
 #include <lightlab/glut.h>
 
-#include "../../common/runtime.h"
+#include "../../common/dispatch/dispatch.h"
 #include "recorder.h"
 
 int main(int argc, char **argv) {

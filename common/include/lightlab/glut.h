@@ -348,7 +348,7 @@ void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLin
 #define GLUT_BITMAP_HELVETICA_10 ((void *)0x0006)
 #define GLUT_BITMAP_HELVETICA_12 ((void *)0x0007)
 #define GLUT_BITMAP_HELVETICA_18 ((void *)0x0008)
-/* The stroke fonts are X11's PEX Roman fonts (common/fonts/), built as
+/* The stroke fonts are X11's PEX Roman fonts (common/glut/fonts/), built as
  * GLUT built them: both are freeglut's exactly. */
 void glutBitmapCharacter(void *font, int character);
 void glutBitmapString(void *font, const unsigned char *string);
@@ -363,7 +363,7 @@ int glutStrokeLength(void *font, const unsigned char *string);
 GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
 GLfloat glutStrokeHeight(void *font);
 
-/* Menus, with freeglut's rules (common/glut_menu.cpp). In a window (glfw)
+/* Menus, with freeglut's rules (common/glut/menu.cpp). In a window (glfw)
  * an attached button opens the menu; offscreen the menus are kept and never
  * open, so their callbacks never run. */
 int glutCreateMenu(void (*callback)(int value));
@@ -524,7 +524,7 @@ GLint gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ, const GLdouble *
 #define GLU_ERROR 100103
 #ifndef __glu_h__
 #ifdef __cplusplus
-struct GLUquadric;  /* libGLU's glu.h says class; a struct is the same type, and glu_quadric.cpp defines one */
+struct GLUquadric;  /* libGLU's glu.h says class; a struct is the same type, and quadric.cpp defines one */
 #else
 typedef struct GLUquadric GLUquadric;
 #endif

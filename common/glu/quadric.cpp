@@ -1,0 +1,527 @@
+// GLU's quadrics (GLU 1.3 §6): gluSphere, gluCylinder, gluDisk and
+// gluPartialDisk with every draw style, normal mode, orientation and texture
+// setting, sending GL the same calls, in the same order and with the same
+// float values, as libGLU 9.0 (Mesa's SGI-derived GLU, Debian 12's libglu1).
+// tests/glu/ records both call for call (glu-trace, lightlab-glu-trace) and
+// the test compares them bit for bit, so a lit gluSphere gives libGLU's
+// pixels.
+//
+// The facts this follows, read off libGLU's calls:
+// - Angles are rounded to float before sin and cos (2 pi i / slices, in
+//   double, stored in a float); sin and cos are taken in double and stored
+//   in float tables; a radius times a sine is a double product stored as
+//   float; what is then sent is float arithmetic on those tables.
+// - Slices and stacks above 239 are taken as 239 (libGLU's table size).
+// - The sphere's poles are exact: the ring radius there is 0.
+// - libGLU reads the sphere's bottom-pole normal (GLU_SMOOTH, no texture) at
+//   slice index `stacks` of its slice tables; where stacks > slices that is
+//   past what it wrote, and lightlab takes 0 there (what libGLU's zeroed
+//   stack gives in practice; the pole's normal is then (0, 0, -1) up to
+//   1e-7 either way).
+#include "dispatch/dispatch.h"
+#include "dispatch/gl_warnings.h"
+#include "teach/explain.h"
+
+#include <lightlab/glut.h>
+
+#include <cmath>
+#include <vector>
+
+struct GLUquadric {
+    GLenum draw_style = GLU_FILL;
+    GLenum normals = GLU_SMOOTH;
+    GLenum orientation = GLU_OUTSIDE;
+    GLboolean texture = GL_FALSE;
+    void(APIENTRY *error)(GLenum) = nullptr;
+};
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxSubdivisions = 239;  // libGLU's CACHE_SIZE - 1
+
+void quadric_error(GLUquadric *q, GLenum error) {
+    if (q->error) q->error(error);
+}
+
+float f(double v) { return static_cast<float>(v); }
+
+// scale times the sin and cos of an angle rounded to float: the products in
+// double, stored as float (libGLU's tables; a scale of 1 or -1 is exact).
+void polar(double scale, float angle, float *sin_out, float *cos_out) {
+    *sin_out = f(scale * std::sin(static_cast<double>(angle)));
+    *cos_out = f(scale * std::cos(static_cast<double>(angle)));
+}
+
+void begin(GLenum mode) { ll::gl.Begin(mode); }
+void end() { ll::gl.End(); }
+void vertex(float x, float y, float z) { ll::gl.Vertex3f(x, y, z); }
+void normal(float x, float y, float z) { ll::gl.Normal3f(x, y, z); }
+void texcoord(float s, float t) { ll::gl.TexCoord2f(s, t); }
+
+// The texture coordinate of index i of n, going down from 1: 1 - i / n in float.
+float down(int i, int n) { return 1.0f - static_cast<float>(i) / static_cast<float>(n); }
+
+}  // namespace
+
+extern "C" {
+
+GLUquadric *gluNewQuadric(void) { return new GLUquadric; }
+void gluDeleteQuadric(GLUquadric *q) { delete q; }
+
+void gluQuadricCallback(GLUquadric *q, GLenum which, void(APIENTRY *fn)(void)) {
+    if (!q) return;
+    if (which != GLU_ERROR) return quadric_error(q, GLU_INVALID_ENUM);
+    q->error = reinterpret_cast<void(APIENTRY *)(GLenum)>(fn);
+}
+
+void gluQuadricDrawStyle(GLUquadric *q, GLenum style) {
+    if (!q) return;
+    if (style != GLU_POINT && style != GLU_LINE && style != GLU_FILL && style != GLU_SILHOUETTE)
+        return quadric_error(q, GLU_INVALID_ENUM);
+    q->draw_style = style;
+}
+
+void gluQuadricNormals(GLUquadric *q, GLenum normals) {
+    if (!q) return;
+    if (normals != GLU_SMOOTH && normals != GLU_FLAT && normals != GLU_NONE)
+        return quadric_error(q, GLU_INVALID_ENUM);
+    q->normals = normals;
+}
+
+void gluQuadricOrientation(GLUquadric *q, GLenum orientation) {
+    if (!q) return;
+    if (orientation != GLU_OUTSIDE && orientation != GLU_INSIDE) return quadric_error(q, GLU_INVALID_ENUM);
+    q->orientation = orientation;
+}
+
+void gluQuadricTexture(GLUquadric *q, GLboolean texture) {
+    if (q) q->texture = texture;
+}
+
+// ---------------------------------------------------------------- sphere
+// Slices go round the z axis (angle 0 on +y, x = sin, y = cos), stacks from
+// the +z pole (j = 0) to the -z pole (j = stacks).
+void gluSphere(GLUquadric *q, GLdouble radius, GLint slices, GLint stacks) {
+    ll::explain_draw("gluSphere",
+                 {static_cast<double>(radius), static_cast<double>(slices), static_cast<double>(stacks)});
+    if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
+    slices = std::min(slices, kMaxSubdivisions);
+    stacks = std::min(stacks, kMaxSubdivisions);
+    if (slices < 2 || stacks < 1 || radius < 0.0) return quadric_error(q, GLU_INVALID_VALUE);
+    const bool outside = q->orientation == GLU_OUTSIDE;
+    const GLenum normals = q->normals, style = q->draw_style;
+    const bool tex = q->texture;
+    // 1: positions; 2: vertex normals; 3: face normals (half a step on).
+    const int n = kMaxSubdivisions + 1;
+    std::vector<float> sin1a(n, 0), cos1a(n, 0), sin2a(n, 0), cos2a(n, 0), sin3a(n, 0), cos3a(n, 0);
+    std::vector<float> sin1b(n, 0), cos1b(n, 0), sin2b(n, 0), cos2b(n, 0), sin3b(n, 0), cos3b(n, 0);
+    // libGLU fills the vertex-normal tables for GLU_FLAT only under
+    // GLU_LINE, yet reads them under GLU_SILHOUETTE and GLU_POINT too
+    // (memory it never wrote: those flat normals are whatever was there);
+    // lightlab fills them, so they are the GLU_LINE and GLU_SMOOTH ones.
+    const bool need2 = normals == GLU_SMOOTH || (normals == GLU_FLAT && style != GLU_FILL);
+    const bool need3 = normals == GLU_FLAT && style != GLU_POINT;
+    const double sign = outside ? 1.0 : -1.0;
+    for (int i = 0; i < slices; i++) {
+        polar(1.0, f(2 * kPi * i / slices), &sin1a[i], &cos1a[i]);
+        if (need2) {
+            sin2a[i] = sin1a[i];
+            cos2a[i] = cos1a[i];
+        }
+    }
+    for (int j = 0; j <= stacks; j++) {
+        const float angle = f(kPi * j / stacks);
+        if (need2) polar(sign, angle, &sin2b[j], &cos2b[j]);
+        polar(radius, angle, &sin1b[j], &cos1b[j]);
+    }
+    sin1b[0] = 0;  // the poles are points
+    sin1b[stacks] = 0;
+    if (need3) {
+        for (int i = 0; i < slices; i++) polar(1.0, f(2 * kPi * (i - 0.5) / slices), &sin3a[i], &cos3a[i]);
+        for (int j = 0; j <= stacks; j++) polar(sign, f(kPi * (j - 0.5) / stacks), &sin3b[j], &cos3b[j]);
+    }
+    sin1a[slices] = sin1a[0];
+    cos1a[slices] = cos1a[0];
+    if (need2) {
+        sin2a[slices] = sin2a[0];
+        cos2a[slices] = cos2a[0];
+    }
+    if (need3) {
+        sin3a[slices] = sin3a[0];
+        cos3a[slices] = cos3a[0];
+    }
+
+    if (style == GLU_FILL) {
+        int start = 0, finish = stacks;
+        if (!tex) {
+            // The poles as fans (with texture they are strips too: the
+            // apex's texture coordinate differs per slice).
+            start = 1;
+            finish = stacks - 1;
+            // +z pole: from slice `slices` down (outside), or up (inside).
+            float sintemp2 = sin1b[1], zhigh = cos1b[1], sintemp3 = 0, costemp3 = 0;
+            if (normals == GLU_FLAT) {
+                sintemp3 = sin3b[1];
+                costemp3 = cos3b[1];
+            } else if (normals == GLU_SMOOTH) {
+                sintemp3 = sin2b[1];
+                costemp3 = cos2b[1];
+                normal(sin2a[0] * sin2b[0], cos2a[0] * sin2b[0], cos2b[0]);
+            }
+            begin(GL_TRIANGLE_FAN);
+            vertex(0.0f, 0.0f, f(radius));
+            for (int k = 0; k <= slices; k++) {
+                const int i = outside ? slices - k : k;
+                if (normals == GLU_SMOOTH) normal(sin2a[i] * sintemp3, cos2a[i] * sintemp3, costemp3);
+                if (normals == GLU_FLAT) {
+                    if (outside && i != slices) normal(sin3a[i + 1] * sintemp3, cos3a[i + 1] * sintemp3, costemp3);
+                    if (!outside) normal(sin3a[i] * sintemp3, cos3a[i] * sintemp3, costemp3);
+                }
+                vertex(sintemp2 * sin1a[i], sintemp2 * cos1a[i], zhigh);
+            }
+            end();
+            // -z pole: the other way round.
+            sintemp2 = sin1b[stacks - 1];
+            zhigh = cos1b[stacks - 1];
+            if (normals == GLU_FLAT) {
+                sintemp3 = sin3b[stacks];
+                costemp3 = cos3b[stacks];
+            } else if (normals == GLU_SMOOTH) {
+                sintemp3 = sin2b[stacks - 1];
+                costemp3 = cos2b[stacks - 1];
+                // libGLU's index: `stacks`, into the slice tables (see above).
+                normal(sin2a[stacks] * sin2b[stacks], cos2a[stacks] * sin2b[stacks], cos2b[stacks]);
+            }
+            begin(GL_TRIANGLE_FAN);
+            vertex(0.0f, 0.0f, f(-radius));
+            for (int k = 0; k <= slices; k++) {
+                const int i = outside ? k : slices - k;
+                if (normals == GLU_SMOOTH) normal(sin2a[i] * sintemp3, cos2a[i] * sintemp3, costemp3);
+                if (normals == GLU_FLAT) {
+                    if (outside) normal(sin3a[i] * sintemp3, cos3a[i] * sintemp3, costemp3);
+                    if (!outside && i != slices) normal(sin3a[i + 1] * sintemp3, cos3a[i + 1] * sintemp3, costemp3);
+                }
+                vertex(sintemp2 * sin1a[i], sintemp2 * cos1a[i], zhigh);
+            }
+            end();
+        }
+        for (int j = start; j < finish; j++) {
+            const float zlow = cos1b[j], zhigh = cos1b[j + 1], sintemp1 = sin1b[j], sintemp2 = sin1b[j + 1];
+            float sintemp3 = 0, costemp3 = 0, sintemp4 = 0, costemp4 = 0;
+            if (normals == GLU_FLAT) {
+                sintemp4 = sin3b[j + 1];
+                costemp4 = cos3b[j + 1];
+            } else if (normals == GLU_SMOOTH) {
+                sintemp3 = outside ? sin2b[j + 1] : sin2b[j];
+                costemp3 = outside ? cos2b[j + 1] : cos2b[j];
+                sintemp4 = outside ? sin2b[j] : sin2b[j + 1];
+                costemp4 = outside ? cos2b[j] : cos2b[j + 1];
+            }
+            begin(GL_QUAD_STRIP);
+            for (int i = 0; i <= slices; i++) {
+                if (normals == GLU_SMOOTH) normal(sin2a[i] * sintemp3, cos2a[i] * sintemp3, costemp3);
+                if (outside) {
+                    if (tex) texcoord(down(i, slices), down(j + 1, stacks));
+                    vertex(sintemp2 * sin1a[i], sintemp2 * cos1a[i], zhigh);
+                } else {
+                    if (tex) texcoord(down(i, slices), down(j, stacks));
+                    vertex(sintemp1 * sin1a[i], sintemp1 * cos1a[i], zlow);
+                }
+                if (normals == GLU_SMOOTH) normal(sin2a[i] * sintemp4, cos2a[i] * sintemp4, costemp4);
+                if (normals == GLU_FLAT) normal(sin3a[i] * sintemp4, cos3a[i] * sintemp4, costemp4);
+                if (outside) {
+                    if (tex) texcoord(down(i, slices), down(j, stacks));
+                    vertex(sintemp1 * sin1a[i], sintemp1 * cos1a[i], zlow);
+                } else {
+                    if (tex) texcoord(down(i, slices), down(j + 1, stacks));
+                    vertex(sintemp2 * sin1a[i], sintemp2 * cos1a[i], zhigh);
+                }
+            }
+            end();
+        }
+        return;
+    }
+    if (style == GLU_POINT) {
+        begin(GL_POINTS);
+        for (int j = 0; j <= stacks; j++) {
+            for (int i = 0; i < slices; i++) {
+                if (normals == GLU_SMOOTH || normals == GLU_FLAT)
+                    normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+                if (tex) texcoord(down(i, slices), down(j, stacks));
+                vertex(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]);
+            }
+        }
+        end();
+        return;
+    }
+    // GLU_LINE and GLU_SILHOUETTE: the rings between the poles, then the
+    // meridians from pole to pole.
+    for (int j = 1; j < stacks; j++) {
+        begin(GL_LINE_STRIP);
+        for (int i = 0; i <= slices; i++) {
+            if (normals == GLU_FLAT) normal(sin3a[i] * sin2b[j], cos3a[i] * sin2b[j], cos2b[j]);
+            if (normals == GLU_SMOOTH) normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+            if (tex) texcoord(down(i, slices), down(j, stacks));
+            vertex(sin1b[j] * sin1a[i], sin1b[j] * cos1a[i], cos1b[j]);
+        }
+        end();
+    }
+    for (int i = 0; i < slices; i++) {
+        begin(GL_LINE_STRIP);
+        for (int j = 0; j <= stacks; j++) {
+            if (normals == GLU_FLAT) normal(sin2a[i] * sin3b[j], cos2a[i] * sin3b[j], cos3b[j]);
+            if (normals == GLU_SMOOTH) normal(sin2a[i] * sin2b[j], cos2a[i] * sin2b[j], cos2b[j]);
+            if (tex) texcoord(down(i, slices), down(j, stacks));
+            vertex(sin1a[i] * sin1b[j], cos1a[i] * sin1b[j], cos1b[j]);
+        }
+        end();
+    }
+}
+
+// ---------------------------------------------------------------- cylinder
+// Along +z from z = 0 (radius `base`) to z = height (radius `top`); slices
+// as the sphere's. A cone is a cylinder with a zero radius.
+void gluCylinder(GLUquadric *q, GLdouble base, GLdouble top, GLdouble height, GLint slices, GLint stacks) {
+    ll::explain_draw("gluCylinder",
+                 {static_cast<double>(base), static_cast<double>(top), static_cast<double>(height), static_cast<double>(slices), static_cast<double>(stacks)});
+    if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
+    slices = std::min(slices, kMaxSubdivisions);
+    if (slices < 2 || stacks < 1 || base < 0.0 || top < 0.0 || height < 0.0)
+        return quadric_error(q, GLU_INVALID_VALUE);
+    const bool outside = q->orientation == GLU_OUTSIDE;
+    const GLenum normals = q->normals, style = q->draw_style;
+    const bool tex = q->texture;
+    // The side's slope gives every normal the same z and xy length.
+    const float delta_radius = f(base - top);
+    const float length = f(std::sqrt(delta_radius * delta_radius + height * height));
+    if (length == 0.0f) return quadric_error(q, GLU_INVALID_VALUE);
+    const float z_normal = delta_radius / length;
+    const float xy_ratio = f(height / length);
+    const int n = kMaxSubdivisions + 1;
+    std::vector<float> sin1(n, 0), cos1(n, 0), sin2(n, 0), cos2(n, 0), sin3(n, 0), cos3(n, 0);
+    // As the sphere's (see need2 there): libGLU leaves the vertex normals
+    // unwritten for GLU_FLAT under GLU_SILHOUETTE and GLU_POINT.
+    const bool need2 = normals == GLU_SMOOTH || (normals == GLU_FLAT && style != GLU_FILL);
+    const bool need3 = normals == GLU_FLAT && style != GLU_POINT;
+    const double normal_scale = (outside ? 1.0 : -1.0) * xy_ratio;
+    for (int i = 0; i < slices; i++) {
+        const float angle = f(2 * kPi * i / slices);
+        if (need2) polar(normal_scale, angle, &sin2[i], &cos2[i]);
+        polar(1.0, angle, &sin1[i], &cos1[i]);
+    }
+    if (need3)
+        for (int i = 0; i < slices; i++) polar(normal_scale, f(2 * kPi * (i - 0.5) / slices), &sin3[i], &cos3[i]);
+    sin1[slices] = sin1[0];
+    cos1[slices] = cos1[0];
+    sin2[slices] = sin2[0];
+    cos2[slices] = cos2[0];
+    sin3[slices] = sin3[0];
+    cos3[slices] = cos3[0];
+    // Stack j: its height and radius, in libGLU's float steps.
+    auto z_at = [&](int j) { return f(j * height / stacks); };
+    auto radius_at = [&](int j) { return f(base - delta_radius * (static_cast<float>(j) / stacks)); };
+    auto side_normal = [&](int i) {
+        if (normals == GLU_FLAT) normal(sin3[i], cos3[i], z_normal);
+        if (normals == GLU_SMOOTH) normal(sin2[i], cos2[i], z_normal);
+    };
+    auto point = [&](int i, int j, float radius, float z) {
+        if (tex) texcoord(down(i, slices), static_cast<float>(j) / stacks);
+        vertex(radius * sin1[i], radius * cos1[i], z);
+    };
+
+    if (style == GLU_FILL) {
+        for (int j = 0; j < stacks; j++) {
+            const float zlow = z_at(j), zhigh = z_at(j + 1), rlow = radius_at(j), rhigh = radius_at(j + 1);
+            begin(GL_QUAD_STRIP);
+            for (int i = 0; i <= slices; i++) {
+                side_normal(i);
+                if (outside) {
+                    point(i, j, rlow, zlow);
+                    point(i, j + 1, rhigh, zhigh);
+                } else {
+                    point(i, j + 1, rhigh, zhigh);
+                    point(i, j, rlow, zlow);
+                }
+            }
+            end();
+        }
+        return;
+    }
+    if (style == GLU_POINT) {
+        begin(GL_POINTS);
+        for (int i = 0; i < slices; i++) {
+            if (normals != GLU_NONE) normal(sin2[i], cos2[i], z_normal);
+            for (int j = 0; j <= stacks; j++) point(i, j, radius_at(j), z_at(j));
+        }
+        end();
+        return;
+    }
+    // GLU_LINE: the rings between the ends; then, as GLU_SILHOUETTE, the two
+    // end rings and the lines along the side.
+    if (style == GLU_LINE) {
+        for (int j = 1; j < stacks; j++) {
+            const float z = z_at(j), r = radius_at(j);
+            begin(GL_LINE_STRIP);
+            for (int i = 0; i <= slices; i++) {
+                side_normal(i);
+                point(i, j, r, z);
+            }
+            end();
+        }
+    }
+    for (int j = 0; j <= stacks; j += stacks) {
+        const float z = z_at(j), r = radius_at(j);
+        begin(GL_LINE_STRIP);
+        for (int i = 0; i <= slices; i++) {
+            side_normal(i);
+            point(i, j, r, z);
+        }
+        end();
+    }
+    for (int i = 0; i < slices; i++) {
+        if (normals != GLU_NONE) normal(sin2[i], cos2[i], 0.0f);
+        begin(GL_LINE_STRIP);
+        for (int j = 0; j <= stacks; j++) point(i, j, radius_at(j), z_at(j));
+        end();
+    }
+}
+
+// ---------------------------------------------------------------- disks
+// In the z = 0 plane, facing +z (GLU_OUTSIDE): rings ("loops") from the
+// outer radius in; slices from startAngle (degrees, clockwise from +y, as
+// x = sin, y = cos) over sweepAngle. gluDisk is the whole 360 degrees.
+void gluPartialDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start,
+                    GLdouble sweep) {
+    ll::explain_draw("gluPartialDisk",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(slices), static_cast<double>(loops), static_cast<double>(start), static_cast<double>(sweep)});
+    if (!q) return;
+    ll::ta_draw(q->normals != GLU_NONE);
+    slices = std::min(slices, kMaxSubdivisions);
+    if (slices < 2 || loops < 1 || outer <= 0.0 || inner < 0.0 || inner > outer)
+        return quadric_error(q, GLU_INVALID_VALUE);
+    const bool outside = q->orientation == GLU_OUTSIDE;
+    const GLenum normals = q->normals, style = q->draw_style;
+    const bool tex = q->texture;
+    if (sweep < -360.0) sweep = 360.0;  // libGLU's: a sweep below -360 is a whole disk
+    if (sweep > 360.0) sweep = 360.0;
+    if (sweep < 0) {
+        start += sweep;
+        sweep = -sweep;
+    }
+    const bool whole = sweep == 360.0;
+    const int spokes = whole ? slices : slices + 1;  // the radial lines, for points and lines
+    const float delta_radius = f(outer - inner);
+    const float offset = f(start / 180.0 * kPi);
+    std::vector<float> sin1(kMaxSubdivisions + 1, 0), cos1(kMaxSubdivisions + 1, 0);
+    for (int i = 0; i <= slices; i++) {
+        polar(1.0, f(offset + ((kPi * sweep) / 180.0) * i / slices), &sin1[i], &cos1[i]);
+    }
+    if (whole) {
+        sin1[slices] = sin1[0];
+        cos1[slices] = cos1[0];
+    }
+    if (normals != GLU_NONE) normal(0.0f, 0.0f, outside ? 1.0f : -1.0f);
+    auto radius_at = [&](int j) { return f(outer - delta_radius * (static_cast<float>(j) / loops)); };
+    // Texture coordinates map the outer circle onto [0, 1]^2.
+    auto tex_scale = [&](float radius) { return f(radius / outer / 2); };
+    auto point = [&](int i, float radius, float scale) {
+        if (tex) texcoord(f(scale * sin1[i] + 0.5), f(scale * cos1[i] + 0.5));
+        vertex(radius * sin1[i], radius * cos1[i], 0.0f);
+    };
+
+    if (style == GLU_FILL) {
+        int finish = loops;
+        if (inner == 0.0) {
+            // The innermost ring is a fan round the centre.
+            finish = loops - 1;
+            begin(GL_TRIANGLE_FAN);
+            if (tex) texcoord(0.5f, 0.5f);
+            vertex(0.0f, 0.0f, 0.0f);
+            const float r = radius_at(loops - 1), scale = tex ? tex_scale(r) : 0.0f;
+            for (int k = 0; k <= slices; k++) point(outside ? slices - k : k, r, scale);
+            end();
+        }
+        for (int j = 0; j < finish; j++) {
+            const float rlow = radius_at(j), rhigh = radius_at(j + 1);
+            const float slow = tex ? tex_scale(rlow) : 0.0f, shigh = tex ? tex_scale(rhigh) : 0.0f;
+            begin(GL_QUAD_STRIP);
+            for (int i = 0; i <= slices; i++) {
+                if (outside) {
+                    point(i, rlow, slow);
+                    point(i, rhigh, shigh);
+                } else {
+                    point(i, rhigh, shigh);
+                    point(i, rlow, slow);
+                }
+            }
+            end();
+        }
+        return;
+    }
+    if (style == GLU_POINT) {
+        begin(GL_POINTS);
+        for (int i = 0; i < spokes; i++)
+            for (int j = 0; j <= loops; j++) {
+                const float r = radius_at(j);
+                point(i, r, tex ? tex_scale(r) : 0.0f);
+            }
+        end();
+        return;
+    }
+    if (style == GLU_LINE) {
+        if (inner == outer) {  // one circle
+            begin(GL_LINE_STRIP);
+            for (int i = 0; i <= slices; i++) {
+                if (tex) texcoord(f(sin1[i] / 2 + 0.5), f(cos1[i] / 2 + 0.5));
+                vertex(f(inner * sin1[i]), f(inner * cos1[i]), 0.0f);
+            }
+            end();
+            return;
+        }
+        for (int j = 0; j <= loops; j++) {
+            const float r = radius_at(j), scale = tex ? tex_scale(r) : 0.0f;
+            begin(GL_LINE_STRIP);
+            for (int i = 0; i <= slices; i++) point(i, r, scale);
+            end();
+        }
+        for (int i = 0; i < spokes; i++) {
+            begin(GL_LINE_STRIP);
+            for (int j = 0; j <= loops; j++) {
+                const float r = radius_at(j);
+                point(i, r, tex ? tex_scale(r) : 0.0f);
+            }
+            end();
+        }
+        return;
+    }
+    // GLU_SILHOUETTE: the two straight edges of a partial disk, then the
+    // outer and inner circles.
+    if (!whole) {
+        for (int i = 0; i <= slices; i += slices) {
+            begin(GL_LINE_STRIP);
+            for (int j = 0; j <= loops; j++) {
+                const float r = radius_at(j);
+                point(i, r, tex ? tex_scale(r) : 0.0f);
+            }
+            end();
+        }
+    }
+    for (int j = 0; j <= loops; j += loops) {
+        const float r = radius_at(j), scale = tex ? tex_scale(r) : 0.0f;
+        begin(GL_LINE_STRIP);
+        for (int i = 0; i <= slices; i++) point(i, r, scale);
+        end();
+        if (inner == outer) break;
+    }
+}
+
+void gluDisk(GLUquadric *q, GLdouble inner, GLdouble outer, GLint slices, GLint loops) {
+    ll::explain_draw("gluDisk",
+                 {static_cast<double>(inner), static_cast<double>(outer), static_cast<double>(slices), static_cast<double>(loops)});
+    gluPartialDisk(q, inner, outer, slices, loops, 0.0, 360.0);
+}
+
+}  // extern "C"
