@@ -50,7 +50,12 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   dispatch/gl_errors.cpp
   dispatch/gl_warnings.cpp
   # glut/: GLUT by API area (as freeglut's fg_*.c) and its solids
-  glut/glut.cpp
+  glut/state.cpp
+  glut/init.cpp
+  glut/window.cpp
+  glut/callbacks.cpp
+  glut/main.cpp
+  glut/solids.cpp
   glut/devices.cpp
   glut/menu.cpp
   ${LIGHTLAB_GENERATED_DIR}/bitmap_fonts.h

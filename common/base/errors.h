@@ -29,7 +29,7 @@ void set_program_name(const char *argv0);
 // Every exit lightlab itself decides (die, the end of an offscreen run, a
 // closed window) goes through here: stdout is flushed, and exiting_by_lightlab()
 // turns true, so that the atexit handler can tell it from a program's own
-// exit() (glut.cpp).
+// exit() (glut/main.cpp).
 [[noreturn]] void leave(int status);
 bool exiting_by_lightlab();
 

@@ -65,7 +65,7 @@ void end_open_primitive();
 // tells an error made between the two from a glEnd without its glBegin).
 bool last_end_closed_begin();
 // Whether the program called glFlush or glFinish since the last time this
-// was asked (glut.cpp: a display callback that neither swaps nor flushes).
+// was asked (glut/main.cpp: a display callback that neither swaps nor flushes).
 bool take_program_flushed();
 // What the exported functions (exports/gl.cpp) note before they call the
 // table: a glBegin of `mode`, a glEnd, a glFlush or glFinish.

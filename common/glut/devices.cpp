@@ -1,5 +1,5 @@
 // The rest of freeglut's API: what a one-window, GL 1.x program may call
-// beyond windows, callbacks, solids, fonts and menus (glut.cpp,
+// beyond windows, callbacks, solids, fonts and menus (window.cpp, callbacks.cpp, solids.cpp,
 // font.cpp, menu.cpp). Each answers as freeglut 3.4 does on X11
 // for a machine without the device or the feature: the callbacks of input
 // devices lightlab cannot read are kept and never fire, overlays, colour maps,

@@ -43,7 +43,7 @@ struct Menus {
     std::map<int, void (*)(void)> destroy_callbacks;  // glutMenuDestroyFunc, per menu
 };
 
-Menus &m = *new Menus;  // never destroyed, as glut.cpp's state
+Menus &m = *new Menus;  // never destroyed, as GLUT's state (state.cpp)
 
 void warn(const std::string &what) {
     std::fprintf(stderr, "%s: %s\n", program_name().c_str(), what.c_str());
