@@ -76,6 +76,8 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   image/compare.cpp
   # teach/: --explain, the parameter table (--set) and panel, --shading phong on GLSL
   teach/explain.cpp
+  teach/explain_build.cpp
+  teach/explain_print.cpp
   teach/parameters.cpp
   teach/panel.cpp
   teach/phong_glsl.cpp

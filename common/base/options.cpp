@@ -229,6 +229,18 @@ Options parse_options(int *argcp, char **argv, const std::vector<std::string> &b
                 throw Error(kUsageError, "--shading " + value + ": gouraud (GL's, the default) or phong (the "
                                          "lighting equation at every fragment)");
             o.shading = value;
+        } else if (key == "--explain-mesa") {
+            // Not in --help: the Mesa backend's --explain gives its run on
+            // the reference Mesa's pixel, "BACKEND,R,G,B", for the one
+            // explanation that run prints (teach/explain.cpp).
+            take_value();
+            const size_t comma = value.find(',');
+            int r = 0, g = 0, b = 0;
+            char end = 0;
+            if (comma == 0 || comma == std::string::npos ||
+                std::sscanf(value.c_str() + comma + 1, "%d,%d,%d%c", &r, &g, &b, &end) != 3)
+                throw Error(kUsageError, "--explain-mesa " + value + ": not BACKEND,R,G,B");
+            o.explain_mesa = value;
         } else if (key == "--explain-json") {
             take_value();
             if (value.empty()) throw Error(kUsageError, "--explain-json: empty file name");

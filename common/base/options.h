@@ -25,6 +25,7 @@ struct Options {
     std::vector<std::string> sets;  // --set NAME=VALUE, in order (parameters.h)
     int explain_x = -1, explain_y = -1;  // --explain X,Y (image coordinates, top row 0)
     std::string explain_json;            // --explain-json FILE
+    std::string explain_mesa;            // internal: Mesa's pixel "BACKEND,R,G,B" (teach/explain.cpp)
     std::string shading = "gouraud";     // --shading gouraud|phong (phong: phong_glsl.cpp on Mesa)
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
