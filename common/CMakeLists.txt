@@ -81,6 +81,8 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   teach/parameters.cpp
   teach/panel.cpp
   teach/phong_glsl.cpp
+  teach/phong_shaders.cpp
+  teach/phong_state.cpp
   # backends/: the registry and the reference (osmesa, egl, glfw below, where built)
   backends/registry.cpp
   backends/reference.cpp
