@@ -158,11 +158,11 @@ endif()
 
 # lightlab-sweep: a parameter sweep of any program, one labelled grid (cairo).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_executable(lightlab-sweep tools/sweep.cpp tools/slide_text.cpp)
+add_executable(lightlab-sweep tools/sweep.cpp tools/tool_args.cpp tools/slide_text.cpp)
 target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 
 # lightlab-figures: every figure of the lecture, with a manifest and a gallery.
-add_executable(lightlab-figures tools/figures.cpp tools/plots.cpp tools/diagrams.cpp tools/drawing.cpp tools/slide_text.cpp)
+add_executable(lightlab-figures tools/figures.cpp tools/tool_args.cpp tools/plots.cpp tools/diagrams.cpp tools/drawing.cpp tools/slide_text.cpp)
 target_link_libraries(lightlab-figures PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 # Its default --programs: the registry of the build it is part of (the
 # installed one takes --programs BUILD/figure-programs.txt).
