@@ -9,7 +9,6 @@
 #include "drawing.h"
 #include "image/image.h"
 #include "reference/float_ops.h"
-#include "slide_text.h"
 
 #include <cairo.h>
 
@@ -23,8 +22,6 @@
 namespace ll {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Curve {
     std::string label;
@@ -48,10 +45,6 @@ std::string tick(double v) {
     return buf;
 }
 
-void text(cairo_t *cr, const std::string &s, double x, double y, double size, double align_x) {
-    draw_slide_text(cr, s, x - align_x * slide_text_width(cr, s, size), y, size);
-}
-
 void draw(cairo_t *cr, double w, double h, const Axes &a, const std::vector<Curve> &curves) {
     const double left = 80, right = 190, top = 50, bottom = 60;
     const double pw = w - left - right, ph = h - top - bottom;
@@ -69,7 +62,7 @@ void draw(cairo_t *cr, double w, double h, const Axes &a, const std::vector<Curv
         cairo_line_to(cr, x, top + ph);
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-        text(cr, i < a.x_tick_labels.size() ? a.x_tick_labels[i] : tick(a.x_ticks[i]), x, top + ph + 20, 13, 0.5);
+        draw_text(cr, i < a.x_tick_labels.size() ? a.x_tick_labels[i] : tick(a.x_ticks[i]), x, top + ph + 20, 13, 0.5);
     }
     for (double t : a.y_ticks) {
         const double y = Y(t);
@@ -78,17 +71,17 @@ void draw(cairo_t *cr, double w, double h, const Axes &a, const std::vector<Curv
         cairo_line_to(cr, left + pw, y);
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-        text(cr, tick(t), left - 8, y + 4, 13, 1.0);
+        draw_text(cr, tick(t), left - 8, y + 4, 13, 1.0);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_rectangle(cr, left, top, pw, ph);
     cairo_stroke(cr);
-    text(cr, a.title, left, top - 20, 17, 0);
-    text(cr, a.x_label, left + pw / 2, h - 15, 15, 0.5);
+    draw_text(cr, a.title, left, top - 20, 17, 0);
+    draw_text(cr, a.x_label, left + pw / 2, h - 15, 15, 0.5);
     cairo_save(cr);
     cairo_translate(cr, 22, top + ph / 2);
     cairo_rotate(cr, -kPi / 2);
-    text(cr, a.y_label, 0, 0, 15, 0.5);
+    draw_text(cr, a.y_label, 0, 0, 15, 0.5);
     cairo_restore(cr);
     // The curves, each sampled at a.samples + 1 points, and the legend.
     cairo_rectangle(cr, left, top, pw, ph);
@@ -114,7 +107,7 @@ void draw(cairo_t *cr, double w, double h, const Axes &a, const std::vector<Curv
         cairo_line_to(cr, left + pw + 46, y - 5);
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text(cr, curves[c].label, left + pw + 54, y, 14, 0);
+        draw_text(cr, curves[c].label, left + pw + 54, y, 14, 0);
     }
 }
 
@@ -270,7 +263,7 @@ void draw_profile(const std::string &image, int row, const std::string &title, c
         cairo_move_to(cr, plot_left - 12, y);
         cairo_line_to(cr, plot_left + w * s + 12, y);
         cairo_stroke(cr);
-        text(cr, "linha " + std::to_string(row), plot_left + w * s + 18, y + 5, 14, 0);
+        draw_text(cr, "linha " + std::to_string(row), plot_left + w * s + 18, y + 5, 14, 0);
     });
 }
 
