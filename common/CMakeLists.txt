@@ -162,7 +162,9 @@ add_executable(lightlab-sweep tools/sweep.cpp tools/tool_args.cpp tools/slide_te
 target_link_libraries(lightlab-sweep PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 
 # lightlab-figures: every figure of the lecture, with a manifest and a gallery.
-add_executable(lightlab-figures tools/figures.cpp tools/tool_args.cpp tools/plots.cpp tools/diagrams.cpp tools/drawing.cpp tools/slide_text.cpp)
+add_executable(lightlab-figures tools/figures.cpp tools/tool_args.cpp tools/plots.cpp tools/diagrams.cpp
+  tools/diagrams_vectors.cpp tools/diagrams_lights.cpp tools/diagrams_blend.cpp tools/diagrams_shading.cpp
+  tools/drawing.cpp tools/slide_text.cpp)
 target_link_libraries(lightlab-figures PRIVATE lightlab_runtime lightlab_internals PkgConfig::CAIRO)
 # Its default --programs: the registry of the build it is part of (the
 # installed one takes --programs BUILD/figure-programs.txt).

@@ -1,5 +1,6 @@
-// The lecture's diagrams (diagrams.cpp), drawn with cairo as PNG, SVG or
-// PDF by the file's extension. Two kinds:
+// The lecture's diagrams (diagrams.cpp's table, each kind drawn by a
+// diagrams_*.cpp), drawn with cairo as PNG, SVG or PDF by the file's
+// extension. Two kinds:
 //   - drawn from a real pixel of a real program: the vectors --explain-json
 //     computes there (at_pixel: N, L, V, H, R, the spotlight's axis), beside
 //     the program's image with the pixel marked, so that the diagram is
