@@ -79,6 +79,7 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   teach/explain_build.cpp
   teach/explain_print.cpp
   teach/parameters.cpp
+  teach/overrides.cpp
   teach/panel.cpp
   teach/phong_glsl.cpp
   teach/phong_shaders.cpp

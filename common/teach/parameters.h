@@ -32,6 +32,10 @@ struct ParamInfo {
     const char *what;    // in a few words
 };
 
+// GL_LIGHT0 to GL_LIGHT7: GL 2.1 requires at least 8 lights, Mesa gives 8
+// (GL_MAX_LIGHTS), and so does the reference.
+constexpr int kParameterLights = 8;
+
 // Every parameter, by family. Capabilities include GL_LIGHT0..GL_LIGHT7.
 const std::vector<ParamInfo> &parameter_table();
 
