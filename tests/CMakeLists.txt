@@ -162,16 +162,88 @@ add_test(NAME docs.contact-sheet
 set_tests_properties(docs.contact-sheet PROPERTIES LABELS demo)
 
 # --- conformance programs: what the demos don't reach -------------------------
-set(LIGHTLAB_CONFORMANCE_PROGRAMS
-  perspective-clip local-viewer two-sided normalize-scale lines-points alpha-blend
-  colored-lights spot-cutoffs color-material separate-specular gl-errors material-order normal-after-arrays
-  quad-split unlit-constant quirks two-sided-color-material state-queries vertex-forms quadrics
-  integer-arrays display-lists scissor-alpha push-attrib polygon-modes bitmap-text stencil wide-points wide-lines
-  polygon-offset fog polygon-offset-modes polygon-offset-depths phong-lists ambient-emission)
-foreach(p ${LIGHTLAB_CONFORMANCE_PROGRAMS})
-  add_executable(${p} conformance/${p}.c)
-  target_link_libraries(${p} PRIVATE lightlab::runtime m)
-endforeach()
+# lightlab_add_conformance(NAME [OUTPUT same|quirk] [CHECK KIND] [NO_PIXELS])
+# registers tests/conformance/NAME.c in one line, as a demo is registered:
+# the program, and (below, with the demos') its image on every Mesa
+# configuration against the reference's, also under --shading phong.
+# OUTPUT compares what it prints on each Mesa backend with the reference's,
+# line for line (same-output), or so that --reference spec differs just on
+# the lines marked with a quirk (quirk-output). CHECK adds a check of that
+# kind of test_conformance on each Mesa backend (quirks-spec), or once
+# (gl-errors: its .expected and .reports files on every backend).
+# NO_PIXELS: a program that only prints.
+set(LIGHTLAB_CONFORMANCE_PROGRAMS "")
+set(LIGHTLAB_CONFORMANCE_NO_PIXELS "")
+function(lightlab_add_conformance name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "NO_PIXELS" "OUTPUT;CHECK" "")
+  add_executable(${name} conformance/${name}.c)
+  target_link_libraries(${name} PRIVATE lightlab::runtime m)
+  set(LIGHTLAB_CONFORMANCE_PROGRAMS ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${name} PARENT_SCOPE)
+  if(arg_NO_PIXELS)
+    set(LIGHTLAB_CONFORMANCE_NO_PIXELS ${LIGHTLAB_CONFORMANCE_NO_PIXELS} ${name} PARENT_SCOPE)
+  endif()
+  set(per_backend "")
+  if(arg_OUTPUT)
+    list(APPEND per_backend ${arg_OUTPUT}-output)
+  endif()
+  if(arg_CHECK STREQUAL "gl-errors")
+    add_test(NAME conformance.${name} COMMAND $<TARGET_FILE:test_conformance> gl-errors ${name})
+    set_tests_properties(conformance.${name} PROPERTIES LABELS conformance)
+  elseif(arg_CHECK)
+    list(APPEND per_backend ${arg_CHECK})
+  endif()
+  foreach(check ${per_backend})
+    foreach(backend ${LIGHTLAB_MESA_BACKENDS})
+      # The test's name as the report and ci/matrix know it.
+      if(check STREQUAL "quirks-spec")
+        set(test conformance.quirks-spec.${backend}-llvmpipe)
+      else()
+        set(test conformance.${name}-output.${backend}-llvmpipe)
+      endif()
+      add_test(NAME ${test} COMMAND $<TARGET_FILE:test_conformance> ${check} ${name} ${backend}-llvmpipe)
+      set_tests_properties(${test} PROPERTIES LABELS conformance)
+    endforeach()
+  endforeach()
+endfunction()
+lightlab_add_conformance(perspective-clip)
+lightlab_add_conformance(local-viewer)
+lightlab_add_conformance(two-sided)
+lightlab_add_conformance(normalize-scale)
+lightlab_add_conformance(lines-points)
+lightlab_add_conformance(alpha-blend)
+lightlab_add_conformance(colored-lights)
+lightlab_add_conformance(spot-cutoffs)
+lightlab_add_conformance(color-material)
+lightlab_add_conformance(separate-specular)
+lightlab_add_conformance(gl-errors NO_PIXELS CHECK gl-errors)
+lightlab_add_conformance(material-order)
+lightlab_add_conformance(normal-after-arrays)
+lightlab_add_conformance(quad-split)
+lightlab_add_conformance(unlit-constant)
+lightlab_add_conformance(quirks CHECK quirks-spec)
+lightlab_add_conformance(two-sided-color-material)
+lightlab_add_conformance(state-queries OUTPUT quirk)
+# vertex-forms prints the current colour and normal after each form: Mesa's
+# lines, every bit.
+lightlab_add_conformance(vertex-forms OUTPUT same)
+lightlab_add_conformance(quadrics)
+lightlab_add_conformance(integer-arrays)
+lightlab_add_conformance(display-lists)
+lightlab_add_conformance(scissor-alpha)
+lightlab_add_conformance(push-attrib)
+lightlab_add_conformance(polygon-modes)
+lightlab_add_conformance(bitmap-text)
+lightlab_add_conformance(stencil)
+lightlab_add_conformance(wide-points)
+lightlab_add_conformance(wide-lines)
+lightlab_add_conformance(polygon-offset)
+lightlab_add_conformance(fog)
+lightlab_add_conformance(polygon-offset-modes)
+# polygon-offset-depths prints a hash of the depths each case leaves: Mesa's
+# lines, and --reference spec's other than Mesa's on the quirks' lines.
+lightlab_add_conformance(polygon-offset-depths OUTPUT quirk)
+lightlab_add_conformance(phong-lists)
+lightlab_add_conformance(ambient-emission)
 
 # --- --set against the same change made in the source -------------------------
 # tests/set/cases.txt: each case's changed program is built from its
@@ -275,33 +347,29 @@ add_test(NAME cli.explain COMMAND $<TARGET_FILE:test_explain> transparency 2)
 set_tests_properties(cli.explain PROPERTIES LABELS cli)
 
 # --- conformance: every program on Mesa against the reference ----------------
-add_executable(test_conformance test_conformance.cpp)
+add_executable(test_conformance test_conformance.cpp conformance_checks.cpp)
 target_link_libraries(test_conformance PRIVATE lltest_support)
 target_compile_definitions(test_conformance PRIVATE LIGHTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_conformance ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS})
 get_property(figure_programs GLOBAL PROPERTY LIGHTLAB_FIGURE_PROGRAM_NAMES)
 add_dependencies(test_conformance ${figure_programs})
 foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS} ${figure_programs})
-  if(p STREQUAL "gl-errors")
+  if(p IN_LIST LIGHTLAB_CONFORMANCE_NO_PIXELS)
     continue()
   endif()
   foreach(config IN LISTS LIGHTLAB_MESA_CONFIGS)
-    string(REPLACE "-" ";" backend_driver ${config})
-    list(GET backend_driver 0 backend)
-    list(GET backend_driver 1 driver)
-    add_test(NAME conformance.${p}.${backend}-${driver}
-             COMMAND $<TARGET_FILE:test_conformance> ${p} ${backend} ${driver})
-    set_tests_properties(conformance.${p}.${backend}-${driver} PROPERTIES LABELS conformance)
+    add_test(NAME conformance.${p}.${config} COMMAND $<TARGET_FILE:test_conformance> pixels ${p} ${config})
+    set_tests_properties(conformance.${p}.${config} PROPERTIES LABELS conformance)
   endforeach()
 endforeach()
 # --shading phong: Mesa's per-pixel shading (lightlab's GLSL program) against
 # the reference's, every program on llvmpipe through osmesa and egl; on
 # softpipe the demos and the programs whose lighting terms the shader has
-# beyond them (bounds and reasons: test_conformance.cpp's kPhongExpected).
+# beyond them (bounds and reasons: conformance_expected.h's kPhongExpected).
 set(LIGHTLAB_PHONG_SOFTPIPE_PROGRAMS ${demo_names} ${figure_programs} local-viewer two-sided normalize-scale
     spot-cutoffs colored-lights color-material separate-specular fog clip-plane list-quadrics teapots phong-lists)
 foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PROGRAMS} ${figure_programs})
-  if(p STREQUAL "gl-errors")
+  if(p IN_LIST LIGHTLAB_CONFORMANCE_NO_PIXELS)
     continue()
   endif()
   set(configs "")
@@ -312,42 +380,15 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
     list(APPEND configs ${LIGHTLAB_HEADLESS}-softpipe)
   endif()
   foreach(config IN LISTS configs)
-    string(REPLACE "-" ";" backend_driver ${config})
-    add_test(NAME conformance.phong.${p}.${config}
-             COMMAND $<TARGET_FILE:test_conformance> phong ${p} ${backend_driver})
+    add_test(NAME conformance.phong.${p}.${config} COMMAND $<TARGET_FILE:test_conformance> phong-pixels ${p} ${config})
     set_tests_properties(conformance.phong.${p}.${config} PROPERTIES LABELS conformance)
   endforeach()
-endforeach()
-foreach(backend ${LIGHTLAB_MESA_BACKENDS})
-  add_test(NAME conformance.quirks-spec.${backend}-llvmpipe COMMAND $<TARGET_FILE:test_conformance> quirks-spec ${backend})
-  set_tests_properties(conformance.quirks-spec.${backend}-llvmpipe PROPERTIES LABELS conformance)
-endforeach()
-# polygon-offset-depths prints a hash of the depths each case leaves: Mesa's
-# lines, and --reference spec's other than Mesa's on the quirks' lines.
-foreach(backend ${LIGHTLAB_MESA_BACKENDS})
-  add_test(NAME conformance.polygon-offset-depths-output.${backend}-llvmpipe
-           COMMAND $<TARGET_FILE:test_conformance> quirk-output polygon-offset-depths ${backend})
-  set_tests_properties(conformance.polygon-offset-depths-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
-endforeach()
-foreach(backend ${LIGHTLAB_MESA_BACKENDS})
-  add_test(NAME conformance.state-queries-output.${backend}-llvmpipe
-           COMMAND $<TARGET_FILE:test_conformance> quirk-output state-queries ${backend})
-  set_tests_properties(conformance.state-queries-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
-endforeach()
-# vertex-forms prints the current colour and normal after each form: Mesa's
-# lines, every bit.
-foreach(backend ${LIGHTLAB_MESA_BACKENDS})
-  add_test(NAME conformance.vertex-forms-output.${backend}-llvmpipe
-           COMMAND $<TARGET_FILE:test_conformance> same-output vertex-forms ${backend})
-  set_tests_properties(conformance.vertex-forms-output.${backend}-llvmpipe PROPERTIES LABELS conformance)
 endforeach()
 add_test(NAME docs.readme-quirks COMMAND $<TARGET_FILE:test_conformance> readme-quirks)
 # docs/ARCHITECTURE.md's layer rules, read from the code.
 add_test(NAME docs.architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.architecture PROPERTIES LABELS demo)
 set_tests_properties(docs.readme-quirks PROPERTIES LABELS unit)
-add_test(NAME conformance.gl-errors COMMAND $<TARGET_FILE:test_conformance> gl-errors)
-set_tests_properties(conformance.gl-errors PROPERTIES LABELS conformance)
 
 # --- the reference's stages, in process ---------------------------------------
 # --- the reference as a library: a program on lightlab_reference alone (no
@@ -428,7 +469,7 @@ if("glfw" IN_LIST LIGHTLAB_BACKENDS)
   # --shading phong in a window: the GLSL program through GLFW's loader, the
   # reference's pixels (as on osmesa and egl).
   lightlab_xvfb(XVFB_PHONG)
-  add_test(NAME window.phong COMMAND ${XVFB_PHONG} $<TARGET_FILE:test_conformance> phong materials glfw llvmpipe)
+  add_test(NAME window.phong COMMAND ${XVFB_PHONG} $<TARGET_FILE:test_conformance> phong-pixels materials glfw-llvmpipe)
   set_tests_properties(window.phong PROPERTIES LABELS demo)
   lightlab_xvfb(XVFB_WARNINGS)
   add_test(NAME window.warnings
@@ -459,7 +500,7 @@ endforeach()
 foreach(p ${LIGHTLAB_ABSURD_SAME})
   if(osmesa IN_LIST LIGHTLAB_BACKENDS)
     add_test(NAME conformance.absurd-${p}.osmesa-llvmpipe
-             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} osmesa)
+             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} osmesa-llvmpipe)
     set_tests_properties(conformance.absurd-${p}.osmesa-llvmpipe PROPERTIES LABELS conformance)
   elseif(p STREQUAL "huge" OR p STREQUAL "far-lines")
     # Without OSMesa nothing can check these two: CTest lists them as
@@ -474,7 +515,7 @@ foreach(p ${LIGHTLAB_ABSURD_SAME})
   # Mesa 22.3). The reference follows OSMesa; those two are osmesa-only.
   if(NOT p STREQUAL "huge" AND NOT p STREQUAL "far-lines")
     add_test(NAME conformance.absurd-${p}.egl-llvmpipe
-             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} egl)
+             COMMAND $<TARGET_FILE:test_conformance> same-output absurd-${p} egl-llvmpipe)
     set_tests_properties(conformance.absurd-${p}.egl-llvmpipe PROPERTIES LABELS conformance)
   endif()
 endforeach()
