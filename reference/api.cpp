@@ -62,7 +62,7 @@ Light *light_for(Context &c, GLenum light) {
         set_error(c, GL_INVALID_ENUM);
         return nullptr;
     }
-    return &c.lights[light - GL_LIGHT0];
+    return &c.lighting.lights[light - GL_LIGHT0];
 }
 
 void make_current(Context *ctx) { g_current_context = ctx; }

@@ -22,7 +22,7 @@ namespace ll::ref {
 void APIENTRY ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    c.clear_color = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
+    c.color_buffer.clear_value = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
                      std::clamp(a, 0.0f, 1.0f)};
 }
 
@@ -40,7 +40,7 @@ void APIENTRY Clear(GLbitfield mask) {
 
 void APIENTRY ClearDepth(GLclampd d) {
     Context &c = current();
-    if (outside_begin_end(c)) c.clear_depth = std::clamp(d, 0.0, 1.0);
+    if (outside_begin_end(c)) c.depth_buffer.clear_value = std::clamp(d, 0.0, 1.0);
 }
 
 namespace {
@@ -63,15 +63,15 @@ void APIENTRY BlendFunc(GLenum s, GLenum d) {
     Context &c = current();
     if (!outside_begin_end_unflushed(c)) return;
     if (!valid_blend_factor(s, true) || !valid_blend_factor(d, true)) return set_error(c, GL_INVALID_ENUM);
-    set_flushing(c, c.blend_src, s);
-    set_flushing(c, c.blend_dst, d);
+    set_flushing(c, c.color_buffer.blend_src, s);
+    set_flushing(c, c.color_buffer.blend_dst, d);
 }
 
 void APIENTRY DepthFunc(GLenum f) {
     Context &c = current();
     if (!outside_begin_end_unflushed(c)) return;
     if (f < GL_NEVER || f > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
-    set_flushing(c, c.depth_func, f);
+    set_flushing(c, c.depth_buffer.func, f);
 }
 
 // §4.1.2: the scissor rectangle; a negative size is GL_INVALID_VALUE.
@@ -79,10 +79,10 @@ void APIENTRY Scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (w < 0 || h < 0) return set_error(c, GL_INVALID_VALUE);
-    c.scissor[0] = x;
-    c.scissor[1] = y;
-    c.scissor[2] = w;
-    c.scissor[3] = h;
+    c.scissor.box[0] = x;
+    c.scissor.box[1] = y;
+    c.scissor.box[2] = w;
+    c.scissor.box[3] = h;
 }
 
 // §4.1.4: the alpha test's function and its reference value, clamped to [0, 1].
@@ -90,8 +90,8 @@ void APIENTRY AlphaFunc(GLenum func, GLclampf ref) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (func < GL_NEVER || func > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
-    c.alpha_func = func;
-    c.alpha_ref = std::min(1.0f, std::max(0.0f, ref));
+    c.color_buffer.alpha_func = func;
+    c.color_buffer.alpha_ref = std::min(1.0f, std::max(0.0f, ref));
 }
 
 // §3.10 fog: the mode, density, start, end and colour (clamped to [0, 1]).
@@ -102,18 +102,18 @@ void APIENTRY Fogfv(GLenum pname, const GLfloat *p) {
     case GL_FOG_MODE: {
         const GLenum mode = static_cast<GLenum>(static_cast<GLint>(p[0]));
         if (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2) return set_error(c, GL_INVALID_ENUM);
-        c.fog_mode = mode;
+        c.fog.mode = mode;
         break;
     }
     case GL_FOG_DENSITY:
         if (p[0] < 0.0f) return set_error(c, GL_INVALID_VALUE);
-        c.fog_density = p[0];
+        c.fog.density = p[0];
         break;
-    case GL_FOG_START: c.fog_start = p[0]; break;
-    case GL_FOG_END: c.fog_end = p[0]; break;
+    case GL_FOG_START: c.fog.start = p[0]; break;
+    case GL_FOG_END: c.fog.end = p[0]; break;
     case GL_FOG_INDEX: break;  // colour-index mode only
     case GL_FOG_COLOR:
-        for (int k = 0; k < 4; k++) c.fog_color[k] = std::min(1.0f, std::max(0.0f, p[k]));
+        for (int k = 0; k < 4; k++) c.fog.color[k] = std::min(1.0f, std::max(0.0f, p[k]));
         break;
     default: set_error(c, GL_INVALID_ENUM);
     }
@@ -153,9 +153,9 @@ void APIENTRY StencilFunc(GLenum func, GLint ref, GLuint mask) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (func < GL_NEVER || func > GL_ALWAYS) return set_error(c, GL_INVALID_ENUM);
-    c.stencil_func = func;
-    c.stencil_ref = ref;
-    c.stencil_value_mask = mask;
+    c.stencil_buffer.func = func;
+    c.stencil_buffer.ref = ref;
+    c.stencil_buffer.value_mask = mask;
 }
 
 void APIENTRY StencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
@@ -166,33 +166,33 @@ void APIENTRY StencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
                op == GL_INVERT || op == GL_INCR_WRAP || op == GL_DECR_WRAP;
     };
     if (!valid(fail) || !valid(zfail) || !valid(zpass)) return set_error(c, GL_INVALID_ENUM);
-    c.stencil_fail = fail;
-    c.stencil_zfail = zfail;
-    c.stencil_zpass = zpass;
+    c.stencil_buffer.fail = fail;
+    c.stencil_buffer.zfail = zfail;
+    c.stencil_buffer.zpass = zpass;
 }
 
 void APIENTRY StencilMask(GLuint mask) {
     Context &c = current();
-    if (outside_begin_end(c)) c.stencil_writemask = mask;
+    if (outside_begin_end(c)) c.stencil_buffer.writemask = mask;
 }
 
 void APIENTRY ClearStencil(GLint s) {
     Context &c = current();
-    if (outside_begin_end(c)) c.clear_stencil = s;
+    if (outside_begin_end(c)) c.stencil_buffer.clear_value = s;
 }
 
 void APIENTRY DepthMask(GLboolean flag) {
     Context &c = current();
-    if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_writemask, flag != GL_FALSE);
+    if (outside_begin_end_unflushed(c)) set_flushing(c, c.depth_buffer.writemask, flag != GL_FALSE);
 }
 
 void APIENTRY ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    c.color_writemask[0] = r;
-    c.color_writemask[1] = g;
-    c.color_writemask[2] = b;
-    c.color_writemask[3] = a;
+    c.color_buffer.writemask[0] = r;
+    c.color_buffer.writemask[1] = g;
+    c.color_buffer.writemask[2] = b;
+    c.color_buffer.writemask[3] = a;
 }
 
 }  // namespace ll::ref

@@ -127,13 +127,13 @@ void APIENTRY LightModelfv(GLenum pname, const GLfloat *p) {
     Context &c = current();
     if (!outside_begin_end(c) || !p) return;
     switch (pname) {
-    case GL_LIGHT_MODEL_AMBIENT: c.light_model_ambient = {p[0], p[1], p[2], p[3]}; break;
-    case GL_LIGHT_MODEL_LOCAL_VIEWER: c.light_model_local_viewer = p[0] != 0; break;
-    case GL_LIGHT_MODEL_TWO_SIDE: c.light_model_two_side = p[0] != 0; break;
+    case GL_LIGHT_MODEL_AMBIENT: c.lighting.light_model_ambient = {p[0], p[1], p[2], p[3]}; break;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: c.lighting.light_model_local_viewer = p[0] != 0; break;
+    case GL_LIGHT_MODEL_TWO_SIDE: c.lighting.light_model_two_side = p[0] != 0; break;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
         const GLenum v = static_cast<GLenum>(p[0]);
         if (v != GL_SINGLE_COLOR && v != GL_SEPARATE_SPECULAR_COLOR) return set_error(c, GL_INVALID_ENUM);
-        c.light_model_color_control = v;
+        c.lighting.light_model_color_control = v;
         break;
     }
     default: set_error(c, GL_INVALID_ENUM);
@@ -169,8 +169,8 @@ namespace {
 
 // Does GL_COLOR_MATERIAL make face f's property `prop` follow the current colour?
 bool tracked(const Context &c, int f, GLenum prop) {
-    if (!c.color_material) return false;
-    const GLenum face = c.color_material_face, mode = c.color_material_mode;
+    if (!c.lighting.color_material) return false;
+    const GLenum face = c.lighting.color_material_face, mode = c.lighting.color_material_mode;
     if (!(face == GL_FRONT_AND_BACK || (face == GL_FRONT && f == 0) || (face == GL_BACK && f == 1))) return false;
     return mode == prop || (mode == GL_AMBIENT_AND_DIFFUSE && (prop == GL_AMBIENT || prop == GL_DIFFUSE));
 }
@@ -194,7 +194,7 @@ bool same_material(const Material &a, const Material &b) {
 // glEnable(GL_COLOR_MATERIAL) and glColor all took effect at once): where the
 // re-application changes it, the quirk made a difference, and it is noted.
 void note_if_changed(const Context &c, const Material (&before)[2]) {
-    if (!same_material(c.material[0], before[0]) || !same_material(c.material[1], before[1]))
+    if (!same_material(c.lighting.material[0], before[0]) || !same_material(c.lighting.material[1], before[1]))
         quirk_applied(QuirkId::MaterialAtNextDraw);
 }
 
@@ -208,9 +208,9 @@ void note_if_changed(const Context &c, const Material (&before)[2]) {
 // lightlab-fuzz --errors and tests/conformance/state-queries.c).
 void apply_pending(Context &c, bool color_first) {
     if (c.pending_material.empty() && !c.color_since_draw) return;
-    const Material before[2] = {c.material[0], c.material[1]};
+    const Material before[2] = {c.lighting.material[0], c.lighting.material[1]};
     if (color_first && c.color_since_draw) track_color_material(c);
-    for (const auto &p : c.pending_material) set_material(c.material[p.face], p.pname, p.value);
+    for (const auto &p : c.pending_material) set_material(c.lighting.material[p.face], p.pname, p.value);
     if (!color_first && c.color_since_draw) track_color_material(c);
     c.pending_material.clear();
     c.color_since_draw = false;
@@ -234,23 +234,23 @@ void flush_current(Context &c) {
 Material queried_material(Context &c, int face) {
     if (quirk(QuirkId::MaterialAtNextDraw)) {
         apply_pending(c, false);  // Mesa 22.3: the query applies it, as a draw does
-        return c.material[face];
+        return c.lighting.material[face];
     }
     if (!quirk(QuirkId::MaterialQueryPending) || (c.pending_material.empty() && !c.color_since_draw))
-        return c.material[face];
+        return c.lighting.material[face];
     // Quirk material-query-pending: the answer as if the pending glMaterial
     // were applied again (and a colour since the last draw over it), the
     // state itself left as GL made it.
-    Material m[2] = {c.material[0], c.material[1]};
+    Material m[2] = {c.lighting.material[0], c.lighting.material[1]};
     for (const auto &p : c.pending_material) set_material(m[p.face], p.pname, p.value);
     if (c.color_since_draw) {
-        const Material kept[2] = {c.material[0], c.material[1]};
-        c.material[0] = m[0], c.material[1] = m[1];
+        const Material kept[2] = {c.lighting.material[0], c.lighting.material[1]};
+        c.lighting.material[0] = m[0], c.lighting.material[1] = m[1];
         track_color_material(c);
-        m[0] = c.material[0], m[1] = c.material[1];
-        c.material[0] = kept[0], c.material[1] = kept[1];
+        m[0] = c.lighting.material[0], m[1] = c.lighting.material[1];
+        c.lighting.material[0] = kept[0], c.lighting.material[1] = kept[1];
     }
-    if (!same_material(m[face], c.material[face])) quirk_applied(QuirkId::MaterialQueryPending);
+    if (!same_material(m[face], c.lighting.material[face])) quirk_applied(QuirkId::MaterialQueryPending);
     return m[face];
 }
 
@@ -278,7 +278,7 @@ void APIENTRY Materialfv(GLenum face, GLenum pname, const GLfloat *p) {
             // colour; a glMaterial of it outside glBegin/glEnd changes
             // nothing (Mesa's material.c drops it the same way).
             if (!c.in_begin_end && tracked(c, f, prop)) continue;
-            set_material(c.material[f], prop, v);
+            set_material(c.lighting.material[f], prop, v);
             // Quirk material-at-next-draw (§2.14.3 applies glMaterial at
             // once): Mesa 22.3's vbo keeps it as a current attribute and
             // applies it again at the next draw, so that it wins over a
@@ -316,8 +316,8 @@ void APIENTRY ColorMaterial(GLenum face, GLenum mode) {
     if (mode != GL_EMISSION && mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR &&
         mode != GL_AMBIENT_AND_DIFFUSE)
         return set_error(c, GL_INVALID_ENUM);
-    c.color_material_face = face;
-    c.color_material_mode = mode;
+    c.lighting.color_material_face = face;
+    c.lighting.color_material_mode = mode;
     track_color_material(c);
 }
 
@@ -325,7 +325,7 @@ void APIENTRY ShadeModel(GLenum mode) {
     Context &c = current();
     if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_FLAT && mode != GL_SMOOTH) return set_error(c, GL_INVALID_ENUM);
-    set_flushing(c, c.shade_model, mode);
+    set_flushing(c, c.lighting.shade_model, mode);
 }
 
 }  // namespace ll::ref

@@ -28,14 +28,14 @@ void APIENTRY CullFace(GLenum mode) {
     Context &c = current();
     if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) return set_error(c, GL_INVALID_ENUM);
-    set_flushing(c, c.cull_face_mode, mode);
+    set_flushing(c, c.polygon.cull_face_mode, mode);
 }
 
 void APIENTRY FrontFace(GLenum mode) {
     Context &c = current();
     if (!outside_begin_end_unflushed(c)) return;
     if (mode != GL_CW && mode != GL_CCW) return set_error(c, GL_INVALID_ENUM);
-    set_flushing(c, c.front_face, mode);
+    set_flushing(c, c.polygon.front_face, mode);
 }
 
 void APIENTRY PolygonMode(GLenum face, GLenum mode) {
@@ -44,30 +44,30 @@ void APIENTRY PolygonMode(GLenum face, GLenum mode) {
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL))
         return set_error(c, GL_INVALID_ENUM);
-    if (face != GL_BACK) c.polygon_mode[0] = mode;
-    if (face != GL_FRONT) c.polygon_mode[1] = mode;
+    if (face != GL_BACK) c.polygon.mode[0] = mode;
+    if (face != GL_FRONT) c.polygon.mode[1] = mode;
 }
 
 // §3.5.5: the offset's factor and units (GL_POLYGON_OFFSET_FILL turns it on).
 void APIENTRY PolygonOffset(GLfloat factor, GLfloat units) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    c.polygon_offset_factor = factor;
-    c.polygon_offset_units = units;
+    c.polygon.offset_factor = factor;
+    c.polygon.offset_units = units;
 }
 
 void APIENTRY LineWidth(GLfloat w) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (w <= 0) return set_error(c, GL_INVALID_VALUE);
-    c.line_width = w;
+    c.line.width = w;
 }
 
 void APIENTRY PointSize(GLfloat s) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
     if (s <= 0) return set_error(c, GL_INVALID_VALUE);
-    c.point_size = s;
+    c.point.size = s;
 }
 
 // ---------------------------------------------------------------- raster position
@@ -84,16 +84,16 @@ void raster_pos(float x, float y, float z, float w) {
     apply_pending_material(c);
     VertexInput in;
     in.position = {x, y, z, w};
-    std::memcpy(in.normal, c.current_normal, sizeof in.normal);
-    in.color = c.current_color;
+    std::memcpy(in.normal, c.current.normal, sizeof in.normal);
+    in.color = c.current.color;
     const ProcessedVertex v = process_vertex(c, in);
     const UserClipPlanes planes(derive(c).user_planes);
-    c.raster_valid = point_inside(v);
-    if (!c.raster_valid) return;
+    c.current.raster_valid = point_inside(v);
+    if (!c.current.raster_valid) return;
     const WindowVertex wv = to_window(c, v);
-    c.raster_pos = {wv.x, static_cast<float>(c.height) - wv.y, wv.z, v.clip[3]};
-    c.raster_color = v.front;
-    c.raster_distance = v.fog_coord;
+    c.current.raster_pos = {wv.x, static_cast<float>(c.height) - wv.y, wv.z, v.clip[3]};
+    c.current.raster_color = v.front;
+    c.current.raster_distance = v.fog_coord;
 }
 
 // GL 1.4 glWindowPos: the raster position in window coordinates as given,
@@ -102,12 +102,12 @@ void raster_pos(float x, float y, float z, float w) {
 void window_pos(float x, float y, float z) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    const float n = static_cast<float>(c.depth_range[0]), f = static_cast<float>(c.depth_range[1]);
+    const float n = static_cast<float>(c.viewport.depth_range[0]), f = static_cast<float>(c.viewport.depth_range[1]);
     const float zc = std::min(1.0f, std::max(0.0f, z));
-    c.raster_pos = {x, y, n + zc * (f - n), 1.0f};
-    c.raster_valid = true;
-    c.raster_distance = 0.0f;
-    for (int k = 0; k < 4; k++) c.raster_color[k] = std::min(1.0f, std::max(0.0f, c.current_color[k]));
+    c.current.raster_pos = {x, y, n + zc * (f - n), 1.0f};
+    c.current.raster_valid = true;
+    c.current.raster_distance = 0.0f;
+    for (int k = 0; k < 4; k++) c.current.raster_color[k] = std::min(1.0f, std::max(0.0f, c.current.color[k]));
 }
 
 template <class T> float f(T v) { return static_cast<float>(v); }
@@ -156,10 +156,10 @@ struct BitmapLayout {
 };
 
 BitmapLayout unpack_layout(const Context &c, GLsizei w) {
-    const long long row_pixels = c.unpack_row_length > 0 ? c.unpack_row_length : w;
-    const long long align = c.unpack_alignment;
-    return {((row_pixels + 7) / 8 + align - 1) / align * align, c.unpack_skip_rows, c.unpack_skip_pixels,
-            c.unpack_lsb_first};
+    const long long row_pixels = c.pixel_store.unpack_row_length > 0 ? c.pixel_store.unpack_row_length : w;
+    const long long align = c.pixel_store.unpack_alignment;
+    return {((row_pixels + 7) / 8 + align - 1) / align * align, c.pixel_store.unpack_skip_rows, c.pixel_store.unpack_skip_pixels,
+            c.pixel_store.unpack_lsb_first};
 }
 
 // The bits of a w x h bitmap at (x0, y0), GL's window coordinates, as
@@ -174,10 +174,10 @@ void bitmap_fragments(Context &c, long long x0, long long y0, long long w, long 
     // §3.10: fogged from the raster distance; Mesa fogs at distance 0 (quirk
     // bitmap-fog-at-eye; the cache keeps no distance, as Mesa's needs none).
     Vec4 fogged = color;
-    if (c.fog) {
+    if (c.fog.enabled) {
         const Fog fog = fog_of(c);
-        fogged = fog.apply(color, quirk(QuirkId::BitmapFogAtEye) ? 0.0f : c.raster_distance);
-        if (quirk(QuirkId::BitmapFogAtEye) && fog.factor(0.0f) != fog.factor(c.raster_distance))
+        fogged = fog.apply(color, quirk(QuirkId::BitmapFogAtEye) ? 0.0f : c.current.raster_distance);
+        if (quirk(QuirkId::BitmapFogAtEye) && fog.factor(0.0f) != fog.factor(c.current.raster_distance))
             quirk_applied(QuirkId::BitmapFogAtEye);
     }
     for (long long j = 0; j < h; j++) {
@@ -203,10 +203,10 @@ bool accumulate(Context &c, long long x0, long long y0, long long w, long long h
                 const BitmapLayout &layout) {
     if (w > kCacheWidth || h > kCacheHeight) return false;
     Context::BitmapCache &cache = c.bitmap_cache;
-    const float z = c.raster_pos[2];
+    const float z = c.current.raster_pos[2];
     if (!cache.empty) {
         const long long px = x0 - cache.x, py = y0 - cache.y;
-        if (px < 0 || px + w > kCacheWidth || py < 0 || py + h > kCacheHeight || cache.color != c.raster_color ||
+        if (px < 0 || px + w > kCacheWidth || py < 0 || py + h > kCacheHeight || cache.color != c.current.raster_color ||
             std::fabs(z - cache.z) > 1e-6f)
             flush_bitmap_cache(c);
     }
@@ -216,7 +216,7 @@ bool accumulate(Context &c, long long x0, long long y0, long long w, long long h
         cache.x = x0;
         cache.y = y0 - py;
         cache.z = z;
-        cache.color = c.raster_color;
+        cache.color = c.current.raster_color;
         cache.bits.assign(static_cast<size_t>(kCacheWidth * kCacheHeight), 0);
     }
     const long long px = x0 - cache.x, py = y0 - cache.y;
@@ -228,69 +228,43 @@ bool accumulate(Context &c, long long x0, long long y0, long long w, long long h
 
 void draw_bitmap(Context &c, GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xmove, GLfloat ymove,
                  const GLubyte *bits, const BitmapLayout &layout) {
-    if (!c.raster_valid) return;
+    if (!c.current.raster_valid) return;
     if (bits && w > 0 && h > 0) {
         validate_fragment_state(c);  // st_Bitmap validates first, then collects or flushes
         const float epsilon = 0.0001f;
-        const double fx = std::floor(c.raster_pos[0] + epsilon - xo), fy = std::floor(c.raster_pos[1] + epsilon - yo);
+        const double fx = std::floor(c.current.raster_pos[0] + epsilon - xo), fy = std::floor(c.current.raster_pos[1] + epsilon - yo);
         // A position beyond any framebuffer (or not a number) draws nothing;
         // the raster position still moves.
         if (std::fabs(fx) < 1e9 && std::fabs(fy) < 1e9) {
             const long long x0 = static_cast<long long>(fx), y0 = static_cast<long long>(fy);
             if (!quirk(QuirkId::BitmapCache) || !accumulate(c, x0, y0, w, h, bits, layout)) {
                 flush_bitmap_cache(c);
-                bitmap_fragments(c, x0, y0, w, h, c.raster_pos[2], c.raster_color,
+                bitmap_fragments(c, x0, y0, w, h, c.current.raster_pos[2], c.current.raster_color,
                                  [&](long long i, long long j) { return layout.bit(bits, i, j); });
             }
         }
     }
-    c.raster_pos[0] += xmove;
-    c.raster_pos[1] += ymove;
+    c.current.raster_pos[0] += xmove;
+    c.current.raster_pos[1] += ymove;
 }
 
 }  // namespace
 
 namespace {
 
-// Swaps the context's per-fragment state with `s`.
-void swap_fragment_state(Context &c, Context::FragmentState &s) {
-    std::swap(c.depth_test, s.depth_test);
-    std::swap(c.depth_writemask, s.depth_writemask);
-    std::swap(c.depth_func, s.depth_func);
-    std::swap(c.blend, s.blend);
-    std::swap(c.blend_src, s.blend_src);
-    std::swap(c.blend_dst, s.blend_dst);
-    std::swap(c.scissor_test, s.scissor_test);
-    std::swap(c.alpha_test, s.alpha_test);
-    std::swap(c.alpha_func, s.alpha_func);
-    std::swap(c.alpha_ref, s.alpha_ref);
-    std::swap(c.stencil_test, s.stencil_test);
-    std::swap(c.stencil_func, s.stencil_func);
-    std::swap(c.stencil_fail, s.stencil_fail);
-    std::swap(c.stencil_zfail, s.stencil_zfail);
-    std::swap(c.stencil_zpass, s.stencil_zpass);
-    std::swap(c.stencil_ref, s.stencil_ref);
-    std::swap(c.stencil_value_mask, s.stencil_value_mask);
-    std::swap(c.stencil_writemask, s.stencil_writemask);
+// Swaps the context's per-fragment groups with `s`.
+void swap_fragment_state(Context &c, Context::Validated &s) {
+    std::swap(c.color_buffer, s.color_buffer);
+    std::swap(c.depth_buffer, s.depth_buffer);
+    std::swap(c.stencil_buffer, s.stencil_buffer);
+    std::swap(c.scissor, s.scissor);
     std::swap(c.fog, s.fog);
-    std::swap(c.fog_mode, s.fog_mode);
-    std::swap(c.fog_density, s.fog_density);
-    std::swap(c.fog_start, s.fog_start);
-    std::swap(c.fog_end, s.fog_end);
-    std::swap(c.fog_color, s.fog_color);
-    for (int k = 0; k < 4; k++) {
-        std::swap(c.color_writemask[k], s.color_writemask[k]);
-        std::swap(c.scissor[k], s.scissor[k]);
-    }
 }
 
 }  // namespace
 
 void validate_fragment_state(Context &c) {
-    Context::FragmentState now;
-    swap_fragment_state(c, now);  // `now` takes the context's state...
-    c.validated = now;
-    swap_fragment_state(c, now);  // ...and gives it back
+    c.validated = {c.color_buffer, c.depth_buffer, c.stencil_buffer, c.scissor, c.fog};
 }
 
 // Mesa flushes the cache before it validates the state of the call that
@@ -301,7 +275,7 @@ void validate_fragment_state(Context &c) {
 void flush_bitmap_cache(Context &c) {
     Context::BitmapCache &cache = c.bitmap_cache;
     if (cache.empty) return;
-    Context::FragmentState then = c.validated;
+    Context::Validated then = c.validated;
     swap_fragment_state(c, then);
     bitmap_fragments(c, cache.x, cache.y, kCacheWidth, kCacheHeight, cache.z, cache.color,
                      [&](long long i, long long j) { return cache.bits[static_cast<size_t>(j * kCacheWidth + i)] != 0; });

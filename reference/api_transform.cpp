@@ -49,7 +49,7 @@ void APIENTRY MatrixMode(GLenum mode) {
         set_error(c, GL_INVALID_ENUM);
         return;
     }
-    c.matrix_mode = mode;
+    c.transform.matrix_mode = mode;
 }
 
 void APIENTRY LoadIdentity() {
@@ -168,7 +168,7 @@ void APIENTRY ClipPlane(GLenum plane, const GLdouble *equation) {
     const Vec4 p{static_cast<float>(equation[0]), static_cast<float>(equation[1]), static_cast<float>(equation[2]),
                  static_cast<float>(equation[3])};
     const Mat4 &mv = c.modelview.stack.back();
-    c.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, mesa_inverse(mv, analyse(mv)));
+    c.transform.clip_plane[plane - GL_CLIP_PLANE0] = row_times(p, mesa_inverse(mv, analyse(mv)));
 }
 
 void APIENTRY GetClipPlane(GLenum plane, GLdouble *equation) {
@@ -176,7 +176,7 @@ void APIENTRY GetClipPlane(GLenum plane, GLdouble *equation) {
     if (!outside_begin_end(c)) return;
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return set_error(c, GL_INVALID_ENUM);
     if (!equation) return;
-    for (int k = 0; k < 4; k++) equation[k] = c.clip_plane[plane - GL_CLIP_PLANE0][k];
+    for (int k = 0; k < 4; k++) equation[k] = c.transform.clip_plane[plane - GL_CLIP_PLANE0][k];
 }
 
 // ---------------------------------------------------------------- viewport
@@ -190,17 +190,17 @@ void APIENTRY Viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     // Mesa clamps the origin to its viewport bounds, [-32768, 32767]
     // (viewport.c clamp_viewport, GL_VIEWPORT_BOUNDS_RANGE), and the size to
     // GL_MAX_VIEWPORT_DIMS; glGetIntegerv(GL_VIEWPORT) reads the clamped values.
-    c.viewport[0] = std::clamp(x, -32768, 32767);
-    c.viewport[1] = std::clamp(y, -32768, 32767);
-    c.viewport[2] = std::min(w, 16384);
-    c.viewport[3] = std::min(h, 16384);
+    c.viewport.rect[0] = std::clamp(x, -32768, 32767);
+    c.viewport.rect[1] = std::clamp(y, -32768, 32767);
+    c.viewport.rect[2] = std::min(w, 16384);
+    c.viewport.rect[3] = std::min(h, 16384);
 }
 
 void APIENTRY DepthRange(GLclampd n, GLclampd f) {
     Context &c = current();
     if (!outside_begin_end(c)) return;
-    c.depth_range[0] = std::clamp(n, 0.0, 1.0);
-    c.depth_range[1] = std::clamp(f, 0.0, 1.0);
+    c.viewport.depth_range[0] = std::clamp(n, 0.0, 1.0);
+    c.viewport.depth_range[1] = std::clamp(f, 0.0, 1.0);
 }
 
 }  // namespace ll::ref

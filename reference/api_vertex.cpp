@@ -23,9 +23,9 @@ namespace ll::ref {
 void APIENTRY Normal3f(GLfloat x, GLfloat y, GLfloat z) {
     Context &c = current();
     if (c.in_begin_end) attribute_in_begin_end(c, kFormatNormal);
-    c.current_normal[0] = x;
-    c.current_normal[1] = y;
-    c.current_normal[2] = z;
+    c.current.normal[0] = x;
+    c.current.normal[1] = y;
+    c.current.normal[2] = z;
 }
 
 void APIENTRY Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
@@ -167,7 +167,7 @@ namespace {
 void texcoord(float s, float t, float r, float q) {
     Context &c = current();
     if (c.in_begin_end) attribute_in_begin_end(c, kFormatTexCoord);
-    c.current_texcoord = {s, t, r, q};
+    c.current.texcoord = {s, t, r, q};
 }
 
 // §2.10: glRect(x1, y1, x2, y2) is exactly glBegin(GL_POLYGON); glVertex2(x1,
@@ -176,7 +176,7 @@ void texcoord(float s, float t, float r, float q) {
 // lightlab-fuzz: a flat-shaded rect takes its last corner's colour).
 GLenum rect_mode() {
     if (!quirk(QuirkId::RectAsQuads)) return GL_POLYGON;
-    if (current().shade_model == GL_FLAT && current().lighting) quirk_applied(QuirkId::RectAsQuads);
+    if (current().lighting.shade_model == GL_FLAT && current().lighting.enabled) quirk_applied(QuirkId::RectAsQuads);
     return GL_QUADS;
 }
 
@@ -232,7 +232,7 @@ void APIENTRY VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoi
     if (!outside_begin_end(c)) return;
     if (size < 2 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, false) || type == GL_BYTE) return set_error(c, GL_INVALID_ENUM);
-    c.vertex_array = {c.vertex_array.enabled, size, type, stride, ptr};
+    c.array.vertex = {c.array.vertex.enabled, size, type, stride, ptr};
 }
 
 void APIENTRY NormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr) {
@@ -240,7 +240,7 @@ void APIENTRY NormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr) {
     if (!outside_begin_end(c)) return;
     if (stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, false)) return set_error(c, GL_INVALID_ENUM);
-    c.normal_array = {c.normal_array.enabled, 3, type, stride, ptr};
+    c.array.normal = {c.array.normal.enabled, 3, type, stride, ptr};
 }
 
 void APIENTRY ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
@@ -249,7 +249,7 @@ void APIENTRY ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid
     if (size < 3 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, true) && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
         return set_error(c, GL_INVALID_ENUM);
-    c.color_array = {c.color_array.enabled, size, type, stride, ptr};
+    c.array.color = {c.array.color.enabled, size, type, stride, ptr};
 }
 
 void APIENTRY TexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr) {
@@ -257,17 +257,17 @@ void APIENTRY TexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLv
     if (!outside_begin_end(c)) return;
     if (size < 1 || size > 4 || stride < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_type(type, false) || type == GL_BYTE) return set_error(c, GL_INVALID_ENUM);
-    c.texcoord_array = {c.texcoord_array.enabled, size, type, stride, ptr};
+    c.array.texcoord = {c.array.texcoord.enabled, size, type, stride, ptr};
 }
 
 namespace {
 
 ClientArray *client_array(Context &c, GLenum array) {
     switch (array) {
-    case GL_VERTEX_ARRAY: return &c.vertex_array;
-    case GL_NORMAL_ARRAY: return &c.normal_array;
-    case GL_COLOR_ARRAY: return &c.color_array;
-    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord_array;
+    case GL_VERTEX_ARRAY: return &c.array.vertex;
+    case GL_NORMAL_ARRAY: return &c.array.normal;
+    case GL_COLOR_ARRAY: return &c.array.color;
+    case GL_TEXTURE_COORD_ARRAY: return &c.array.texcoord;
     case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
         unsupported("glEnableClientState(" + enum_name(array) + ")");
     default: return nullptr;
@@ -299,7 +299,7 @@ void APIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
     // With no vertex array no vertex is specified (§2.8): nothing to draw,
     // and nothing to allocate for a count of 10^9.
     apply_pending_material(c);
-    if (!c.vertex_array.enabled) return;
+    if (!c.array.vertex.enabled) return;
     // first + i wraps at 2^32 as Mesa's 32-bit index does (draw_llvm.c),
     // never as signed overflow.
     std::vector<GLint> idx(count);
@@ -317,7 +317,7 @@ void APIENTRY DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
         return set_error(c, GL_INVALID_ENUM);
     apply_pending_material(c);
-    if (!indices || !c.vertex_array.enabled) return;
+    if (!indices || !c.array.vertex.enabled) return;
     draw_indices(c, mode, element_indices(count, type, indices));
 }
 

@@ -121,6 +121,173 @@ struct Derived {
     std::vector<Vec4> user_planes;
 };
 
+// ---- the state glPushAttrib and glPushClientAttrib save, one struct a
+// group (GL 2.1 §6.1.14; the Attribute column of §6.2's state tables says
+// which group a variable is in), as Mesa's gl_context keeps it (mtypes.h:
+// ctx->Current, ctx->Light, ctx->Polygon, ...). Only the groups, and the
+// variables, the reference has. An enable is kept in its group; GL_ENABLE_BIT
+// saves the enables of every group (attrib.cpp EnableAttrib).
+
+// GL_CURRENT_BIT: §6.2, table "Current Values and Associated Data" (§2.7,
+// §2.13; Mesa's gl_current_attrib).
+struct CurrentAttrib {
+    Vec4 color{1, 1, 1, 1};           // GL_CURRENT_COLOR
+    float normal[3] = {0, 0, 1};      // GL_CURRENT_NORMAL
+    // GL_CURRENT_TEXTURE_COORDS: kept and read back; the reference does not
+    // texture (glEnable(GL_TEXTURE_2D) stops it), so they change no pixel.
+    Vec4 texcoord{0, 0, 0, 1};
+    // The current raster position (§2.13): window coordinates (y up, as GL
+    // counts), validity, the colour glBitmap draws with.
+    Vec4 raster_pos{0, 0, 0, 1};      // GL_CURRENT_RASTER_POSITION
+    bool raster_valid = true;         // GL_CURRENT_RASTER_POSITION_VALID
+    Vec4 raster_color{1, 1, 1, 1};    // GL_CURRENT_RASTER_COLOR
+    float raster_distance = 0;        // GL_CURRENT_RASTER_DISTANCE: |z_e|, 0 after glWindowPos
+};
+
+// GL_TRANSFORM_BIT: §6.2, table "Transformation state" (§2.11, §2.12; Mesa's
+// gl_transform_attrib). The matrix stacks are in no group.
+struct TransformAttrib {
+    GLenum matrix_mode = GL_MODELVIEW;  // GL_MATRIX_MODE
+    bool normalize = false;             // GL_NORMALIZE (enable)
+    bool rescale_normal = false;        // GL_RESCALE_NORMAL (enable)
+    // §2.12: the user clip planes, in eye coordinates (glClipPlane
+    // transforms them by the inverse of the modelview matrix then).
+    bool clip_plane_enabled[kMaxClipPlanes] = {};  // GL_CLIP_PLANEi (enable)
+    Vec4 clip_plane[kMaxClipPlanes] = {};          // GL_CLIP_PLANEi
+};
+
+// GL_VIEWPORT_BIT: §6.2, table "Transformation state" (§2.11.1; Mesa's
+// gl_viewport_attrib).
+struct ViewportAttrib {
+    GLint rect[4] = {0, 0, 0, 0};       // GL_VIEWPORT: x, y, width, height (the window's size at first)
+    double depth_range[2] = {0.0, 1.0};  // GL_DEPTH_RANGE: n, f
+};
+
+// GL_LIGHTING_BIT: §6.2, tables "Lighting" and "Coloring" (GL_SHADE_MODEL)
+// (§2.14; Mesa's gl_light_attrib).
+struct LightingAttrib {
+    bool enabled = false;        // GL_LIGHTING (enable)
+    Light lights[kMaxLights];    // GL_LIGHTi: every parameter, and the enable
+    Material material[2];        // [0] front, [1] back
+    Vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1};       // a_cs
+    bool light_model_local_viewer = false;               // v_bs
+    bool light_model_two_side = false;                   // t_bs
+    GLenum light_model_color_control = GL_SINGLE_COLOR;  // c_es
+    bool color_material = false;                         // GL_COLOR_MATERIAL (enable)
+    GLenum color_material_face = GL_FRONT_AND_BACK;
+    GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;  // GL_COLOR_MATERIAL_PARAMETER
+    GLenum shade_model = GL_SMOOTH;
+};
+
+// GL_POINT_BIT: §6.2, table "Rasterization" (§3.4; Mesa's gl_point_attrib).
+struct PointAttrib {
+    float size = 1;  // GL_POINT_SIZE
+};
+
+// GL_LINE_BIT: §6.2, table "Rasterization" (§3.4; Mesa's gl_line_attrib).
+struct LineAttrib {
+    float width = 1;  // GL_LINE_WIDTH
+};
+
+// GL_POLYGON_BIT: §6.2, table "Rasterization" (§3.5; Mesa's gl_polygon_attrib).
+struct PolygonAttrib {
+    bool cull_face = false;            // GL_CULL_FACE (enable)
+    GLenum cull_face_mode = GL_BACK;
+    GLenum front_face = GL_CCW;
+    GLenum mode[2] = {GL_FILL, GL_FILL};  // GL_POLYGON_MODE: front, back
+    // §3.5.5: polygon offset for polygons drawn filled, as lines, as points
+    bool offset_fill = false, offset_line = false, offset_point = false;  // GL_POLYGON_OFFSET_FILL, ... (enables)
+    float offset_factor = 0, offset_units = 0;  // GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS
+};
+
+// GL_COLOR_BUFFER_BIT: §6.2, tables "Pixel Operations" (§4.1.4, §4.1.8,
+// §4.1.9) and "Framebuffer Control" (§4.2.2, §4.2.3) (Mesa's
+// gl_colorbuffer_attrib).
+struct ColorBufferAttrib {
+    bool alpha_test = false;         // GL_ALPHA_TEST (enable)
+    GLenum alpha_func = GL_ALWAYS;   // GL_ALPHA_TEST_FUNC
+    float alpha_ref = 0;             // GL_ALPHA_TEST_REF, clamped to [0, 1]
+    bool blend = false;              // GL_BLEND (enable)
+    GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
+    bool dither = true;              // GL_DITHER (enable): on by default; no effect on 8-bit buffers here
+    bool writemask[4] = {true, true, true, true};  // GL_COLOR_WRITEMASK
+    Vec4 clear_value{0, 0, 0, 0};    // GL_COLOR_CLEAR_VALUE
+};
+
+// GL_DEPTH_BUFFER_BIT: §6.2, tables "Pixel Operations" (§4.1.6) and
+// "Framebuffer Control" (§4.2.2, §4.2.3) (Mesa's gl_depthbuffer_attrib).
+struct DepthBufferAttrib {
+    bool test = false;         // GL_DEPTH_TEST (enable)
+    GLenum func = GL_LESS;     // GL_DEPTH_FUNC
+    bool writemask = true;     // GL_DEPTH_WRITEMASK
+    double clear_value = 1.0;  // GL_DEPTH_CLEAR_VALUE
+};
+
+// GL_STENCIL_BUFFER_BIT: §6.2, tables "Pixel Operations" (§4.1.5) and
+// "Framebuffer Control" (§4.2.2, §4.2.3) (Mesa's gl_stencil_attrib). One
+// state for both faces (glStencilFunc, glStencilOp, glStencilMask; GL 2.0's
+// separate faces are not GL 1.x).
+struct StencilBufferAttrib {
+    bool test = false;          // GL_STENCIL_TEST (enable)
+    GLenum func = GL_ALWAYS;    // GL_STENCIL_FUNC
+    GLint ref = 0;              // GL_STENCIL_REF
+    GLuint value_mask = ~0u;    // GL_STENCIL_VALUE_MASK
+    GLenum fail = GL_KEEP;      // GL_STENCIL_FAIL
+    GLenum zfail = GL_KEEP;     // GL_STENCIL_PASS_DEPTH_FAIL
+    GLenum zpass = GL_KEEP;     // GL_STENCIL_PASS_DEPTH_PASS
+    GLuint writemask = ~0u;     // GL_STENCIL_WRITEMASK
+    GLint clear_value = 0;      // GL_STENCIL_CLEAR_VALUE
+};
+
+// GL_SCISSOR_BIT: §6.2, table "Pixel Operations" (§4.1.2; Mesa's gl_scissor_attrib).
+struct ScissorAttrib {
+    bool test = false;             // GL_SCISSOR_TEST (enable)
+    GLint box[4] = {0, 0, 0, 0};   // GL_SCISSOR_BOX: x, y, width, height (the window's size at first)
+};
+
+// GL_FOG_BIT: §6.2, table "Coloring" (§3.10; Mesa's gl_fog_attrib): applied
+// to each fragment from its eye distance.
+struct FogAttrib {
+    bool enabled = false;    // GL_FOG (enable)
+    GLenum mode = GL_EXP;    // GL_FOG_MODE
+    float density = 1, start = 0, end = 1;  // GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END
+    Vec4 color{0, 0, 0, 0};  // GL_FOG_COLOR, clamped to [0, 1] when set
+};
+
+// GL_HINT_BIT: §6.2, table "Hints" (§5.6; Mesa's gl_hint_attrib): kept and
+// read back (llvmpipe's pixels do not depend on them).
+struct HintAttrib {
+    GLenum perspective_correction = GL_DONT_CARE;  // GL_PERSPECTIVE_CORRECTION_HINT
+    GLenum point_smooth = GL_DONT_CARE;            // GL_POINT_SMOOTH_HINT
+    GLenum line_smooth = GL_DONT_CARE;             // GL_LINE_SMOOTH_HINT
+    GLenum polygon_smooth = GL_DONT_CARE;          // GL_POLYGON_SMOOTH_HINT
+    GLenum fog = GL_DONT_CARE;                     // GL_FOG_HINT
+};
+
+// GL_LIST_BIT: §6.2, table "Miscellaneous" (§5.4; Mesa's gl_list_attrib).
+struct ListAttrib {
+    GLuint base = 0;  // GL_LIST_BASE (glCallLists)
+};
+
+// GL_CLIENT_PIXEL_STORE_BIT: §6.2, table "Pixels" (§4.3.2; the unpack
+// state glBitmap reads, §3.7; Mesa's gl_pixelstore_attrib).
+struct PixelStoreAttrib {
+    GLint pack_alignment = 4, unpack_alignment = 4;
+    bool unpack_lsb_first = false, unpack_swap_bytes = false;
+    GLint unpack_row_length = 0, unpack_skip_rows = 0, unpack_skip_pixels = 0;
+};
+
+// GL_CLIENT_VERTEX_ARRAY_BIT: §6.2, table "Vertex Array Data" (§2.8; Mesa's
+// gl_array_attrib).
+struct VertexArrayAttrib {
+    ClientArray vertex, normal, color;  // GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY
+    // GL_TEXTURE_COORD_ARRAY (freeglut's teapot sets one): kept and read
+    // back; the reference does not texture, and after a draw the current
+    // texture coordinates are left as they were (§2.8 leaves them
+    // undefined), so it changes no pixel.
+    ClientArray texcoord;
+};
+
 struct Context {
     // ---- framebuffer (§4): RGBA8, 24-bit depth, rows from the top down (row r is GL's y = height − 1 − r)
     int width = 0, height = 0;
@@ -135,32 +302,30 @@ struct Context {
     // ---- errors (§2.5): the first error since the last glGetError
     GLenum error = GL_NO_ERROR;
 
-    // ---- transformation state (§2.11)
-    GLenum matrix_mode = GL_MODELVIEW;
+    // ---- the attribute groups (above), in the order of §6.1.14's table
+    CurrentAttrib current;
+    TransformAttrib transform;
+    ViewportAttrib viewport;
+    LightingAttrib lighting;
+    PointAttrib point;
+    LineAttrib line;
+    PolygonAttrib polygon;
+    ColorBufferAttrib color_buffer;
+    DepthBufferAttrib depth_buffer;
+    StencilBufferAttrib stencil_buffer;
+    ScissorAttrib scissor;
+    FogAttrib fog;
+    HintAttrib hint;
+    ListAttrib list;
+    PixelStoreAttrib pixel_store;  // client state
+    VertexArrayAttrib array;       // client state
+
+    // ---- the matrix stacks (§2.11.2)
     MatrixStack modelview{{}, kModelviewStackDepth};
     MatrixStack projection{{}, kProjectionStackDepth};
     MatrixStack texture{{}, kTextureStackDepth};
-    GLint viewport[4] = {0, 0, 0, 0};
-    double depth_range[2] = {0.0, 1.0};
-    bool normalize = false;        // GL_NORMALIZE
-    bool rescale_normal = false;   // GL_RESCALE_NORMAL
-    // §2.12: the user clip planes, in eye coordinates (glClipPlane
-    // transforms them by the inverse of the modelview matrix then).
-    bool clip_plane_enabled[kMaxClipPlanes] = {};
-    Vec4 clip_plane[kMaxClipPlanes] = {};
 
-    // ---- current values (§2.7)
-    Vec4 current_color{1, 1, 1, 1};
-    float current_normal[3] = {0, 0, 1};
-    // The current texture coordinates (§2.7): kept and read back; the
-    // reference does not texture (glEnable(GL_TEXTURE_2D) stops it), so they
-    // change no pixel.
-    Vec4 current_texcoord{0, 0, 0, 1};
-
-    // ---- lighting (§2.14)
-    bool lighting = false;
-    Light lights[kMaxLights];
-    Material material[2];  // [0] front, [1] back
+    // ---- lighting (§2.14) beyond GL_LIGHTING_BIT
     // glMaterial made outside glBegin/glEnd since the last draw, applied
     // again at the next draw (Mesa's order: see Materialfv in api_lighting.cpp).
     struct PendingMaterial {
@@ -176,14 +341,6 @@ struct Context {
     // the last draw: Mesa applies it to the material after the pending
     // glMaterial values, at the draw.
     bool color_since_draw = false;
-    Vec4 light_model_ambient{0.2f, 0.2f, 0.2f, 1};  // a_cs
-    bool light_model_local_viewer = false;          // v_bs
-    bool light_model_two_side = false;              // t_bs
-    GLenum light_model_color_control = GL_SINGLE_COLOR;  // c_es
-    bool color_material = false;
-    GLenum color_material_face = GL_FRONT_AND_BACK;
-    GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
-    GLenum shade_model = GL_SMOOTH;
 
     // ---- primitives and rasterization (§2.6, §3)
     // What Mesa's vbo carries with each glBegin/glEnd vertex besides its
@@ -205,67 +362,13 @@ struct Context {
     bool in_begin_end = false;
     GLenum begin_mode = GL_POINTS;
     std::vector<ProcessedVertex> begin_vertices;
-    bool cull_face = false;
-    GLenum cull_face_mode = GL_BACK;
-    GLenum front_face = GL_CCW;
-    GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back
-    // §3.5.5: polygon offset for polygons drawn filled, as lines, as points
-    bool polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
-    float polygon_offset_factor = 0, polygon_offset_units = 0;
     // Whether Mesa's draw module offsets the triangles of its draw call now
     // (primitive.cpp draw_triangle): decided at the call's first triangle
     // when a face is unfilled, Undecided until then and for a filled draw,
     // which llvmpipe offsets itself (raster_triangle). A call is what Mesa
     // draws at once: every glBegin/glEnd since its last flush (end_draw_call).
     enum class DrawOffset { Undecided, On, Off } draw_offset = DrawOffset::Undecided;
-    float line_width = 1, point_size = 1;
 
-    // ---- vertex arrays (§2.8)
-    ClientArray vertex_array, normal_array, color_array;
-    // The texture coordinate array (freeglut's teapot sets one): kept and
-    // read back; the reference does not texture, and after a draw the
-    // current texture coordinates are left as they were (§2.8 leaves them
-    // undefined), so it changes no pixel.
-    ClientArray texcoord_array;
-
-    // ---- per-fragment operations (§4.1) and masks (§4.2.2)
-    bool depth_test = false;
-    GLenum depth_func = GL_LESS;
-    bool depth_writemask = true;
-    bool blend = false;
-    GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
-    bool color_writemask[4] = {true, true, true, true};
-    bool dither = true;  // enabled by default; no effect on 8-bit buffers here
-    bool scissor_test = false;   // §4.1.2
-    GLint scissor[4] = {0, 0, 0, 0};  // x, y, width, height: the window's size at first
-    bool alpha_test = false;     // §4.1.4
-    GLenum alpha_func = GL_ALWAYS;
-    float alpha_ref = 0;         // clamped to [0, 1]
-    // §4.1.5 the stencil test, one state for both faces (glStencilFunc,
-    // glStencilOp, glStencilMask; GL 2.0's separate faces are not GL 1.x)
-    bool stencil_test = false;
-    GLenum stencil_func = GL_ALWAYS;
-    GLint stencil_ref = 0;
-    GLuint stencil_value_mask = ~0u, stencil_writemask = ~0u;
-    GLenum stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
-    GLint clear_stencil = 0;
-
-    // ---- fog (§3.10): applied to each fragment from its eye distance
-    bool fog = false;
-    GLenum fog_mode = GL_EXP;
-    float fog_density = 1, fog_start = 0, fog_end = 1;
-    Vec4 fog_color{0, 0, 0, 0};  // clamped to [0, 1] when set
-
-    // ---- clear values (§4.2.3)
-    Vec4 clear_color{0, 0, 0, 0};
-    double clear_depth = 1.0;
-
-    // ---- the current raster position (§2.13): window coordinates (y up,
-    // as GL counts), validity, the colour glBitmap draws with
-    Vec4 raster_pos{0, 0, 0, 1};
-    bool raster_valid = true;
-    Vec4 raster_color{1, 1, 1, 1};
-    float raster_distance = 0;  // GL_CURRENT_RASTER_DISTANCE: |z_e|, 0 after glWindowPos
     // Quirk bitmap-cache (api_raster.cpp): the bitmaps Mesa has not drawn
     // yet, one bit a pixel of a 512x32 window at (x, y) (GL's window
     // coordinates), all of one colour and depth.
@@ -276,33 +379,18 @@ struct Context {
         Vec4 color{0, 0, 0, 0};
         std::vector<uint8_t> bits;
     } bitmap_cache;
-    // The per-fragment state Mesa last handed to llvmpipe (at each glBitmap
-    // and each draw): the one the cached bitmaps are drawn with.
-    struct FragmentState {
-        bool depth_test = false, depth_writemask = true, blend = false, scissor_test = false, alpha_test = false;
-        GLenum depth_func = GL_LESS, blend_src = GL_ONE, blend_dst = GL_ZERO, alpha_func = GL_ALWAYS;
-        float alpha_ref = 0;
-        bool color_writemask[4] = {true, true, true, true};
-        GLint scissor[4] = {0, 0, 0, 0};
-        bool stencil_test = false;
-        GLenum stencil_func = GL_ALWAYS, stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
-        GLint stencil_ref = 0;
-        GLuint stencil_value_mask = ~0u, stencil_writemask = ~0u;
-        bool fog = false;
-        GLenum fog_mode = GL_EXP;
-        float fog_density = 1, fog_start = 0, fog_end = 1;
-        Vec4 fog_color{0, 0, 0, 0};
+    // The per-fragment groups as Mesa last handed them to llvmpipe (at each
+    // glBitmap and each draw): the ones the cached bitmaps are drawn with.
+    struct Validated {
+        ColorBufferAttrib color_buffer;
+        DepthBufferAttrib depth_buffer;
+        StencilBufferAttrib stencil_buffer;
+        ScissorAttrib scissor;
+        FogAttrib fog;
     } validated;
 
-    // ---- pixel transfer (§4.3.2); the unpack state glBitmap reads (§3.7)
-    GLint pack_alignment = 4, unpack_alignment = 4;
-    bool unpack_lsb_first = false, unpack_swap_bytes = false;
-    GLint unpack_row_length = 0, unpack_skip_rows = 0, unpack_skip_pixels = 0;
-    GLenum read_buffer = GL_BACK;
-    // GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
-    // GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT: kept and read back (llvmpipe's
-    // pixels do not depend on them)
-    GLenum hints[5] = {GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE};
+    // ---- pixel transfer (§4.3.2) beyond GL_CLIENT_PIXEL_STORE_BIT
+    GLenum read_buffer = GL_BACK;  // GL_READ_BUFFER (GL_PIXEL_MODE_BIT, which the reference does not save)
 
     // ---- display lists (§5.4): each a sequence of compiled commands
     struct ListCommand {
@@ -314,7 +402,6 @@ struct Context {
     GLuint list_index = 0;       // GL_LIST_INDEX: the list being compiled, 0 none
     GLenum list_mode = 0;        // GL_LIST_MODE: GL_COMPILE or GL_COMPILE_AND_EXECUTE
     ListCommands list_commands;  // what glNewList has compiled so far
-    GLuint list_base = 0;        // GL_LIST_BASE (glCallLists)
     int list_nesting = 0;        // glCallList depth now
 
     // ---- attribute stacks (§6.1.14): what glPushAttrib and
@@ -329,7 +416,7 @@ struct Context {
     // The user clip planes of the draw in progress (pipeline.h UserClipPlanes), or null.
     const std::vector<Vec4> *drawing_user_planes = nullptr;
 
-    Context(int w, int h, bool depth_buffer, bool stencil_buffer = false, Config config = {});
+    Context(int w, int h, bool with_depth, bool with_stencil = false, Config config = {});
     // A context destroyed while current is current no more (a host that
     // makes contexts on its stack, as the tests do, leaves no dangling one).
     ~Context();

@@ -188,12 +188,12 @@ void APIENTRY CallLists(GLsizei n, GLenum type, const GLvoid *lists) {
     if (n < 0) return set_error(c, GL_INVALID_VALUE);
     if (!valid_list_type(type)) return set_error(c, GL_INVALID_ENUM);
     if (!lists) return;
-    for (GLuint name : call_lists_names(n, type, lists)) execute(c, c.list_base + name);  // the base at each call
+    for (GLuint name : call_lists_names(n, type, lists)) execute(c, c.list.base + name);  // the base at each call
 }
 
 void APIENTRY ListBase(GLuint base) {
     Context &c = current();
-    if (!in_begin_end(c)) c.list_base = base;
+    if (!in_begin_end(c)) c.list.base = base;
 }
 
 void APIENTRY DeleteLists(GLuint list, GLsizei range) {
@@ -245,26 +245,26 @@ struct ArraysCopy {
     ArrayCopy vertex, normal, color;
 };
 ArraysCopy copy_arrays(const Context &c, size_t first, size_t count) {
-    return {copy_array(c.vertex_array, first, count), copy_array(c.normal_array, first, count),
-            copy_array(c.color_array, first, count)};
+    return {copy_array(c.array.vertex, first, count), copy_array(c.array.normal, first, count),
+            copy_array(c.array.color, first, count)};
 }
 // Runs `draw` with the client arrays set to the copies.
 template <class Draw> void with_arrays(const ArraysCopy &copy, Draw draw) {
     Context &c = current();
-    const ClientArray vertex = c.vertex_array, normal = c.normal_array, color = c.color_array;
-    c.vertex_array = copy.vertex.array;
-    c.normal_array = copy.normal.array;
-    c.color_array = copy.color.array;
+    const ClientArray vertex = c.array.vertex, normal = c.array.normal, color = c.array.color;
+    c.array.vertex = copy.vertex.array;
+    c.array.normal = copy.normal.array;
+    c.array.color = copy.color.array;
     draw();
-    c.vertex_array = vertex;
-    c.normal_array = normal;
-    c.color_array = color;
+    c.array.vertex = vertex;
+    c.array.normal = normal;
+    c.array.color = color;
 }
 }  // namespace
 
 std::function<void()> compile_draw_arrays(Context &c, void (*draw)(GLenum, GLint, GLsizei), GLenum mode, GLint first,
                                           GLsizei count) {
-    if (count < 0 || first < 0 || !c.vertex_array.enabled)  // the draw's own error, or nothing, at execution
+    if (count < 0 || first < 0 || !c.array.vertex.enabled)  // the draw's own error, or nothing, at execution
         return [draw, mode, first, count] { draw(mode, first, count); };
     const ArraysCopy copy = copy_arrays(c, static_cast<size_t>(first), static_cast<size_t>(count));
     return [draw, mode, count, copy] { with_arrays(copy, [&] { draw(mode, 0, count); }); };
@@ -273,7 +273,7 @@ std::function<void()> compile_draw_arrays(Context &c, void (*draw)(GLenum, GLint
 std::function<void()> compile_draw_elements(Context &c, void (*draw)(GLenum, GLsizei, GLenum, const GLvoid *),
                                             GLenum mode, GLsizei count, GLenum type, const GLvoid *indices) {
     const bool valid_type = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
-    if (count < 0 || !valid_type || !indices || !c.vertex_array.enabled)
+    if (count < 0 || !valid_type || !indices || !c.array.vertex.enabled)
         return [draw, mode, count, type] { draw(mode, count, type, nullptr); };
     // Kept as GLint with an unsigned index's bits, replayed as GL_UNSIGNED_INT.
     const std::vector<GLint> idx = element_indices(count, type, indices);

@@ -76,17 +76,17 @@ void write_color_slow(Context &ctx, size_t at, const Vec4 &color) {
         dst[k] = px[k];
     }
     // §4.1.8: C = C_s·S + C_d·D, clamped.
-    if (ctx.blend) {
+    if (ctx.color_buffer.blend) {
         int sf[4], df[4];
-        factors(ctx.blend_src, src, dst, sf);
-        factors(ctx.blend_dst, src, dst, df);
+        factors(ctx.color_buffer.blend_src, src, dst, sf);
+        factors(ctx.color_buffer.blend_dst, src, dst, df);
         for (int k = 0; k < 4; k++) out[k] = std::min(255, mul_norm8(src[k], sf[k]) + mul_norm8(dst[k], df[k]));
     } else {
         for (int k = 0; k < 4; k++) out[k] = src[k];
     }
     // §4.2.2: the colour mask.
     for (int k = 0; k < 4; k++)
-        if (ctx.color_writemask[k]) px[k] = static_cast<uint8_t>(out[k]);
+        if (ctx.color_buffer.writemask[k]) px[k] = static_cast<uint8_t>(out[k]);
 }
 
 void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
@@ -96,13 +96,13 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
         rec = &explain_fragment_record();
         rec->colour = color;
         rec->depth = depth;
-        rec->depth_enabled = ctx.depth_test && ctx.has_depth;
-        rec->depth_func = ctx.depth_func;
+        rec->depth_enabled = ctx.depth_buffer.test && ctx.has_depth;
+        rec->depth_func = ctx.depth_buffer.func;
         rec->depth_stored = ctx.has_depth ? ctx.depth[at] : 0xffffffu;
-        rec->blend = ctx.blend;
-        rec->blend_src = ctx.blend_src;
-        rec->blend_dst = ctx.blend_dst;
-        for (int k = 0; k < 4; k++) rec->mask[k] = ctx.color_writemask[k];
+        rec->blend = ctx.color_buffer.blend;
+        rec->blend_src = ctx.color_buffer.blend_src;
+        rec->blend_dst = ctx.color_buffer.blend_dst;
+        for (int k = 0; k < 4; k++) rec->mask[k] = ctx.color_buffer.writemask[k];
     }
     if (!scissor_test(ctx, x, y)) {
         if (rec) rec->discarded = "the scissor test (outside the scissor rectangle)";
@@ -125,9 +125,9 @@ void fragment(Context &ctx, int x, int y, uint32_t depth, const Vec4 &color) {
             rec->source[k] = to_unorm8(color[k]);
             rec->destination[k] = px[k];
         }
-        if (ctx.blend) {
-            factors(ctx.blend_src, rec->source, rec->destination, rec->source_factor);
-            factors(ctx.blend_dst, rec->source, rec->destination, rec->destination_factor);
+        if (ctx.color_buffer.blend) {
+            factors(ctx.color_buffer.blend_src, rec->source, rec->destination, rec->source_factor);
+            factors(ctx.color_buffer.blend_dst, rec->source, rec->destination, rec->destination_factor);
         }
     }
     write_color(ctx, at, color);

@@ -15,10 +15,10 @@ namespace ll::ref {
 // §4.1.6 the depth test for the pixel at `at` (y·width + x); writes the
 // depth when it passes and writing is on. With no depth buffer it passes.
 inline bool depth_test(Context &ctx, size_t at, uint32_t depth) {
-    if (!ctx.depth_test || !ctx.has_depth) return true;
+    if (!ctx.depth_buffer.test || !ctx.has_depth) return true;
     const uint32_t stored = ctx.depth[at];
     bool pass;
-    switch (ctx.depth_func) {
+    switch (ctx.depth_buffer.func) {
     case GL_NEVER: pass = false; break;
     case GL_LESS: pass = depth < stored; break;
     case GL_EQUAL: pass = depth == stored; break;
@@ -28,7 +28,7 @@ inline bool depth_test(Context &ctx, size_t at, uint32_t depth) {
     case GL_GEQUAL: pass = depth >= stored; break;
     default: pass = true; break;  // GL_ALWAYS
     }
-    if (pass && ctx.depth_writemask) ctx.depth[at] = depth;
+    if (pass && ctx.depth_buffer.writemask) ctx.depth[at] = depth;
     return pass;
 }
 
@@ -38,7 +38,7 @@ struct ScissorBox {
     long long x0, x1, r0, r1;
 };
 inline ScissorBox scissor_box(const Context &ctx) {
-    const long long x = ctx.scissor[0], y = ctx.scissor[1], w = ctx.scissor[2], h = ctx.scissor[3];
+    const long long x = ctx.scissor.box[0], y = ctx.scissor.box[1], w = ctx.scissor.box[2], h = ctx.scissor.box[3];
     return {x, x + w, ctx.height - (y + h), ctx.height - y};
 }
 
@@ -46,7 +46,7 @@ inline ScissorBox scissor_box(const Context &ctx) {
 // where the rasterizer did not already keep inside the rectangle (lines and
 // points; triangles and glClear cut their box to it).
 inline bool scissor_test(const Context &ctx, int x, int r) {
-    if (!ctx.scissor_test) return true;
+    if (!ctx.scissor.test) return true;
     const ScissorBox b = scissor_box(ctx);
     return x >= b.x0 && x < b.x1 && r >= b.r0 && r < b.r1;
 }
@@ -54,9 +54,9 @@ inline bool scissor_test(const Context &ctx, int x, int r) {
 // §4.1.4 the alpha test: the fragment's alpha, a float as llvmpipe's
 // fragment shader leaves it, against the clamped reference value.
 inline bool alpha_test(const Context &ctx, float alpha) {
-    if (!ctx.alpha_test) return true;
-    const float ref = ctx.alpha_ref;
-    switch (ctx.alpha_func) {
+    if (!ctx.color_buffer.alpha_test) return true;
+    const float ref = ctx.color_buffer.alpha_ref;
+    switch (ctx.color_buffer.alpha_func) {
     case GL_NEVER: return false;
     case GL_LESS: return alpha < ref;
     case GL_EQUAL: return alpha == ref;
@@ -84,12 +84,12 @@ inline uint8_t stencil_op(GLenum op, uint8_t s, GLint ref) {
     }
 }
 inline bool stencil_and_depth_test(Context &ctx, size_t at, uint32_t depth) {
-    if (!ctx.stencil_test || !ctx.has_stencil) return depth_test(ctx, at, depth);
+    if (!ctx.stencil_buffer.test || !ctx.has_stencil) return depth_test(ctx, at, depth);
     uint8_t &s = ctx.stencil[at];
-    const GLint ref = ctx.stencil_ref < 0 ? 0 : ctx.stencil_ref > 255 ? 255 : ctx.stencil_ref;
-    const unsigned m = ctx.stencil_value_mask & 0xffu, r = static_cast<unsigned>(ref) & m, v = s & m;
+    const GLint ref = ctx.stencil_buffer.ref < 0 ? 0 : ctx.stencil_buffer.ref > 255 ? 255 : ctx.stencil_buffer.ref;
+    const unsigned m = ctx.stencil_buffer.value_mask & 0xffu, r = static_cast<unsigned>(ref) & m, v = s & m;
     bool pass;
-    switch (ctx.stencil_func) {
+    switch (ctx.stencil_buffer.func) {
     case GL_NEVER: pass = false; break;
     case GL_LESS: pass = r < v; break;
     case GL_LEQUAL: pass = r <= v; break;
@@ -100,15 +100,15 @@ inline bool stencil_and_depth_test(Context &ctx, size_t at, uint32_t depth) {
     default: pass = true; break;  // GL_ALWAYS
     }
     auto write = [&](GLenum op) {
-        const uint8_t keep = static_cast<uint8_t>(~ctx.stencil_writemask);
+        const uint8_t keep = static_cast<uint8_t>(~ctx.stencil_buffer.writemask);
         s = static_cast<uint8_t>((s & keep) | (stencil_op(op, s, ref) & ~keep));
     };
     if (!pass) {
-        write(ctx.stencil_fail);
+        write(ctx.stencil_buffer.fail);
         return false;
     }
     const bool depth_pass = depth_test(ctx, at, depth);
-    write(depth_pass ? ctx.stencil_zpass : ctx.stencil_zfail);
+    write(depth_pass ? ctx.stencil_buffer.zpass : ctx.stencil_buffer.zfail);
     return depth_pass;
 }
 
@@ -163,17 +163,17 @@ struct Fog {
 };
 inline Fog fog_of(const Context &ctx) {
     Fog fog;
-    fog.on = ctx.fog;
+    fog.on = ctx.fog.enabled;
     if (!fog.on) return fog;
     fog.fused = llvmpipe_at_least({26, 2});
-    fog.mode = ctx.fog_mode;
-    fog.color = ctx.fog_color;
+    fog.mode = ctx.fog.mode;
+    fog.color = ctx.fog.color;
     if (fog.mode == GL_LINEAR) {
-        fog.scale = ctx.fog_end == ctx.fog_start ? 1.0f : -1.0f / (ctx.fog_end - ctx.fog_start);
-        fog.bias = ctx.fog_end * -fog.scale;
+        fog.scale = ctx.fog.end == ctx.fog.start ? 1.0f : -1.0f / (ctx.fog.end - ctx.fog.start);
+        fog.bias = ctx.fog.end * -fog.scale;
     } else {
         constexpr double kLog2E = 1.4426950408889634074, kOneOverSqrtLn2 = 1.201122408786449815;
-        fog.scale = static_cast<float>(ctx.fog_density * (fog.mode == GL_EXP ? kLog2E : kOneOverSqrtLn2));
+        fog.scale = static_cast<float>(ctx.fog.density * (fog.mode == GL_EXP ? kLog2E : kOneOverSqrtLn2));
     }
     return fog;
 }
@@ -189,7 +189,7 @@ void light_fragment(const Context &ctx, const Derived &d, const Vec4 &eye, const
 // §4.1.8-§4.2.2 blending, the colour mask and the write.
 void write_color_slow(Context &ctx, size_t at, const Vec4 &color);
 inline void write_color(Context &ctx, size_t at, const Vec4 &color) {
-    if (ctx.blend || !(ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] && ctx.color_writemask[3]))
+    if (ctx.color_buffer.blend || !(ctx.color_buffer.writemask[0] && ctx.color_buffer.writemask[1] && ctx.color_buffer.writemask[2] && ctx.color_buffer.writemask[3]))
         return write_color_slow(ctx, at, color);
     uint8_t *px = &ctx.color[at * 4];
     for (int k = 0; k < 4; k++) px[k] = static_cast<uint8_t>(to_unorm8(color[k]));

@@ -14,31 +14,31 @@ Context::~Context() {
     if (g_current_context == this) g_current_context = nullptr;
 }
 
-Context::Context(int w, int h, bool depth_buffer, bool stencil_buffer, Config cfg)
-    : width(w), height(h), has_depth(depth_buffer),
+Context::Context(int w, int h, bool with_depth, bool with_stencil, Config cfg)
+    : width(w), height(h), has_depth(with_depth),
       color(static_cast<size_t>(w) * h * 4, 0),
-      depth(depth_buffer ? static_cast<size_t>(w) * h : 0, 0xffffff),
-      has_stencil(stencil_buffer), stencil(stencil_buffer ? static_cast<size_t>(w) * h : 0, 0) {
+      depth(with_depth ? static_cast<size_t>(w) * h : 0, 0xffffff),
+      has_stencil(with_stencil), stencil(with_stencil ? static_cast<size_t>(w) * h : 0, 0) {
     config = std::move(cfg);
     if (config.explain_x >= 0) explain = std::make_shared<ExplainRecords>();
     modelview.stack.push_back(Mat4{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
     projection.stack = modelview.stack;
     texture.stack = modelview.stack;
-    viewport[2] = w;
-    viewport[3] = h;
-    scissor[2] = w;
-    scissor[3] = h;
+    viewport.rect[2] = w;
+    viewport.rect[3] = h;
+    scissor.box[2] = w;
+    scissor.box[3] = h;
     // §2.14.1, Table 2.10: LIGHT0's diffuse and specular default to white.
-    lights[0].diffuse = Vec4{1, 1, 1, 1};
-    lights[0].specular = Vec4{1, 1, 1, 1};
+    lighting.lights[0].diffuse = Vec4{1, 1, 1, 1};
+    lighting.lights[0].specular = Vec4{1, 1, 1, 1};
 }
 
 // §4.2.3: glClear writes every pixel the scissor test passes (all of them
 // with the test off), through the colour and depth write masks.
 void clear(Context &ctx, GLbitfield mask) {
     long long x0 = 0, y0 = 0, x1 = ctx.width, y1 = ctx.height;  // columns [x0, x1), rows [y0, y1)
-    if (explaining() && (mask & GL_COLOR_BUFFER_BIT)) explain_clear() = {true, ctx.clear_color};
-    if (ctx.scissor_test) {
+    if (explaining() && (mask & GL_COLOR_BUFFER_BIT)) explain_clear() = {true, ctx.color_buffer.clear_value};
+    if (ctx.scissor.test) {
         const ScissorBox b = scissor_box(ctx);
         x0 = std::max(x0, b.x0);
         y0 = std::max(y0, b.r0);
@@ -50,9 +50,9 @@ void clear(Context &ctx, GLbitfield mask) {
     if (mask & GL_COLOR_BUFFER_BIT) {
         uint8_t c[4];
         for (int k = 0; k < 4; k++)
-            c[k] = static_cast<uint8_t>(std::lrint(std::clamp(ctx.clear_color[k], 0.0f, 1.0f) * 255.0f));
-        const bool all = ctx.color_writemask[0] && ctx.color_writemask[1] && ctx.color_writemask[2] &&
-                         ctx.color_writemask[3];
+            c[k] = static_cast<uint8_t>(std::lrint(std::clamp(ctx.color_buffer.clear_value[k], 0.0f, 1.0f) * 255.0f));
+        const bool all = ctx.color_buffer.writemask[0] && ctx.color_buffer.writemask[1] && ctx.color_buffer.writemask[2] &&
+                         ctx.color_buffer.writemask[3];
         if (all && whole) {
             // One 32-bit pattern, copied across the buffer.
             uint32_t pattern;
@@ -64,21 +64,21 @@ void clear(Context &ctx, GLbitfield mask) {
                 for (long long x = x0; x < x1; x++) {
                     uint8_t *px = &ctx.color[(static_cast<size_t>(y) * ctx.width + static_cast<size_t>(x)) * 4];
                     for (int k = 0; k < 4; k++)
-                        if (ctx.color_writemask[k]) px[k] = c[k];
+                        if (ctx.color_buffer.writemask[k]) px[k] = c[k];
                 }
         }
     }
     if ((mask & GL_STENCIL_BUFFER_BIT) && ctx.has_stencil) {
         // The clear value through the write mask, on 8 bits.
-        const uint8_t value = static_cast<uint8_t>(ctx.clear_stencil), keep = static_cast<uint8_t>(~ctx.stencil_writemask);
+        const uint8_t value = static_cast<uint8_t>(ctx.stencil_buffer.clear_value), keep = static_cast<uint8_t>(~ctx.stencil_buffer.writemask);
         for (long long y = y0; y < y1; y++)
             for (long long x = x0; x < x1; x++) {
                 uint8_t &s = ctx.stencil[static_cast<size_t>(y * ctx.width + x)];
                 s = static_cast<uint8_t>((s & keep) | (value & ~keep));
             }
     }
-    if ((mask & GL_DEPTH_BUFFER_BIT) && ctx.has_depth && ctx.depth_writemask) {
-        const double d = std::clamp(ctx.clear_depth, 0.0, 1.0);
+    if ((mask & GL_DEPTH_BUFFER_BIT) && ctx.has_depth && ctx.depth_buffer.writemask) {
+        const double d = std::clamp(ctx.depth_buffer.clear_value, 0.0, 1.0);
         const uint32_t value = static_cast<uint32_t>(std::lrint(d * 16777215.0));
         for (long long y = y0; y < y1; y++)
             std::fill(ctx.depth.begin() + static_cast<std::ptrdiff_t>(y * ctx.width + x0),

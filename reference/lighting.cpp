@@ -50,8 +50,8 @@ float attenuation_denominator(const Light &l, float d2, bool vertex_program) {
 
 void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[3], int face, Vec4 &primary,
            Vec4 &secondary, FaceTerms *terms, const Material *material, bool vertex_program) {
-    const Material &m = material ? *material : ctx.material[face];
-    const bool separate = ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+    const Material &m = material ? *material : ctx.lighting.material[face];
+    const bool separate = ctx.lighting.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
     const float *V = eye.data();  // the vertex in lighting space (w = 1)
 
     // e_cm + a_cm·a_cs    (I_surfemission + k_a·I_a): Mesa's scene colour,
@@ -62,21 +62,21 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
     // program's other MADs: the sums of the terms below.
     float c0[3], c1[3] = {0, 0, 0};
     const bool fused = vertex_program && llvmpipe_at_least({26, 2});
-    const GLenum tracked = ctx.color_material_face;
-    const bool scene_in_program = fused && ctx.color_material && ctx.color_material_mode != GL_SPECULAR &&
+    const GLenum tracked = ctx.lighting.color_material_face;
+    const bool scene_in_program = fused && ctx.lighting.color_material && ctx.lighting.color_material_mode != GL_SPECULAR &&
                                   (tracked == GL_FRONT_AND_BACK || (tracked == GL_BACK) == (face == 1));
-    for (int k = 0; k < 3; k++) c0[k] = mad_vp(ctx.light_model_ambient[k], m.ambient[k], m.emission[k], scene_in_program);
+    for (int k = 0; k < 3; k++) c0[k] = mad_vp(ctx.lighting.light_model_ambient[k], m.ambient[k], m.emission[k], scene_in_program);
     float *spec_acc = separate ? c1 : c0;
     if (terms) {
         terms->lights.clear();
         terms->separate = separate;
-        terms->local_viewer = ctx.light_model_local_viewer;
+        terms->local_viewer = ctx.lighting.light_model_local_viewer;
         for (int k = 0; k < 3; k++) terms->eye_direction[k] = d.eye_z[k];
         terms->shininess = m.shininess;
-        for (int k = 0; k < 3; k++) terms->light_model_ambient[k] = ctx.light_model_ambient[k];
+        for (int k = 0; k < 3; k++) terms->light_model_ambient[k] = ctx.lighting.light_model_ambient[k];
         for (int k = 0; k < 3; k++) {
             terms->emission[k] = m.emission[k];
-            terms->global_ambient[k] = ctx.light_model_ambient[k] * m.ambient[k];
+            terms->global_ambient[k] = ctx.lighting.light_model_ambient[k] * m.ambient[k];
             terms->material_ambient[k] = m.ambient[k];
             terms->material_diffuse[k] = m.diffuse[k];
             terms->material_specular[k] = m.specular[k];
@@ -84,7 +84,7 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
     }
 
     for (const LightSetup &s : d.lights) {
-        const Light &l = ctx.lights[s.index];
+        const Light &l = ctx.lighting.lights[s.index];
         // VP_i, the unit vector from the vertex to the light (N·L's L).
         float vp[3], d2 = 0;
         if (s.positional) {
@@ -120,7 +120,7 @@ void light(const Context &ctx, const Derived &d, const Vec4 &eye, const float n[
         float n_dot_h = n_dot_vp;
         float h[3] = {vp[0], vp[1], vp[2]};
         if (!d.shininess_zero) {
-            if (ctx.light_model_local_viewer) {
+            if (ctx.lighting.light_model_local_viewer) {
                 // ĥ = normalize(VP − normalize(V)): the direction to the eye is −V.
                 float ve[3] = {V[0], V[1], V[2]};
                 normalize_vp(ve);

@@ -160,7 +160,7 @@ Vec4 transform(const Mat4 &m, const Vec4 &v, bool fused) {
 }
 
 MatrixStack &current_stack(Context &ctx) {
-    switch (ctx.matrix_mode) {
+    switch (ctx.transform.matrix_mode) {
     case GL_PROJECTION: return ctx.projection;
     case GL_TEXTURE: return ctx.texture;
     default: return ctx.modelview;

@@ -93,11 +93,11 @@ bool uses_secondary(const Context &ctx);
 // §3.5.5: r·units, the offset's constant part, with r = 2/(2^24 − 1) as
 // llvmpipe and Mesa's draw module take it for a 24-bit depth buffer.
 inline float polygon_offset_units(const Context &ctx) {
-    return static_cast<float>(static_cast<double>(ctx.polygon_offset_units) * (2.0 / 16777215.0));
+    return static_cast<float>(static_cast<double>(ctx.polygon.offset_units) * (2.0 / 16777215.0));
 }
 // Any of the three offset enables: Mesa then hands the offset to llvmpipe.
 inline bool any_polygon_offset(const Context &ctx) {
-    return ctx.polygon_offset_fill || ctx.polygon_offset_line || ctx.polygon_offset_point;
+    return ctx.polygon.offset_fill || ctx.polygon.offset_line || ctx.polygon.offset_point;
 }
 
 // fragment.cpp (§4.1): depth test, blending, masks, then the write.

@@ -47,7 +47,7 @@ void offset_vertices(const Context &ctx, WindowVertex w[3], StageOffset how) {
     const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
     const bool real = how == StageOffset::Real;
     const float units = real ? polygon_offset_units(ctx) : 0.0f;
-    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * (real ? ctx.polygon_offset_factor : 0.0f);
+    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * (real ? ctx.polygon.offset_factor : 0.0f);
     for (int i = 0; i < 3; i++) {
         const float z = w[i].z + zoffset;
         w[i].z = z > 1.0f ? 1.0f : (z < 0.0f ? 0.0f : z);
@@ -85,8 +85,8 @@ constexpr unsigned kAllEdges = 7;
 
 void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
                    const ProcessedVertex &c, const ProcessedVertex &provoking, unsigned edges = kAllEdges) {
-    const bool is_flat = ctx.shade_model == GL_FLAT;
-    const bool filled = ctx.polygon_mode[0] == GL_FILL && ctx.polygon_mode[1] == GL_FILL;
+    const bool is_flat = ctx.lighting.shade_model == GL_FLAT;
+    const bool filled = ctx.polygon.mode[0] == GL_FILL && ctx.polygon.mode[1] == GL_FILL;
     if (filled && !is_flat) return fill(ctx, a, b, c, false);  // the common case, without copies
     ProcessedVertex v[3] = {a, b, c};
     if (is_flat) {
@@ -110,17 +110,17 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     for (int i = 0; i < 3; i++) w[i] = to_window(ctx, v[i]);
     const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
     const float det = ex * fy - ey * fx;
-    const bool front = (ctx.front_face == GL_CCW) == (det < 0);
+    const bool front = (ctx.polygon.front_face == GL_CCW) == (det < 0);
     // Culling takes a triangle of no area for a back face whichever winding
     // is front (measured on llvmpipe: culled by GL_BACK, kept by GL_FRONT).
     const bool cull_front = det == 0.0f ? false : front;
-    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == cull_front))
+    if (ctx.polygon.cull_face && (ctx.polygon.cull_face_mode == GL_FRONT_AND_BACK || (ctx.polygon.cull_face_mode == GL_FRONT) == cull_front))
         return;
     // With culling on, Mesa gives the culled face the drawn face's polygon
     // mode (only a triangle of no area can then still use it).
-    GLenum front_mode = ctx.polygon_mode[0], back_mode = ctx.polygon_mode[1];
-    if (ctx.cull_face && ctx.cull_face_mode == GL_FRONT) front_mode = back_mode;
-    if (ctx.cull_face && ctx.cull_face_mode == GL_BACK) back_mode = front_mode;
+    GLenum front_mode = ctx.polygon.mode[0], back_mode = ctx.polygon.mode[1];
+    if (ctx.polygon.cull_face && ctx.polygon.cull_face_mode == GL_FRONT) front_mode = back_mode;
+    if (ctx.polygon.cull_face && ctx.polygon.cull_face_mode == GL_BACK) back_mode = front_mode;
     const GLenum mode = front ? front_mode : back_mode;
     // Mesa's draw module offsets the triangles of a draw with an unfilled
     // face by the enable of the first triangle's mode (GL_POLYGON_OFFSET_FILL,
@@ -129,15 +129,15 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     // then offsets the filled ones again, per fragment, by
     // GL_POLYGON_OFFSET_FILL (raster_triangle).
     // (Quirk polygon-offset-first-triangle; GL 2.1 offsets each by its own.)
-    const bool own = mode == GL_FILL   ? ctx.polygon_offset_fill
-                     : mode == GL_LINE ? ctx.polygon_offset_line
-                                       : ctx.polygon_offset_point;
+    const bool own = mode == GL_FILL   ? ctx.polygon.offset_fill
+                     : mode == GL_LINE ? ctx.polygon.offset_line
+                                       : ctx.polygon.offset_point;
     if (ctx.draw_offset == Context::DrawOffset::Undecided)
         ctx.draw_offset = own ? Context::DrawOffset::On : Context::DrawOffset::Off;
     bool offset = own;
     if (quirk(QuirkId::OffsetFirstTriangle)) {
         offset = ctx.draw_offset == Context::DrawOffset::On;
-        if (offset != own && (ctx.polygon_offset_factor != 0.0f || ctx.polygon_offset_units != 0.0f))
+        if (offset != own && (ctx.polygon.offset_factor != 0.0f || ctx.polygon.offset_units != 0.0f))
             quirk_applied(QuirkId::OffsetFirstTriangle);
     }
     const StageOffset stage = !any_polygon_offset(ctx) ? StageOffset::None
@@ -146,7 +146,7 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
     // The colours: Mesa's two-sided stage takes the back ones only where
     // det has the back face's sign, so a triangle of no area keeps its
     // front colours though its polygon mode is the back face's.
-    const int face = (front || det == 0.0f || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
+    const int face = (front || det == 0.0f || !ctx.lighting.light_model_two_side || !ctx.lighting.enabled) ? 0 : 1;
     // As llvmpipe's draw module: the triangle is clipped first, the edge
     // flags carried along (clip_polygon), and the pieces, a fan (v[i−1],
     // v[i], v[0]) as for filled triangles, become their flagged edges or
@@ -184,12 +184,12 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {
     // §2.14.7: a segment's flat colour is its second vertex's.
-    if (ctx.shade_model == GL_FLAT) {
+    if (ctx.lighting.shade_model == GL_FLAT) {
         a.front = b.front;
         a.front_secondary = b.front_secondary;
     }
     if (!clip_line(a, b)) return;
-    raster_line(ctx, to_window(ctx, a), to_window(ctx, b), ctx.shade_model == GL_FLAT, 0);
+    raster_line(ctx, to_window(ctx, a), to_window(ctx, b), ctx.lighting.shade_model == GL_FLAT, 0);
 }
 
 void draw_point(Context &ctx, const ProcessedVertex &p) {
@@ -200,7 +200,7 @@ void draw_point(Context &ctx, const ProcessedVertex &p) {
 // glPolygonMode other than GL_FILL for either face: llvmpipe then sends the
 // whole draw through its draw module's pipeline (the unfilled stage), so
 // its quads are split as clipped ones are.
-bool unfilled(const Context &ctx) { return ctx.polygon_mode[0] != GL_FILL || ctx.polygon_mode[1] != GL_FILL; }
+bool unfilled(const Context &ctx) { return ctx.polygon.mode[0] != GL_FILL || ctx.polygon.mode[1] != GL_FILL; }
 
 // Mesa's draw module runs a draw in segments of at most this many
 // vertices, and decides for each whether it needs clipping (measured: a
@@ -263,12 +263,12 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         // draw with a polygon mode other than GL_FILL.
         for (int first = 0; first + 3 < n; first += kDrawSegment) {
             const int end = std::min(n - n % 4, first + kDrawSegment);
-            const bool flat = ctx.shade_model == GL_FLAT && !ctx.draw_color_constant;
+            const bool flat = ctx.lighting.shade_model == GL_FLAT && !ctx.draw_color_constant;
             // Under --shading phong (lightlab's GLSL program bound) llvmpipe
             // 25.0 splits every quad the pipeline's way (measured: a lit quad
             // of four colours, and lightlab-fuzz --shading phong; Mesa 22.3
             // splits as with fixed function; releases between unmeasured).
-            const bool glsl_quads = ctx.config.phong && ctx.lighting && llvmpipe_at_least({25, 0});
+            const bool glsl_quads = ctx.config.phong && ctx.lighting.enabled && llvmpipe_at_least({25, 0});
             const bool pipeline =
                 flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0 || glsl_quads;
             for (int i = first; i + 3 < end; i += 4) {

@@ -131,11 +131,11 @@ struct PhongPlanes {
         if (face == 1)
             for (float &c : normal) c = -c;  // §2.14.1: the back face's colour uses −n
         Vec4 primary, second;
-        Material m = ctx->material[face];
+        Material m = ctx->lighting.material[face];
         if (color_material) {
             const Vec4 colour{c[0].at(fx, fy) * oow, c[1].at(fx, fy) * oow, c[2].at(fx, fy) * oow,
                               c[3].at(fx, fy) * oow};
-            const GLenum tracks = ctx->color_material_face, mode = ctx->color_material_mode;
+            const GLenum tracks = ctx->lighting.color_material_face, mode = ctx->lighting.color_material_mode;
             if (tracks == GL_FRONT_AND_BACK || (tracks == GL_BACK) == (face == 1)) {
                 if (mode == GL_EMISSION) m.emission = colour;
                 if (mode == GL_AMBIENT || mode == GL_AMBIENT_AND_DIFFUSE) m.ambient = colour;
@@ -152,7 +152,7 @@ struct PhongPlanes {
 template <class PlaneOf>
 PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int face, PlaneOf plane_of) {
     PhongPlanes ph;
-    ph.on = ctx.config.phong && ctx.lighting && !gouraud.flat;
+    ph.on = ctx.config.phong && ctx.lighting.enabled && !gouraud.flat;
     if (!ph.on) return ph;
     ph.ctx = &ctx;
     ph.face = face;
@@ -165,7 +165,7 @@ PhongPlanes phong_planes(const Context &ctx, const ColorPlanes &gouraud, int fac
         ph.p[k] = plane_of([&](const WindowVertex &v) { return v.lit_position[k] * v.inv_w; });
         ph.n[k] = plane_of([&](const WindowVertex &v) { return v.lit_normal[k] * v.inv_w; });
     }
-    ph.color_material = ctx.color_material;
+    ph.color_material = ctx.lighting.color_material;
     for (int k = 0; k < 4 && ph.color_material; k++)
         ph.c[k] = plane_of([&](const WindowVertex &v) { return v.lit_color[k] * v.inv_w; });
     return ph;
@@ -223,7 +223,7 @@ int iround(float f) {
 // GL_POLYGON_OFFSET_FILL case of polygon-offset-depths.
 float setup_offset_units(const Context &ctx) {
     if (!llvmpipe_at_least({26, 1})) return polygon_offset_units(ctx);
-    const float units = ctx.polygon_offset_units;
+    const float units = ctx.polygon.offset_units;
     if (units == 0.0f) return 0.0f;
     const float adjusted = units + (units > 0.0f ? 0.5f : -0.5f);
     return static_cast<float>(static_cast<double>(adjusted) * (1.0 / 16777215.0));
@@ -237,12 +237,12 @@ WindowVertex to_window(const Context &ctx, const ProcessedVertex &v) {
     // buffer of height H, and x_w = fma(x_c·(1/w_c), scale, translate); a
     // vertex made by clipping is transformed in C, without the fused add.
     const float oow = 1.0f / v.clip[3];
-    const float scale[3] = {0.5f * static_cast<float>(ctx.viewport[2]), -(0.5f * static_cast<float>(ctx.viewport[3])),
-                            static_cast<float>(0.5 * (ctx.depth_range[1] - ctx.depth_range[0]))};
+    const float scale[3] = {0.5f * static_cast<float>(ctx.viewport.rect[2]), -(0.5f * static_cast<float>(ctx.viewport.rect[3])),
+                            static_cast<float>(0.5 * (ctx.viewport.depth_range[1] - ctx.viewport.depth_range[0]))};
     const float translate[3] = {
-        0.5f * static_cast<float>(ctx.viewport[2]) + static_cast<float>(ctx.viewport[0]),
-        static_cast<float>(ctx.height) - (0.5f * static_cast<float>(ctx.viewport[3]) + static_cast<float>(ctx.viewport[1])),
-        static_cast<float>(0.5 * (ctx.depth_range[0] + ctx.depth_range[1]))};
+        0.5f * static_cast<float>(ctx.viewport.rect[2]) + static_cast<float>(ctx.viewport.rect[0]),
+        static_cast<float>(ctx.height) - (0.5f * static_cast<float>(ctx.viewport.rect[3]) + static_cast<float>(ctx.viewport.rect[1])),
+        static_cast<float>(0.5 * (ctx.viewport.depth_range[0] + ctx.viewport.depth_range[1]))};
     float w[3];
     for (int k = 0; k < 3; k++) {
         const float nd = v.clip[k] * oow;
@@ -292,10 +292,10 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
         std::swap(X[0], X[1]);
         std::swap(Y[0], Y[1]);
     }
-    const bool front = (ctx.front_face == GL_CCW) == ccw;
-    if (ctx.cull_face && (ctx.cull_face_mode == GL_FRONT_AND_BACK || (ctx.cull_face_mode == GL_FRONT) == front))
+    const bool front = (ctx.polygon.front_face == GL_CCW) == ccw;
+    if (ctx.polygon.cull_face && (ctx.polygon.cull_face_mode == GL_FRONT_AND_BACK || (ctx.polygon.cull_face_mode == GL_FRONT) == front))
         return;
-    const int face = (front || !ctx.light_model_two_side || !ctx.lighting) ? 0 : 1;
+    const int face = (front || !ctx.lighting.light_model_two_side || !ctx.lighting.enabled) ? 0 : 1;
 
     // Edge i runs from vertex i to vertex i+1.
     Edge e[3];
@@ -304,7 +304,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     // With the scissor test on, the box is clipped to its rectangle too
     // (§4.1.2: a fragment outside it is discarded).
     long long bx0 = 0, by0 = 0, bx1 = ctx.width - 1, by1 = ctx.height - 1;
-    if (ctx.scissor_test) {
+    if (ctx.scissor.test) {
         const ScissorBox b = scissor_box(ctx);
         bx0 = std::max(bx0, b.x0);
         by0 = std::max(by0, b.r0);
@@ -345,13 +345,13 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
     // with an unfilled face is offset in the draw module instead
     // (primitive.cpp offset_vertices).
     float z_offset = 0.0f;
-    if ((ctx.polygon_offset_fill || (any_polygon_offset(ctx) && quirk(QuirkId::OffsetAnyEnable))) &&
+    if ((ctx.polygon.offset_fill || (any_polygon_offset(ctx) && quirk(QuirkId::OffsetAnyEnable))) &&
         ctx.draw_offset == Context::DrawOffset::Undecided) {
         const float dz01 = v[0]->z - v[1]->z, dz20 = v[2]->z - v[0]->z;
         const float dzdx = std::fabs((dy01 * dz20 - dz01 * dy20) * ooa);
         const float dzdy = std::fabs((dz01 * dx20 - dx01 * dz20) * ooa);
-        z_offset = setup_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon_offset_factor;
-        if (!ctx.polygon_offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
+        z_offset = setup_offset_units(ctx) + (dzdx > dzdy ? dzdx : dzdy) * ctx.polygon.offset_factor;
+        if (!ctx.polygon.offset_fill && z_offset != 0.0f) quirk_applied(QuirkId::OffsetAnyEnable);
     }
     const ColorPlanes gouraud = color_planes(ctx, flat, perspective, face, *v[2], plane_of);
     const PhongPlanes phong = phong_planes(ctx, gouraud, face, plane_of);
@@ -387,7 +387,7 @@ void raster_triangle(Context &ctx, const WindowVertex &a, const WindowVertex &b,
                 // are only computed for fragments that pass. With the alpha test
                 // on, the colour decides first (§4.1.4 comes before §4.1.6).
                 const size_t at = row_at + px;
-                if (ctx.alpha_test) {
+                if (ctx.color_buffer.alpha_test) {
                     const Vec4 col = colors.at(fx, fy);
                     if (alpha_test(ctx, col[3]) && stencil_and_depth_test(ctx, at, depth)) write_color(ctx, at, col);
                     continue;
@@ -467,7 +467,7 @@ void raster_line(Context &ctx, const WindowVertex &a, const WindowVertex &b, boo
     // least 1, is rounded to an integer by util_iround (try_setup_line):
     // halves up until Mesa 23.0 (2.5 is 3), to even from 23.1 (2.5 is 2,
     // 3.5 is 4); then halved: 128 for width 1.
-    const long long width = std::min(255, iround(std::max(1.0f, ctx.line_width)));  // at most llvmpipe's 255
+    const long long width = std::min(255, iround(std::max(1.0f, ctx.line.width)));  // at most llvmpipe's 255
     const long long kHalfWidth = width * 256 / 2;
     // Whether llvmpipe already counts an end as drawn by the diamond rule
     // (try_setup_line's will_draw_start and will_draw_end). Mesa 23.2
@@ -571,7 +571,7 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     // rounded y − n/2 + 1/2, taken only once that is positive; for n = 1,
     // the pixel containing the point. Pixels outside the framebuffer are
     // left out. (util_iround's halves moved to even in Mesa 23.1: see iround.)
-    const float size = ctx.point_size;
+    const float size = ctx.point.size;
     const long long n = std::min<long long>(
         255, std::max<long long>(1, (static_cast<long long>(iround(256.0f * std::min(size, 1e6f))) + 127) >> 8));
     if (std::fabs(p.x) > 1e9f || std::fabs(p.y) > 1e9f) return;
@@ -582,8 +582,8 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     Vec4 col = p.color[face];
     if (!ctx.draw_color_constant)
         for (int k = 0; k < 4; k++) col[k] = (p.color[face][k] * p.inv_w) * (1.0f / p.inv_w);
-    if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face], !ctx.fog);
-    if (ctx.fog) col = fog_of(ctx).apply(col, (p.fog * p.inv_w) * (1.0f / p.inv_w));
+    if (uses_secondary(ctx)) col = color_sum(col, p.secondary[face], !ctx.fog.enabled);
+    if (ctx.fog.enabled) col = fog_of(ctx).apply(col, (p.fog * p.inv_w) * (1.0f / p.inv_w));
     if (n == 1 && (X < 0 || Y1 < 1)) return;  // size 1: the pixel is off the framebuffer
     const uint32_t depth = depth24(p.z);
     for (long long py = std::max(0LL, y0); py < std::min<long long>(ctx.height, y0 + n); py++)

@@ -30,7 +30,7 @@ void raster_point(Context &ctx, const WindowVertex &p, int face) {
     cpu_has_fma() ? fused::raster_point(ctx, p, face) : unfused::raster_point(ctx, p, face);
 }
 bool uses_secondary(const Context &ctx) {
-    return ctx.lighting && ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+    return ctx.lighting.enabled && ctx.lighting.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
 }
 
 }  // namespace ll::ref

@@ -21,24 +21,24 @@ namespace ll::ref {
 namespace {
 
 bool *capability(Context &c, GLenum cap) {
-    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &c.lights[cap - GL_LIGHT0].enabled;
-    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &c.clip_plane_enabled[cap - GL_CLIP_PLANE0];
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &c.lighting.lights[cap - GL_LIGHT0].enabled;
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) return &c.transform.clip_plane_enabled[cap - GL_CLIP_PLANE0];
     switch (cap) {
-    case GL_LIGHTING: return &c.lighting;
-    case GL_DEPTH_TEST: return &c.depth_test;
-    case GL_BLEND: return &c.blend;
-    case GL_CULL_FACE: return &c.cull_face;
-    case GL_NORMALIZE: return &c.normalize;
-    case GL_RESCALE_NORMAL: return &c.rescale_normal;
-    case GL_COLOR_MATERIAL: return &c.color_material;
-    case GL_DITHER: return &c.dither;
-    case GL_SCISSOR_TEST: return &c.scissor_test;
-    case GL_STENCIL_TEST: return &c.stencil_test;
-    case GL_POLYGON_OFFSET_FILL: return &c.polygon_offset_fill;
-    case GL_POLYGON_OFFSET_LINE: return &c.polygon_offset_line;
-    case GL_POLYGON_OFFSET_POINT: return &c.polygon_offset_point;
-    case GL_ALPHA_TEST: return &c.alpha_test;
-    case GL_FOG: return &c.fog;
+    case GL_LIGHTING: return &c.lighting.enabled;
+    case GL_DEPTH_TEST: return &c.depth_buffer.test;
+    case GL_BLEND: return &c.color_buffer.blend;
+    case GL_CULL_FACE: return &c.polygon.cull_face;
+    case GL_NORMALIZE: return &c.transform.normalize;
+    case GL_RESCALE_NORMAL: return &c.transform.rescale_normal;
+    case GL_COLOR_MATERIAL: return &c.lighting.color_material;
+    case GL_DITHER: return &c.color_buffer.dither;
+    case GL_SCISSOR_TEST: return &c.scissor.test;
+    case GL_STENCIL_TEST: return &c.stencil_buffer.test;
+    case GL_POLYGON_OFFSET_FILL: return &c.polygon.offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &c.polygon.offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &c.polygon.offset_point;
+    case GL_ALPHA_TEST: return &c.color_buffer.alpha_test;
+    case GL_FOG: return &c.fog.enabled;
     default: return nullptr;
     }
 }
@@ -80,10 +80,10 @@ GLboolean APIENTRY IsEnabled(GLenum cap) {
     Context &c = current();
     if (!outside_begin_end(c)) return GL_FALSE;
     if (bool *flag = capability(c, cap)) return *flag ? GL_TRUE : GL_FALSE;
-    if (cap == GL_VERTEX_ARRAY) return c.vertex_array.enabled;
-    if (cap == GL_NORMAL_ARRAY) return c.normal_array.enabled;
-    if (cap == GL_COLOR_ARRAY) return c.color_array.enabled;
-    if (cap == GL_TEXTURE_COORD_ARRAY) return c.texcoord_array.enabled;
+    if (cap == GL_VERTEX_ARRAY) return c.array.vertex.enabled;
+    if (cap == GL_NORMAL_ARRAY) return c.array.normal.enabled;
+    if (cap == GL_COLOR_ARRAY) return c.array.color.enabled;
+    if (cap == GL_TEXTURE_COORD_ARRAY) return c.array.texcoord.enabled;
     if (known_unimplemented(cap)) return GL_FALSE;  // never enabled: glEnable refuses it
     set_error(c, GL_INVALID_ENUM);
     return GL_FALSE;
@@ -115,7 +115,7 @@ void APIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, 
     if (!pixels) return;  // as Mesa (readpix.c): nothing to write to
     const int elem = type == GL_FLOAT ? 4 : 1;
     size_t row = static_cast<size_t>(w) * comps * elem;
-    const int align = c.pack_alignment;
+    const int align = c.pixel_store.pack_alignment;
     row = (row + align - 1) / align * align;
     auto *out = static_cast<uint8_t *>(pixels);
     // Only the part inside the framebuffer is written (§4.3.2: the rest is
@@ -154,18 +154,18 @@ void APIENTRY PixelStorei(GLenum pname, GLint v) {
     case GL_PACK_ALIGNMENT:
     case GL_UNPACK_ALIGNMENT:
         if (v != 1 && v != 2 && v != 4 && v != 8) return set_error(c, GL_INVALID_VALUE);
-        (pname == GL_PACK_ALIGNMENT ? c.pack_alignment : c.unpack_alignment) = v;
+        (pname == GL_PACK_ALIGNMENT ? c.pixel_store.pack_alignment : c.pixel_store.unpack_alignment) = v;
         return;
     // The unpack state glBitmap reads (§3.7, Table 3.1).
-    case GL_UNPACK_LSB_FIRST: c.unpack_lsb_first = v != 0; return;
-    case GL_UNPACK_SWAP_BYTES: c.unpack_swap_bytes = v != 0; return;  // no effect on bitmaps
+    case GL_UNPACK_LSB_FIRST: c.pixel_store.unpack_lsb_first = v != 0; return;
+    case GL_UNPACK_SWAP_BYTES: c.pixel_store.unpack_swap_bytes = v != 0; return;  // no effect on bitmaps
     case GL_UNPACK_ROW_LENGTH:
     case GL_UNPACK_SKIP_ROWS:
     case GL_UNPACK_SKIP_PIXELS:
         if (v < 0) return set_error(c, GL_INVALID_VALUE);
-        (pname == GL_UNPACK_ROW_LENGTH ? c.unpack_row_length
-         : pname == GL_UNPACK_SKIP_ROWS ? c.unpack_skip_rows
-                                        : c.unpack_skip_pixels) = v;
+        (pname == GL_UNPACK_ROW_LENGTH ? c.pixel_store.unpack_row_length
+         : pname == GL_UNPACK_SKIP_ROWS ? c.pixel_store.unpack_skip_rows
+                                        : c.pixel_store.unpack_skip_pixels) = v;
         return;
     // Packing other than the alignment, and images (glReadPixels writes
     // rows as they are): the reference keeps the defaults only.
@@ -216,82 +216,82 @@ bool get(Context &c, GLenum pname, double *out, int *n) {
     case GL_PROJECTION_STACK_DEPTH: return put({static_cast<double>(c.projection.stack.size())});
     case GL_MAX_MODELVIEW_STACK_DEPTH: return put({kModelviewStackDepth});
     case GL_MAX_PROJECTION_STACK_DEPTH: return put({kProjectionStackDepth});
-    case GL_MATRIX_MODE: return put({static_cast<double>(c.matrix_mode)});
-    case GL_VIEWPORT: return put({double(c.viewport[0]), double(c.viewport[1]), double(c.viewport[2]), double(c.viewport[3])});
+    case GL_MATRIX_MODE: return put({static_cast<double>(c.transform.matrix_mode)});
+    case GL_VIEWPORT: return put({double(c.viewport.rect[0]), double(c.viewport.rect[1]), double(c.viewport.rect[2]), double(c.viewport.rect[3])});
     case GL_MAX_VIEWPORT_DIMS: return put({16384, 16384});
     case 0x825D: return put({-32768, 32767});  // GL_VIEWPORT_BOUNDS_RANGE: the origin's clamp (Viewport)
-    case GL_DEPTH_RANGE: return put({c.depth_range[0], c.depth_range[1]});
-    case GL_CURRENT_COLOR: return put4(c.current_color);
-    case GL_CURRENT_NORMAL: return put({c.current_normal[0], c.current_normal[1], c.current_normal[2]});
-    case GL_CURRENT_TEXTURE_COORDS: return put4(c.current_texcoord);
-    case GL_SHADE_MODEL: return put({static_cast<double>(c.shade_model)});
+    case GL_DEPTH_RANGE: return put({c.viewport.depth_range[0], c.viewport.depth_range[1]});
+    case GL_CURRENT_COLOR: return put4(c.current.color);
+    case GL_CURRENT_NORMAL: return put({c.current.normal[0], c.current.normal[1], c.current.normal[2]});
+    case GL_CURRENT_TEXTURE_COORDS: return put4(c.current.texcoord);
+    case GL_SHADE_MODEL: return put({static_cast<double>(c.lighting.shade_model)});
     case GL_MAX_LIGHTS: return put({kMaxLights});
     case GL_MAX_CLIP_PLANES: return put({kMaxClipPlanes});
-    case GL_LIGHT_MODEL_AMBIENT: return put4(c.light_model_ambient);
-    case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.light_model_local_viewer ? 1.0 : 0.0});
-    case GL_LIGHT_MODEL_TWO_SIDE: return put({c.light_model_two_side ? 1.0 : 0.0});
-    case GL_LIGHT_MODEL_COLOR_CONTROL: return put({static_cast<double>(c.light_model_color_control)});
-    case GL_COLOR_MATERIAL_FACE: return put({static_cast<double>(c.color_material_face)});
-    case GL_COLOR_MATERIAL_PARAMETER: return put({static_cast<double>(c.color_material_mode)});
-    case GL_DEPTH_FUNC: return put({static_cast<double>(c.depth_func)});
-    case GL_DEPTH_WRITEMASK: return put({c.depth_writemask ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_AMBIENT: return put4(c.lighting.light_model_ambient);
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.lighting.light_model_local_viewer ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_TWO_SIDE: return put({c.lighting.light_model_two_side ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_COLOR_CONTROL: return put({static_cast<double>(c.lighting.light_model_color_control)});
+    case GL_COLOR_MATERIAL_FACE: return put({static_cast<double>(c.lighting.color_material_face)});
+    case GL_COLOR_MATERIAL_PARAMETER: return put({static_cast<double>(c.lighting.color_material_mode)});
+    case GL_DEPTH_FUNC: return put({static_cast<double>(c.depth_buffer.func)});
+    case GL_DEPTH_WRITEMASK: return put({c.depth_buffer.writemask ? 1.0 : 0.0});
     case GL_COLOR_WRITEMASK:
-        return put({double(c.color_writemask[0]), double(c.color_writemask[1]), double(c.color_writemask[2]), double(c.color_writemask[3])});
-    case GL_SCISSOR_BOX: return put({double(c.scissor[0]), double(c.scissor[1]), double(c.scissor[2]), double(c.scissor[3])});
-    case GL_ALPHA_TEST_FUNC: return put({static_cast<double>(c.alpha_func)});
-    case GL_ALPHA_TEST_REF: return put({c.alpha_ref});
-    case GL_BLEND_SRC: return put({static_cast<double>(c.blend_src)});
-    case GL_BLEND_DST: return put({static_cast<double>(c.blend_dst)});
-    case GL_COLOR_CLEAR_VALUE: return put4(c.clear_color);
-    case GL_DEPTH_CLEAR_VALUE: return put({c.clear_depth});
-    case GL_CULL_FACE_MODE: return put({static_cast<double>(c.cull_face_mode)});
-    case GL_FRONT_FACE: return put({static_cast<double>(c.front_face)});
-    case GL_POLYGON_MODE: return put({static_cast<double>(c.polygon_mode[0]), static_cast<double>(c.polygon_mode[1])});
-    case GL_LINE_WIDTH: return put({c.line_width});
-    case GL_POINT_SIZE: return put({c.point_size});
-    case GL_PACK_ALIGNMENT: return put({double(c.pack_alignment)});
-    case GL_UNPACK_ALIGNMENT: return put({double(c.unpack_alignment)});
-    case GL_UNPACK_LSB_FIRST: return put({c.unpack_lsb_first ? 1.0 : 0.0});
-    case GL_UNPACK_SWAP_BYTES: return put({c.unpack_swap_bytes ? 1.0 : 0.0});
-    case GL_UNPACK_ROW_LENGTH: return put({double(c.unpack_row_length)});
-    case GL_UNPACK_SKIP_ROWS: return put({double(c.unpack_skip_rows)});
-    case GL_UNPACK_SKIP_PIXELS: return put({double(c.unpack_skip_pixels)});
-    case GL_CURRENT_RASTER_POSITION: return put4(c.raster_pos);
-    case GL_CURRENT_RASTER_POSITION_VALID: return put({c.raster_valid ? 1.0 : 0.0});
-    case GL_CURRENT_RASTER_COLOR: return put4(c.raster_color);
+        return put({double(c.color_buffer.writemask[0]), double(c.color_buffer.writemask[1]), double(c.color_buffer.writemask[2]), double(c.color_buffer.writemask[3])});
+    case GL_SCISSOR_BOX: return put({double(c.scissor.box[0]), double(c.scissor.box[1]), double(c.scissor.box[2]), double(c.scissor.box[3])});
+    case GL_ALPHA_TEST_FUNC: return put({static_cast<double>(c.color_buffer.alpha_func)});
+    case GL_ALPHA_TEST_REF: return put({c.color_buffer.alpha_ref});
+    case GL_BLEND_SRC: return put({static_cast<double>(c.color_buffer.blend_src)});
+    case GL_BLEND_DST: return put({static_cast<double>(c.color_buffer.blend_dst)});
+    case GL_COLOR_CLEAR_VALUE: return put4(c.color_buffer.clear_value);
+    case GL_DEPTH_CLEAR_VALUE: return put({c.depth_buffer.clear_value});
+    case GL_CULL_FACE_MODE: return put({static_cast<double>(c.polygon.cull_face_mode)});
+    case GL_FRONT_FACE: return put({static_cast<double>(c.polygon.front_face)});
+    case GL_POLYGON_MODE: return put({static_cast<double>(c.polygon.mode[0]), static_cast<double>(c.polygon.mode[1])});
+    case GL_LINE_WIDTH: return put({c.line.width});
+    case GL_POINT_SIZE: return put({c.point.size});
+    case GL_PACK_ALIGNMENT: return put({double(c.pixel_store.pack_alignment)});
+    case GL_UNPACK_ALIGNMENT: return put({double(c.pixel_store.unpack_alignment)});
+    case GL_UNPACK_LSB_FIRST: return put({c.pixel_store.unpack_lsb_first ? 1.0 : 0.0});
+    case GL_UNPACK_SWAP_BYTES: return put({c.pixel_store.unpack_swap_bytes ? 1.0 : 0.0});
+    case GL_UNPACK_ROW_LENGTH: return put({double(c.pixel_store.unpack_row_length)});
+    case GL_UNPACK_SKIP_ROWS: return put({double(c.pixel_store.unpack_skip_rows)});
+    case GL_UNPACK_SKIP_PIXELS: return put({double(c.pixel_store.unpack_skip_pixels)});
+    case GL_CURRENT_RASTER_POSITION: return put4(c.current.raster_pos);
+    case GL_CURRENT_RASTER_POSITION_VALID: return put({c.current.raster_valid ? 1.0 : 0.0});
+    case GL_CURRENT_RASTER_COLOR: return put4(c.current.raster_color);
     case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
     case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
     case GL_STENCIL_BITS: return put({c.has_stencil ? 8.0 : 0.0});
-    case GL_FOG_MODE: return put({double(c.fog_mode)});
-    case GL_FOG_DENSITY: return put({c.fog_density});
-    case GL_FOG_START: return put({c.fog_start});
-    case GL_FOG_END: return put({c.fog_end});
-    case GL_FOG_COLOR: return put4(c.fog_color);
+    case GL_FOG_MODE: return put({double(c.fog.mode)});
+    case GL_FOG_DENSITY: return put({c.fog.density});
+    case GL_FOG_START: return put({c.fog.start});
+    case GL_FOG_END: return put({c.fog.end});
+    case GL_FOG_COLOR: return put4(c.fog.color);
     case GL_FOG_INDEX: return put({0});
-    case GL_PERSPECTIVE_CORRECTION_HINT: return put({double(c.hints[0])});
-    case GL_POINT_SMOOTH_HINT: return put({double(c.hints[1])});
-    case GL_LINE_SMOOTH_HINT: return put({double(c.hints[2])});
-    case GL_POLYGON_SMOOTH_HINT: return put({double(c.hints[3])});
-    case GL_FOG_HINT: return put({double(c.hints[4])});
-    case GL_POLYGON_OFFSET_FACTOR: return put({c.polygon_offset_factor});
-    case GL_POLYGON_OFFSET_UNITS: return put({c.polygon_offset_units});
-    case GL_STENCIL_FUNC: return put({double(c.stencil_func)});
-    case GL_STENCIL_REF: return put({double(c.stencil_ref)});
-    case GL_STENCIL_VALUE_MASK: return put({double(c.stencil_value_mask)});
-    case GL_STENCIL_WRITEMASK: return put({double(c.stencil_writemask)});
-    case GL_STENCIL_FAIL: return put({double(c.stencil_fail)});
-    case GL_STENCIL_PASS_DEPTH_FAIL: return put({double(c.stencil_zfail)});
-    case GL_STENCIL_PASS_DEPTH_PASS: return put({double(c.stencil_zpass)});
-    case GL_STENCIL_CLEAR_VALUE: return put({double(c.clear_stencil)});
+    case GL_PERSPECTIVE_CORRECTION_HINT: return put({double(c.hint.perspective_correction)});
+    case GL_POINT_SMOOTH_HINT: return put({double(c.hint.point_smooth)});
+    case GL_LINE_SMOOTH_HINT: return put({double(c.hint.line_smooth)});
+    case GL_POLYGON_SMOOTH_HINT: return put({double(c.hint.polygon_smooth)});
+    case GL_FOG_HINT: return put({double(c.hint.fog)});
+    case GL_POLYGON_OFFSET_FACTOR: return put({c.polygon.offset_factor});
+    case GL_POLYGON_OFFSET_UNITS: return put({c.polygon.offset_units});
+    case GL_STENCIL_FUNC: return put({double(c.stencil_buffer.func)});
+    case GL_STENCIL_REF: return put({double(c.stencil_buffer.ref)});
+    case GL_STENCIL_VALUE_MASK: return put({double(c.stencil_buffer.value_mask)});
+    case GL_STENCIL_WRITEMASK: return put({double(c.stencil_buffer.writemask)});
+    case GL_STENCIL_FAIL: return put({double(c.stencil_buffer.fail)});
+    case GL_STENCIL_PASS_DEPTH_FAIL: return put({double(c.stencil_buffer.zfail)});
+    case GL_STENCIL_PASS_DEPTH_PASS: return put({double(c.stencil_buffer.zpass)});
+    case GL_STENCIL_CLEAR_VALUE: return put({double(c.stencil_buffer.clear_value)});
     case GL_DOUBLEBUFFER: return put({1});
-    case GL_VERTEX_ARRAY: return put({double(c.vertex_array.enabled)});
-    case GL_NORMAL_ARRAY: return put({double(c.normal_array.enabled)});
-    case GL_COLOR_ARRAY: return put({double(c.color_array.enabled)});
-    case GL_TEXTURE_COORD_ARRAY: return put({double(c.texcoord_array.enabled)});
+    case GL_VERTEX_ARRAY: return put({double(c.array.vertex.enabled)});
+    case GL_NORMAL_ARRAY: return put({double(c.array.normal.enabled)});
+    case GL_COLOR_ARRAY: return put({double(c.array.color.enabled)});
+    case GL_TEXTURE_COORD_ARRAY: return put({double(c.array.texcoord.enabled)});
     case GL_LIST_INDEX: return put({double(c.list_index)});
     case GL_LIST_MODE: return put({double(c.list_mode)});
-    case GL_LIST_BASE: return put({double(c.list_base)});
+    case GL_LIST_BASE: return put({double(c.list.base)});
     case GL_MAX_LIST_NESTING: return put({64});
     case GL_ATTRIB_STACK_DEPTH: return put({double(c.attrib_stack.size())});
     case GL_MAX_ATTRIB_STACK_DEPTH: return put({16});
@@ -396,11 +396,11 @@ void APIENTRY Hint(GLenum target, GLenum mode) {
     if (!outside_begin_end(c)) return;
     if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return set_error(c, GL_INVALID_ENUM);
     switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT: c.hints[0] = mode; break;
-    case GL_POINT_SMOOTH_HINT: c.hints[1] = mode; break;
-    case GL_LINE_SMOOTH_HINT: c.hints[2] = mode; break;
-    case GL_POLYGON_SMOOTH_HINT: c.hints[3] = mode; break;
-    case GL_FOG_HINT: c.hints[4] = mode; break;
+    case GL_PERSPECTIVE_CORRECTION_HINT: c.hint.perspective_correction = mode; break;
+    case GL_POINT_SMOOTH_HINT: c.hint.point_smooth = mode; break;
+    case GL_LINE_SMOOTH_HINT: c.hint.line_smooth = mode; break;
+    case GL_POLYGON_SMOOTH_HINT: c.hint.polygon_smooth = mode; break;
+    case GL_FOG_HINT: c.hint.fog = mode; break;
     default: set_error(c, GL_INVALID_ENUM);
     }
 }

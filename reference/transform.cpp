@@ -29,10 +29,10 @@ const Derived &derive(Context &ctx) {
     // Eye coordinates are needed for positional lights, spotlights, separate
     // specular, a local viewer, or a modelview that changes lengths; else
     // Mesa lights in object coordinates (light.c _mesa_update_lighting).
-    bool need_eye = ctx.light_model_local_viewer || ctx.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
-    for (const Light &l : ctx.lights)
+    bool need_eye = ctx.lighting.light_model_local_viewer || ctx.lighting.light_model_color_control == GL_SEPARATE_SPECULAR_COLOR;
+    for (const Light &l : ctx.lighting.lights)
         if (l.enabled && (l.position[3] != 0.0f || l.spot_cutoff != 180.0f)) need_eye = true;
-    if (ctx.lighting && !kind.length_preserving()) need_eye = true;
+    if (ctx.lighting.enabled && !kind.length_preserving()) need_eye = true;
     d.eye_space = need_eye;
 
     // GL_RESCALE_NORMAL: f = 1/sqrt(m⁻¹₃₁² + m⁻¹₃₂² + m⁻¹₃₃²) (light.c update_modelview_scale).
@@ -47,12 +47,12 @@ const Derived &derive(Context &ctx) {
     } else {
         d.eye_z[0] = mv[2], d.eye_z[1] = mv[6], d.eye_z[2] = mv[10];  // TRANSFORM_NORMAL((0,0,1), M)
     }
-    d.shininess_zero = ctx.material[0].shininess == 0.0f &&
-                       (!ctx.light_model_two_side || ctx.material[1].shininess == 0.0f);
+    d.shininess_zero = ctx.lighting.material[0].shininess == 0.0f &&
+                       (!ctx.lighting.light_model_two_side || ctx.lighting.material[1].shininess == 0.0f);
 
     d.lights.clear();
     for (int i = 0; i < kMaxLights; i++) {
-        const Light &l = ctx.lights[i];
+        const Light &l = ctx.lighting.lights[i];
         if (!l.enabled) continue;
         LightSetup s{};
         s.index = i;
@@ -83,12 +83,12 @@ const Derived &derive(Context &ctx) {
     // coordinates (_ClipUserPlane; _mesa_transform_vector, row by column).
     d.user_planes.clear();
     bool any_plane = false;
-    for (bool on : ctx.clip_plane_enabled) any_plane |= on;
+    for (bool on : ctx.transform.clip_plane_enabled) any_plane |= on;
     if (any_plane) {
         const Mat4 &p = ctx.projection.stack.back();
         const Mat4 p_inv = mesa_inverse(p, analyse(p));
         for (int i = 0; i < kMaxClipPlanes; i++)
-            if (ctx.clip_plane_enabled[i]) d.user_planes.push_back(row_times(ctx.clip_plane[i], p_inv));
+            if (ctx.transform.clip_plane_enabled[i]) d.user_planes.push_back(row_times(ctx.transform.clip_plane[i], p_inv));
     }
     d.valid = true;
     return d;
@@ -105,8 +105,8 @@ namespace {
 // Mesa's source: the two sums differ so rarely in a bit that matters that
 // 1000 random programs (ci/fuzz) give the same pixels with either.
 float fog_coordinate(const Context &ctx, const Vec4 &v, const Vec4 &eye) {
-    bool eye_position = ctx.lighting && ctx.light_model_local_viewer;
-    for (const Light &l : ctx.lights) eye_position = eye_position || (ctx.lighting && l.enabled && l.position[3] != 0.0f);
+    bool eye_position = ctx.lighting.enabled && ctx.lighting.light_model_local_viewer;
+    for (const Light &l : ctx.lighting.lights) eye_position = eye_position || (ctx.lighting.enabled && l.enabled && l.position[3] != 0.0f);
     if (eye_position) return std::fabs(eye[2]);
     const Mat4 &m = ctx.modelview.stack.back();  // column-major: row 2 is m[2], m[6], m[10], m[14]
     return std::fabs(((m[14] * v[3] + m[10] * v[2]) + m[6] * v[1]) + m[2] * v[0]);
@@ -119,8 +119,8 @@ float fog_coordinate(const Context &ctx, const Vec4 &v, const Vec4 &eye) {
 // an array draw's vertices are taken to be filled ones (their mode reaches
 // the vertex stage only after it: vertex.cpp draw_indices).
 bool phong_program_vertex(const Context &ctx) {
-    if (!ctx.config.phong || !ctx.lighting || ctx.shade_model != GL_SMOOTH) return false;
-    if (ctx.polygon_mode[0] != GL_FILL && ctx.polygon_mode[1] != GL_FILL) return false;
+    if (!ctx.config.phong || !ctx.lighting.enabled || ctx.lighting.shade_model != GL_SMOOTH) return false;
+    if (ctx.polygon.mode[0] != GL_FILL && ctx.polygon.mode[1] != GL_FILL) return false;
     return !ctx.in_begin_end || (ctx.begin_mode >= GL_TRIANGLES && ctx.begin_mode <= GL_POLYGON);
 }
 
@@ -152,7 +152,7 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
         for (int k = 0; k < 3; k++) rec->normal_given[k] = in.normal[k];
     }
 
-    if (!ctx.lighting) {
+    if (!ctx.lighting.enabled) {
         // §2.14: with lighting off the colour is the current colour, clamped.
         for (int k = 0; k < 4; k++) out.front[k] = out.back[k] = clamp01(in.color[k]);
         if (rec) rec->face[0].colour = rec->face[1].colour = out.front;
@@ -163,15 +163,15 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     float n[3];
     for (int k = 0; k < 3; k++) n[k] = d.eye_space ? dp3(in.normal, &d.inverse[4 * k]) : in.normal[k];
     const Vec4 &eye = d.eye_space ? out.eye : v;
-    if (ctx.normalize) {
+    if (ctx.transform.normalize) {
         normalize_vp(n);  // GL_NORMALIZE wins over GL_RESCALE_NORMAL
-    } else if (ctx.rescale_normal == d.eye_space) {
+    } else if (ctx.transform.rescale_normal == d.eye_space) {
         // Mesa multiplies by the rescale factor when both hold (or by 1).
-        for (float &c : n) c *= ctx.rescale_normal ? d.normal_scale : 1.0f;
+        for (float &c : n) c *= ctx.transform.rescale_normal ? d.normal_scale : 1.0f;
     }
     if (rec) {
         rec->lit = true;
-        rec->two_sided = ctx.light_model_two_side;
+        rec->two_sided = ctx.lighting.light_model_two_side;
         rec->eye_space = d.eye_space;
         for (int k = 0; k < 3; k++) rec->normal_used[k] = n[k];
     }
@@ -181,7 +181,7 @@ ProcessedVertex process_vertex(Context &ctx, const VertexInput &in) {
     }
     out.lit_color = in.color;
     light_vertex(ctx, d, eye, n, 0, out.front, out.front_secondary, rec ? &rec->face[0] : nullptr);
-    if (ctx.light_model_two_side) {
+    if (ctx.lighting.light_model_two_side) {
         // §2.14.1: the back colour uses the back material and −n.
         const float nb[3] = {-n[0], -n[1], -n[2]};
         light_vertex(ctx, d, eye, nb, 1, out.back, out.back_secondary, rec ? &rec->face[1] : nullptr);

@@ -64,14 +64,14 @@ float fetch(const ClientArray &a, GLint index, int i, int components, bool norma
 }  // namespace
 
 void track_color_material(Context &ctx) {
-    if (!ctx.color_material) return;
+    if (!ctx.lighting.color_material) return;
     ctx.derived.valid = false;
-    const Vec4 &c = ctx.current_color;
+    const Vec4 &c = ctx.current.color;
     for (int face = 0; face < 2; face++) {
-        const GLenum f = ctx.color_material_face;
+        const GLenum f = ctx.lighting.color_material_face;
         if (!(f == GL_FRONT_AND_BACK || (f == GL_FRONT && face == 0) || (f == GL_BACK && face == 1))) continue;
-        Material &m = ctx.material[face];
-        switch (ctx.color_material_mode) {
+        Material &m = ctx.lighting.material[face];
+        switch (ctx.lighting.color_material_mode) {
         case GL_EMISSION: m.emission = c; break;
         case GL_AMBIENT: m.ambient = c; break;
         case GL_DIFFUSE: m.diffuse = c; break;
@@ -82,28 +82,28 @@ void track_color_material(Context &ctx) {
 }
 
 void set_current_color(Context &ctx, const Vec4 &color) {
-    ctx.current_color = color;
+    ctx.current.color = color;
     track_color_material(ctx);
-    if (ctx.color_material && !ctx.in_begin_end) ctx.color_since_draw = true;
+    if (ctx.lighting.color_material && !ctx.in_begin_end) ctx.color_since_draw = true;
 }
 
 void submit_vertex(Context &ctx, const Vec4 &position) {
     VertexInput in;
     in.position = position;
-    std::memcpy(in.normal, ctx.current_normal, sizeof in.normal);
-    in.color = ctx.current_color;
+    std::memcpy(in.normal, ctx.current.normal, sizeof in.normal);
+    in.color = ctx.current.color;
     ctx.begin_vertices.push_back(process_vertex(ctx, in));
 }
 
 // §2.8: the enabled normal and colour arrays' element `index` becomes the
 // current normal and colour.
 static void load_current_values(Context &ctx, GLint index) {
-    if (ctx.normal_array.enabled)
-        for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3, true);
-    if (ctx.color_array.enabled) {
-        const int n = ctx.color_array.size;
+    if (ctx.array.normal.enabled)
+        for (int i = 0; i < 3; i++) ctx.current.normal[i] = fetch(ctx.array.normal, index, i, 3, true);
+    if (ctx.array.color.enabled) {
+        const int n = ctx.array.color.size;
         Vec4 c{0, 0, 0, 1};
-        for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n, true);
+        for (int i = 0; i < n; i++) c[i] = fetch(ctx.array.color, index, i, n, true);
         set_current_color(ctx, c);
     }
 }
@@ -111,10 +111,10 @@ static void load_current_values(Context &ctx, GLint index) {
 void array_element(Context &ctx, GLint index) {
     // §2.8: the current values first, then the vertex array issues the vertex.
     load_current_values(ctx, index);
-    if (ctx.vertex_array.enabled) {
-        const int n = ctx.vertex_array.size;
+    if (ctx.array.vertex.enabled) {
+        const int n = ctx.array.vertex.size;
         Vec4 p{0, 0, 0, 1};
-        for (int i = 0; i < n; i++) p[i] = fetch(ctx.vertex_array, index, i, n);
+        for (int i = 0; i < n; i++) p[i] = fetch(ctx.array.vertex, index, i, n);
         if (explaining()) explain_array_index(index);
         submit_vertex(ctx, p);
         if (explaining()) explain_array_index(-1);
@@ -128,8 +128,8 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
     struct KeepNormal {
         Context &ctx;
         float saved[3];
-        ~KeepNormal() { std::memcpy(ctx.current_normal, saved, sizeof saved); }
-    } keep{ctx, {ctx.current_normal[0], ctx.current_normal[1], ctx.current_normal[2]}};
+        ~KeepNormal() { std::memcpy(ctx.current.normal, saved, sizeof saved); }
+    } keep{ctx, {ctx.current.normal[0], ctx.current.normal[1], ctx.current.normal[2]}};
     // The vertex stage runs once per distinct index (its result only depends
     // on the index), then assembly sees the vertices in index order.
     std::map<GLint, ProcessedVertex> cache;
@@ -148,7 +148,7 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
         verts.push_back(it->second);
     }
     ctx.begin_vertices.clear();
-    ctx.draw_color_constant = unlit_constant_color(ctx, ctx.color_array.enabled);
+    ctx.draw_color_constant = unlit_constant_color(ctx, ctx.array.color.enabled);
     end_draw_call(ctx);  // an array draw is a call of its own
     assemble(ctx, mode, verts);
     end_draw_call(ctx);
@@ -264,7 +264,7 @@ bool unlit_constant_color(const Context &ctx, bool color_per_vertex) {
     // current colour as a constant (ff_fragment_shader.cpp, get_gl_Color)
     // instead of interpolating c·(1/w) and multiplying by w, which can give
     // 0.49999997 for 0.5 and so 127 for 128 (lightlab-fuzz seeds 19, 72).
-    return !ctx.lighting && !color_per_vertex;
+    return !ctx.lighting.enabled && !color_per_vertex;
 }
 
 int array_type_size(GLenum type) {
