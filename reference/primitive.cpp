@@ -83,52 +83,37 @@ void fill(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b, cons
 // only those, GL_POINT only the vertices that begin one.
 constexpr unsigned kAllEdges = 7;
 
-void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
-                   const ProcessedVertex &c, const ProcessedVertex &provoking, unsigned edges = kAllEdges) {
-    const bool is_flat = ctx.lighting.shade_model == GL_FLAT;
-    const bool filled = ctx.polygon.mode[0] == GL_FILL && ctx.polygon.mode[1] == GL_FILL;
-    if (filled && !is_flat) return fill(ctx, a, b, c, false);  // the common case, without copies
-    ProcessedVertex v[3] = {a, b, c};
-    if (is_flat) {
-        // §2.14.7: every vertex takes the provoking vertex's colours.
-        for (auto &p : v) {
-            p.front = provoking.front;
-            p.back = provoking.back;
-            p.front_secondary = provoking.front_secondary;
-            p.back_secondary = provoking.back_secondary;
-        }
-    }
-    if (filled) return fill(ctx, v[0], v[1], v[2], is_flat);
-
-    // glPolygonMode needs the facing before the triangle becomes lines or
-    // points. Mesa's draw module decides it from the float window
-    // coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), det < 0
-    // counter-clockwise (our y runs down), and det = 0 (no area: the poles
-    // of glutSolidSphere, a cone's apex) clockwise for the polygon mode:
-    // such a triangle's edges are drawn too.
+// glPolygonMode needs the facing before the triangle becomes lines or
+// points. Mesa's draw module decides it from the float window
+// coordinates: det = (x0−x2)(y1−y2) − (y0−y2)(x1−x2), det < 0
+// counter-clockwise (our y runs down), and det = 0 (no area: the poles
+// of glutSolidSphere, a cone's apex) clockwise for the polygon mode:
+// such a triangle's edges are drawn too.
+float unfilled_det(const Context &ctx, const ProcessedVertex v[3]) {
     WindowVertex w[3];
     for (int i = 0; i < 3; i++) w[i] = to_window(ctx, v[i]);
     const float ex = w[0].x - w[2].x, ey = w[0].y - w[2].y, fx = w[1].x - w[2].x, fy = w[1].y - w[2].y;
-    const float det = ex * fy - ey * fx;
-    const bool front = (ctx.polygon.front_face == GL_CCW) == (det < 0);
-    // Culling takes a triangle of no area for a back face whichever winding
-    // is front (measured on llvmpipe: culled by GL_BACK, kept by GL_FRONT).
-    const bool cull_front = det == 0.0f ? false : front;
-    if (ctx.polygon.cull_face && (ctx.polygon.cull_face_mode == GL_FRONT_AND_BACK || (ctx.polygon.cull_face_mode == GL_FRONT) == cull_front))
-        return;
-    // With culling on, Mesa gives the culled face the drawn face's polygon
-    // mode (only a triangle of no area can then still use it).
+    return ex * fy - ey * fx;
+}
+
+// The polygon mode of the face drawn. With culling on, Mesa gives the
+// culled face the drawn face's polygon mode (only a triangle of no area can
+// then still use it).
+GLenum face_polygon_mode(const Context &ctx, bool front) {
     GLenum front_mode = ctx.polygon.mode[0], back_mode = ctx.polygon.mode[1];
     if (ctx.polygon.cull_face && ctx.polygon.cull_face_mode == GL_FRONT) front_mode = back_mode;
     if (ctx.polygon.cull_face && ctx.polygon.cull_face_mode == GL_BACK) back_mode = front_mode;
-    const GLenum mode = front ? front_mode : back_mode;
-    // Mesa's draw module offsets the triangles of a draw with an unfilled
-    // face by the enable of the first triangle's mode (GL_POLYGON_OFFSET_FILL,
-    // _LINE or _POINT), and every later triangle of the draw as that one,
-    // whatever its own mode (draw_pipe_offset.c offset_first_tri); llvmpipe
-    // then offsets the filled ones again, per fragment, by
-    // GL_POLYGON_OFFSET_FILL (raster_triangle).
-    // (Quirk polygon-offset-first-triangle; GL 2.1 offsets each by its own.)
+    return front ? front_mode : back_mode;
+}
+
+// Mesa's draw module offsets the triangles of a draw with an unfilled
+// face by the enable of the first triangle's mode (GL_POLYGON_OFFSET_FILL,
+// _LINE or _POINT), and every later triangle of the draw as that one,
+// whatever its own mode (draw_pipe_offset.c offset_first_tri); llvmpipe
+// then offsets the filled ones again, per fragment, by
+// GL_POLYGON_OFFSET_FILL (raster_triangle).
+// (Quirk polygon-offset-first-triangle; GL 2.1 offsets each by its own.)
+StageOffset unfilled_stage_offset(Context &ctx, GLenum mode) {
     const bool own = mode == GL_FILL   ? ctx.polygon.offset_fill
                      : mode == GL_LINE ? ctx.polygon.offset_line
                                        : ctx.polygon.offset_point;
@@ -140,17 +125,16 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         if (offset != own && (ctx.polygon.offset_factor != 0.0f || ctx.polygon.offset_units != 0.0f))
             quirk_applied(QuirkId::OffsetFirstTriangle);
     }
-    const StageOffset stage = !any_polygon_offset(ctx) ? StageOffset::None
-                                  : offset ? StageOffset::Real : StageOffset::Zero;
-    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, stage);
-    // The colours: Mesa's two-sided stage takes the back ones only where
-    // det has the back face's sign, so a triangle of no area keeps its
-    // front colours though its polygon mode is the back face's.
-    const int face = (front || det == 0.0f || !ctx.lighting.light_model_two_side || !ctx.lighting.enabled) ? 0 : 1;
-    // As llvmpipe's draw module: the triangle is clipped first, the edge
-    // flags carried along (clip_polygon), and the pieces, a fan (v[i−1],
-    // v[i], v[0]) as for filled triangles, become their flagged edges or
-    // the vertices that begin one. Unclipped, that is the triangle itself.
+    return !any_polygon_offset(ctx) ? StageOffset::None : offset ? StageOffset::Real : StageOffset::Zero;
+}
+
+// §3.5.4, a triangle drawn as GL_LINE or GL_POINT. As llvmpipe's draw
+// module: the triangle is clipped first, the edge flags carried along
+// (clip_polygon), and the pieces, a fan (v[i−1], v[i], v[0]) as for filled
+// triangles, become their flagged edges or the vertices that begin one.
+// Unclipped, that is the triangle itself.
+void draw_unfilled(Context &ctx, const ProcessedVertex v[3], unsigned edges, GLenum mode, StageOffset stage,
+                   bool is_flat, int face) {
     std::vector<bool> flags = {(edges & 1u) != 0, (edges & 2u) != 0, (edges & 4u) != 0};
     const std::vector<ProcessedVertex> poly = clip_polygon({v[0], v[1], v[2]}, &flags);
     const size_t n = poly.size();
@@ -180,6 +164,40 @@ void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex
         const bool f[3] = {flags[i - 1], i == n - 1 && flags[n - 1], i == 2 && flags[0]};
         emit(t, f);
     }
+}
+
+void draw_triangle(Context &ctx, const ProcessedVertex &a, const ProcessedVertex &b,
+                   const ProcessedVertex &c, const ProcessedVertex &provoking, unsigned edges = kAllEdges) {
+    const bool is_flat = ctx.lighting.shade_model == GL_FLAT;
+    const bool filled = ctx.polygon.mode[0] == GL_FILL && ctx.polygon.mode[1] == GL_FILL;
+    if (filled && !is_flat) return fill(ctx, a, b, c, false);  // the common case, without copies
+    ProcessedVertex v[3] = {a, b, c};
+    if (is_flat) {
+        // §2.14.7: every vertex takes the provoking vertex's colours.
+        for (auto &p : v) {
+            p.front = provoking.front;
+            p.back = provoking.back;
+            p.front_secondary = provoking.front_secondary;
+            p.back_secondary = provoking.back_secondary;
+        }
+    }
+    if (filled) return fill(ctx, v[0], v[1], v[2], is_flat);
+
+    const float det = unfilled_det(ctx, v);
+    const bool front = (ctx.polygon.front_face == GL_CCW) == (det < 0);
+    // Culling takes a triangle of no area for a back face whichever winding
+    // is front (measured on llvmpipe: culled by GL_BACK, kept by GL_FRONT).
+    const bool cull_front = det == 0.0f ? false : front;
+    if (ctx.polygon.cull_face && (ctx.polygon.cull_face_mode == GL_FRONT_AND_BACK || (ctx.polygon.cull_face_mode == GL_FRONT) == cull_front))
+        return;
+    const GLenum mode = face_polygon_mode(ctx, front);
+    const StageOffset stage = unfilled_stage_offset(ctx, mode);
+    if (mode == GL_FILL) return fill(ctx, v[0], v[1], v[2], is_flat, stage);
+    // The colours: Mesa's two-sided stage takes the back ones only where
+    // det has the back face's sign, so a triangle of no area keeps its
+    // front colours though its polygon mode is the back face's.
+    const int face = (front || det == 0.0f || !ctx.lighting.light_model_two_side || !ctx.lighting.enabled) ? 0 : 1;
+    draw_unfilled(ctx, v, edges, mode, stage, is_flat, face);
 }
 
 void draw_line(Context &ctx, ProcessedVertex a, ProcessedVertex b) {
@@ -213,6 +231,57 @@ bool segment_needs_clipping(const std::vector<ProcessedVertex> &v, int first, in
     for (int i = first; i < end; i++)
         if (!point_inside(v[i])) return true;
     return false;
+}
+
+// How a quad becomes two triangles is the implementation's choice
+// (§2.6.1). llvmpipe's is (a,b,c), (a,c,d) when its draw module
+// hands the vertices straight to setup, and (a,b,d), (b,c,d) when
+// they go through its clipping pipeline: under GL_FLAT (unless the
+// colour is a constant: see unlit_constant_color), and for
+// every quad of a segment (kDrawSegment vertices of one draw) in
+// which any vertex is outside the view volume (measured with
+// lightlab-fuzz; see tests/conformance/quad-split.c), and in every
+// draw with a polygon mode other than GL_FILL.
+void assemble_quads(Context &ctx, const std::vector<ProcessedVertex> &v) {
+    const int n = static_cast<int>(v.size());
+    for (int first = 0; first + 3 < n; first += kDrawSegment) {
+        const int end = std::min(n - n % 4, first + kDrawSegment);
+        const bool flat = ctx.lighting.shade_model == GL_FLAT && !ctx.draw_color_constant;
+        // Under --shading phong (lightlab's GLSL program bound) llvmpipe
+        // 25.0 splits every quad the pipeline's way (measured: a lit quad
+        // of four colours, and lightlab-fuzz --shading phong; Mesa 22.3
+        // splits as with fixed function; releases between unmeasured).
+        const bool glsl_quads = ctx.config.phong && ctx.lighting.enabled && llvmpipe_at_least({25, 0});
+        const bool pipeline =
+            flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0 || glsl_quads;
+        for (int i = first; i + 3 < end; i += 4) {
+            // The diagonal is no edge of the quad (edge flags 0b101 and
+            // 0b011, or 0b011 and 0b110).
+            if (pipeline) {
+                draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b101);
+                draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], v[i + 3], 0b011);
+            } else {
+                draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3], 0b011);
+                draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3], 0b110);
+            }
+        }
+    }
+}
+
+// Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is
+// 2i+3's. llvmpipe draws the triangles (2i, 2i+1, 2i+3) and
+// (2i+2, 2i, 2i+3), in this order, or in the other one when any
+// vertex of the strip is outside the view volume (measured: which
+// comes first shows where a folded quad overlaps itself; another
+// order of the vertices changes pixels by 1 LSB where setup rounds).
+void assemble_quad_strip(Context &ctx, const std::vector<ProcessedVertex> &v) {
+    const int n = static_cast<int>(v.size());
+    const bool pipeline = unfilled(ctx) || segment_needs_clipping(v, 0, n - n % 2);
+    for (int i = 0; i + 3 < n; i += 2) {
+        if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
+        draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3], 0b101);
+        if (pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
+    }
 }
 
 }  // namespace
@@ -252,53 +321,11 @@ void assemble(Context &ctx, GLenum mode, const std::vector<ProcessedVertex> &v) 
         for (int i = 0; i + 2 < n; i++) draw_triangle(ctx, v[0], v[i + 1], v[i + 2], v[i + 2]);
         break;
     case GL_QUADS:
-        // How a quad becomes two triangles is the implementation's choice
-        // (§2.6.1). llvmpipe's is (a,b,c), (a,c,d) when its draw module
-        // hands the vertices straight to setup, and (a,b,d), (b,c,d) when
-        // they go through its clipping pipeline: under GL_FLAT (unless the
-        // colour is a constant: see unlit_constant_color), and for
-        // every quad of a segment (kDrawSegment vertices of one draw) in
-        // which any vertex is outside the view volume (measured with
-        // lightlab-fuzz; see tests/conformance/quad-split.c), and in every
-        // draw with a polygon mode other than GL_FILL.
-        for (int first = 0; first + 3 < n; first += kDrawSegment) {
-            const int end = std::min(n - n % 4, first + kDrawSegment);
-            const bool flat = ctx.lighting.shade_model == GL_FLAT && !ctx.draw_color_constant;
-            // Under --shading phong (lightlab's GLSL program bound) llvmpipe
-            // 25.0 splits every quad the pipeline's way (measured: a lit quad
-            // of four colours, and lightlab-fuzz --shading phong; Mesa 22.3
-            // splits as with fixed function; releases between unmeasured).
-            const bool glsl_quads = ctx.config.phong && ctx.lighting.enabled && llvmpipe_at_least({25, 0});
-            const bool pipeline =
-                flat || unfilled(ctx) || segment_needs_clipping(v, first, end) || ctx.list_nesting > 0 || glsl_quads;
-            for (int i = first; i + 3 < end; i += 4) {
-                // The diagonal is no edge of the quad (edge flags 0b101 and
-                // 0b011, or 0b011 and 0b110).
-                if (pipeline) {
-                    draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b101);
-                    draw_triangle(ctx, v[i + 1], v[i + 2], v[i + 3], v[i + 3], 0b011);
-                } else {
-                    draw_triangle(ctx, v[i], v[i + 1], v[i + 2], v[i + 3], 0b011);
-                    draw_triangle(ctx, v[i], v[i + 2], v[i + 3], v[i + 3], 0b110);
-                }
-            }
-        }
+        assemble_quads(ctx, v);
         break;
-    case GL_QUAD_STRIP: {
-        // Quad i is (2i, 2i+1, 2i+3, 2i+2) in GL's order; its flat colour is
-        // 2i+3's. llvmpipe draws the triangles (2i, 2i+1, 2i+3) and
-        // (2i+2, 2i, 2i+3), in this order, or in the other one when any
-        // vertex of the strip is outside the view volume (measured: which
-        // comes first shows where a folded quad overlaps itself; another
-        // order of the vertices changes pixels by 1 LSB where setup rounds).
-        const bool pipeline = unfilled(ctx) || segment_needs_clipping(v, 0, n - n % 2);
-        for (int i = 0; i + 3 < n; i += 2) {
-            if (!pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
-            draw_triangle(ctx, v[i + 2], v[i], v[i + 3], v[i + 3], 0b101);
-            if (pipeline) draw_triangle(ctx, v[i], v[i + 1], v[i + 3], v[i + 3], 0b011);
-        }
+    case GL_QUAD_STRIP:
+        assemble_quad_strip(ctx, v);
         break;
-    }
     case GL_POLYGON:
         // Triangle (i+1, i+2, 0): its first edge is the polygon's; the
         // other two only for the last and the first triangle.

@@ -154,6 +154,80 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
     end_draw_call(ctx);
 }
 
+namespace {
+
+// GL_LINE_LOOP's section, drawn when a new attribute ends it.
+// GL 2.1 (--reference spec): a loop is the same whole or in parts;
+// it is drawn at glEnd.
+// Mesa's vbo (vbo_exec_wrap_buffers, vbo_copy_vertices), measured
+// on Mesa 22.3: the buffered section is drawn as a strip, and the
+// loop's first vertex and one more are copied into the next section.
+// A section that is still the loop's beginning (all of it copied:
+// one or two vertices) stays the beginning, not drawn yet. A
+// later one starts with the loop's first vertex, not drawn with it;
+// the vertex copied after it is the section's last but one: quirk
+// line-loop-loses-vertex (§2.6.1 joins each vertex to the next).
+void wrap_line_loop(Context &ctx, bool was_constant) {
+    if (!quirk(QuirkId::LineLoopLosesVertex)) return;
+    std::vector<ProcessedVertex> &v = ctx.begin_vertices;
+    const int k = static_cast<int>(v.size());
+    std::vector<ProcessedVertex> now, kept;
+    if (ctx.loop_section_begin) {
+        kept.push_back(v[0]);
+        if (k >= 2) kept.push_back(v[k - 1]);
+        ctx.loop_section_begin = static_cast<int>(kept.size()) == k;
+        if (!ctx.loop_section_begin) now = v;  // else drawn later, with the rest (measured: not twice)
+    } else {
+        now.assign(v.begin() + 1, v.end());
+        const int count = k - 1;
+        if (count >= 1) kept.push_back(v[0]);
+        if (count >= 2) kept.push_back(v[k - 2]);
+        if (count >= 1 && !(v[k - 1].clip == kept.back().clip)) quirk_applied(QuirkId::LineLoopLosesVertex);
+    }
+    v.swap(kept);
+    draw_quad_batch(ctx);
+    ctx.draw_color_constant = was_constant;
+    assemble(ctx, GL_LINE_STRIP, now);
+    end_draw_call(ctx);
+}
+
+// Which of the k buffered vertices are drawn when the section ends, and
+// which the rest of the primitive still needs (as vbo_copy_vertices copies
+// them): [0, drawn) drawn now, then v[keep_from...] kept, v[0] before them
+// when keep_first (fans, polygons).
+struct Wrap {
+    int drawn = 0, keep_from = 0, keep_count = 0;
+    bool keep_first = false;
+};
+
+bool wrap_of(GLenum mode, int k, Wrap &w) {
+    w = Wrap{k, k, 0, false};
+    switch (mode) {
+    case GL_POINTS: break;
+    case GL_LINES: w.drawn = k - k % 2; w.keep_from = w.drawn; w.keep_count = k % 2; break;
+    case GL_TRIANGLES: w.drawn = k - k % 3; w.keep_from = w.drawn; w.keep_count = k % 3; break;
+    case GL_QUADS: w.drawn = k - k % 4; w.keep_from = w.drawn; w.keep_count = k % 4; break;
+    case GL_LINE_STRIP: w.keep_from = k - 1; w.keep_count = 1; break;
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP:
+        // An even count drawn keeps the facing of the triangles that follow.
+        w.drawn = k - k % 2;
+        w.keep_from = std::max(0, w.drawn - 2);
+        w.keep_count = k - w.keep_from;
+        break;
+    case GL_TRIANGLE_FAN:
+    case GL_POLYGON:
+        w.keep_first = k > 1;
+        w.keep_from = k - 1;
+        w.keep_count = 1;
+        break;
+    default: return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     if (ctx.vertex_format & attribute) return;
     const bool was_constant = unlit_constant_color(ctx, ctx.vertex_format & kFormatColor);
@@ -166,67 +240,12 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     std::vector<ProcessedVertex> &v = ctx.begin_vertices;
     const int k = static_cast<int>(v.size());
     if (k == 0) return;
-    GLenum mode = ctx.begin_mode;
-    int drawn = k;             // vertices [0, drawn) drawn now
-    int keep_from = k, keep_count = 0;  // then v[keep_from...] kept
-    bool keep_first = false;   // and v[0] kept before them (fans, polygons)
-    switch (ctx.begin_mode) {
-    case GL_POINTS: break;
-    case GL_LINES: drawn = k - k % 2; keep_from = drawn; keep_count = k % 2; break;
-    case GL_TRIANGLES: drawn = k - k % 3; keep_from = drawn; keep_count = k % 3; break;
-    case GL_QUADS: drawn = k - k % 4; keep_from = drawn; keep_count = k % 4; break;
-    case GL_LINE_STRIP: keep_from = k - 1; keep_count = 1; break;
-    case GL_LINE_LOOP: {
-        // GL 2.1 (--reference spec): a loop is the same whole or in parts;
-        // it is drawn at glEnd.
-        if (!quirk(QuirkId::LineLoopLosesVertex)) return;
-        // Mesa's vbo (vbo_exec_wrap_buffers, vbo_copy_vertices), measured
-        // on Mesa 22.3: the buffered section is drawn as a strip, and the
-        // loop's first vertex and one more are copied into the next section.
-        // A section that is still the loop's beginning (all of it copied:
-        // one or two vertices) stays the beginning, not drawn yet. A
-        // later one starts with the loop's first vertex, not drawn with it;
-        // the vertex copied after it is the section's last but one: quirk
-        // line-loop-loses-vertex (§2.6.1 joins each vertex to the next).
-        mode = GL_LINE_STRIP;
-        std::vector<ProcessedVertex> now, kept;
-        if (ctx.loop_section_begin) {
-            kept.push_back(v[0]);
-            if (k >= 2) kept.push_back(v[k - 1]);
-            ctx.loop_section_begin = static_cast<int>(kept.size()) == k;
-            if (!ctx.loop_section_begin) now = v;  // else drawn later, with the rest (measured: not twice)
-        } else {
-            now.assign(v.begin() + 1, v.end());
-            const int count = k - 1;
-            if (count >= 1) kept.push_back(v[0]);
-            if (count >= 2) kept.push_back(v[k - 2]);
-            if (count >= 1 && !(v[k - 1].clip == kept.back().clip)) quirk_applied(QuirkId::LineLoopLosesVertex);
-        }
-        v.swap(kept);
-        draw_quad_batch(ctx);
-        ctx.draw_color_constant = was_constant;
-        assemble(ctx, mode, now);
-        end_draw_call(ctx);
-        return;
-    }
-    case GL_TRIANGLE_STRIP:
-    case GL_QUAD_STRIP:
-        // An even count drawn keeps the facing of the triangles that follow.
-        drawn = k - k % 2;
-        keep_from = std::max(0, drawn - 2);
-        keep_count = k - keep_from;
-        break;
-    case GL_TRIANGLE_FAN:
-    case GL_POLYGON:
-        keep_first = k > 1;
-        keep_from = k - 1;
-        keep_count = 1;
-        break;
-    default: return;
-    }
-    std::vector<ProcessedVertex> now(v.begin(), v.begin() + drawn), kept;
-    if (keep_first) kept.push_back(v[0]);
-    kept.insert(kept.end(), v.begin() + keep_from, v.begin() + keep_from + keep_count);
+    if (ctx.begin_mode == GL_LINE_LOOP) return wrap_line_loop(ctx, was_constant);
+    Wrap w;
+    if (!wrap_of(ctx.begin_mode, k, w)) return;
+    std::vector<ProcessedVertex> now(v.begin(), v.begin() + w.drawn), kept;
+    if (w.keep_first) kept.push_back(v[0]);
+    kept.insert(kept.end(), v.begin() + w.keep_from, v.begin() + w.keep_from + w.keep_count);
     v.swap(kept);
     if (ctx.begin_mode == GL_QUADS) {
         ctx.quad_batch.insert(ctx.quad_batch.end(), now.begin(), now.end());
@@ -237,7 +256,7 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     }
     draw_quad_batch(ctx);
     ctx.draw_color_constant = was_constant;
-    assemble(ctx, mode, now);
+    assemble(ctx, ctx.begin_mode, now);
     end_draw_call(ctx);
 }
 
