@@ -193,112 +193,169 @@ GLenum APIENTRY GetError() {
 
 namespace {
 
-// Every glGet answers through one function returning doubles.
-bool get(Context &c, GLenum pname, double *out, int *n) {
-    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL || pname == GL_CURRENT_TEXTURE_COORDS) flush_current(c);
-    auto put = [&](std::initializer_list<double> v) {
+// Every glGet answers through one function returning doubles: `Answer`
+// writes the values; each group of state answers for its own names.
+struct Answer {
+    double *out;
+    int *n;
+    bool put(std::initializer_list<double> v) {
         *n = 0;
         for (double d : v) out[(*n)++] = d;
         return true;
-    };
-    auto put4 = [&](const Vec4 &v) { return put({v[0], v[1], v[2], v[3]}); };
-    auto mat = [&](const MatrixStack &s) {
+    }
+    bool put4(const Vec4 &v) { return put({v[0], v[1], v[2], v[3]}); }
+    bool mat(const MatrixStack &s) {
         for (int i = 0; i < 16; i++) out[i] = s.stack.back()[i];
         *n = 16;
         return true;
-    };
-    if (bool *flag = capability(c, pname)) return put({*flag ? 1.0 : 0.0});
+    }
+};
+
+// Transformation state (§2.11, §2.12): the matrices, GL_TRANSFORM_BIT, GL_VIEWPORT_BIT.
+bool get_transform(const Context &c, GLenum pname, Answer &a) {
     switch (pname) {
-    case GL_MODELVIEW_MATRIX: return mat(c.modelview);
-    case GL_PROJECTION_MATRIX: return mat(c.projection);
-    case GL_TEXTURE_MATRIX: return mat(c.texture);
-    case GL_MODELVIEW_STACK_DEPTH: return put({static_cast<double>(c.modelview.stack.size())});
-    case GL_PROJECTION_STACK_DEPTH: return put({static_cast<double>(c.projection.stack.size())});
-    case GL_MAX_MODELVIEW_STACK_DEPTH: return put({kModelviewStackDepth});
-    case GL_MAX_PROJECTION_STACK_DEPTH: return put({kProjectionStackDepth});
-    case GL_MATRIX_MODE: return put({static_cast<double>(c.transform.matrix_mode)});
-    case GL_VIEWPORT: return put({double(c.viewport.rect[0]), double(c.viewport.rect[1]), double(c.viewport.rect[2]), double(c.viewport.rect[3])});
-    case GL_MAX_VIEWPORT_DIMS: return put({16384, 16384});
-    case 0x825D: return put({-32768, 32767});  // GL_VIEWPORT_BOUNDS_RANGE: the origin's clamp (Viewport)
-    case GL_DEPTH_RANGE: return put({c.viewport.depth_range[0], c.viewport.depth_range[1]});
-    case GL_CURRENT_COLOR: return put4(c.current.color);
-    case GL_CURRENT_NORMAL: return put({c.current.normal[0], c.current.normal[1], c.current.normal[2]});
-    case GL_CURRENT_TEXTURE_COORDS: return put4(c.current.texcoord);
-    case GL_SHADE_MODEL: return put({static_cast<double>(c.lighting.shade_model)});
-    case GL_MAX_LIGHTS: return put({kMaxLights});
-    case GL_MAX_CLIP_PLANES: return put({kMaxClipPlanes});
-    case GL_LIGHT_MODEL_AMBIENT: return put4(c.lighting.light_model_ambient);
-    case GL_LIGHT_MODEL_LOCAL_VIEWER: return put({c.lighting.light_model_local_viewer ? 1.0 : 0.0});
-    case GL_LIGHT_MODEL_TWO_SIDE: return put({c.lighting.light_model_two_side ? 1.0 : 0.0});
-    case GL_LIGHT_MODEL_COLOR_CONTROL: return put({static_cast<double>(c.lighting.light_model_color_control)});
-    case GL_COLOR_MATERIAL_FACE: return put({static_cast<double>(c.lighting.color_material_face)});
-    case GL_COLOR_MATERIAL_PARAMETER: return put({static_cast<double>(c.lighting.color_material_mode)});
-    case GL_DEPTH_FUNC: return put({static_cast<double>(c.depth_buffer.func)});
-    case GL_DEPTH_WRITEMASK: return put({c.depth_buffer.writemask ? 1.0 : 0.0});
-    case GL_COLOR_WRITEMASK:
-        return put({double(c.color_buffer.writemask[0]), double(c.color_buffer.writemask[1]), double(c.color_buffer.writemask[2]), double(c.color_buffer.writemask[3])});
-    case GL_SCISSOR_BOX: return put({double(c.scissor.box[0]), double(c.scissor.box[1]), double(c.scissor.box[2]), double(c.scissor.box[3])});
-    case GL_ALPHA_TEST_FUNC: return put({static_cast<double>(c.color_buffer.alpha_func)});
-    case GL_ALPHA_TEST_REF: return put({c.color_buffer.alpha_ref});
-    case GL_BLEND_SRC: return put({static_cast<double>(c.color_buffer.blend_src)});
-    case GL_BLEND_DST: return put({static_cast<double>(c.color_buffer.blend_dst)});
-    case GL_COLOR_CLEAR_VALUE: return put4(c.color_buffer.clear_value);
-    case GL_DEPTH_CLEAR_VALUE: return put({c.depth_buffer.clear_value});
-    case GL_CULL_FACE_MODE: return put({static_cast<double>(c.polygon.cull_face_mode)});
-    case GL_FRONT_FACE: return put({static_cast<double>(c.polygon.front_face)});
-    case GL_POLYGON_MODE: return put({static_cast<double>(c.polygon.mode[0]), static_cast<double>(c.polygon.mode[1])});
-    case GL_LINE_WIDTH: return put({c.line.width});
-    case GL_POINT_SIZE: return put({c.point.size});
-    case GL_PACK_ALIGNMENT: return put({double(c.pixel_store.pack_alignment)});
-    case GL_UNPACK_ALIGNMENT: return put({double(c.pixel_store.unpack_alignment)});
-    case GL_UNPACK_LSB_FIRST: return put({c.pixel_store.unpack_lsb_first ? 1.0 : 0.0});
-    case GL_UNPACK_SWAP_BYTES: return put({c.pixel_store.unpack_swap_bytes ? 1.0 : 0.0});
-    case GL_UNPACK_ROW_LENGTH: return put({double(c.pixel_store.unpack_row_length)});
-    case GL_UNPACK_SKIP_ROWS: return put({double(c.pixel_store.unpack_skip_rows)});
-    case GL_UNPACK_SKIP_PIXELS: return put({double(c.pixel_store.unpack_skip_pixels)});
-    case GL_CURRENT_RASTER_POSITION: return put4(c.current.raster_pos);
-    case GL_CURRENT_RASTER_POSITION_VALID: return put({c.current.raster_valid ? 1.0 : 0.0});
-    case GL_CURRENT_RASTER_COLOR: return put4(c.current.raster_color);
-    case GL_READ_BUFFER: return put({static_cast<double>(c.read_buffer)});
-    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return put({8});
-    case GL_DEPTH_BITS: return put({c.has_depth ? 24.0 : 0.0});
-    case GL_STENCIL_BITS: return put({c.has_stencil ? 8.0 : 0.0});
-    case GL_FOG_MODE: return put({double(c.fog.mode)});
-    case GL_FOG_DENSITY: return put({c.fog.density});
-    case GL_FOG_START: return put({c.fog.start});
-    case GL_FOG_END: return put({c.fog.end});
-    case GL_FOG_COLOR: return put4(c.fog.color);
-    case GL_FOG_INDEX: return put({0});
-    case GL_PERSPECTIVE_CORRECTION_HINT: return put({double(c.hint.perspective_correction)});
-    case GL_POINT_SMOOTH_HINT: return put({double(c.hint.point_smooth)});
-    case GL_LINE_SMOOTH_HINT: return put({double(c.hint.line_smooth)});
-    case GL_POLYGON_SMOOTH_HINT: return put({double(c.hint.polygon_smooth)});
-    case GL_FOG_HINT: return put({double(c.hint.fog)});
-    case GL_POLYGON_OFFSET_FACTOR: return put({c.polygon.offset_factor});
-    case GL_POLYGON_OFFSET_UNITS: return put({c.polygon.offset_units});
-    case GL_STENCIL_FUNC: return put({double(c.stencil_buffer.func)});
-    case GL_STENCIL_REF: return put({double(c.stencil_buffer.ref)});
-    case GL_STENCIL_VALUE_MASK: return put({double(c.stencil_buffer.value_mask)});
-    case GL_STENCIL_WRITEMASK: return put({double(c.stencil_buffer.writemask)});
-    case GL_STENCIL_FAIL: return put({double(c.stencil_buffer.fail)});
-    case GL_STENCIL_PASS_DEPTH_FAIL: return put({double(c.stencil_buffer.zfail)});
-    case GL_STENCIL_PASS_DEPTH_PASS: return put({double(c.stencil_buffer.zpass)});
-    case GL_STENCIL_CLEAR_VALUE: return put({double(c.stencil_buffer.clear_value)});
-    case GL_DOUBLEBUFFER: return put({1});
-    case GL_VERTEX_ARRAY: return put({double(c.array.vertex.enabled)});
-    case GL_NORMAL_ARRAY: return put({double(c.array.normal.enabled)});
-    case GL_COLOR_ARRAY: return put({double(c.array.color.enabled)});
-    case GL_TEXTURE_COORD_ARRAY: return put({double(c.array.texcoord.enabled)});
-    case GL_LIST_INDEX: return put({double(c.list_index)});
-    case GL_LIST_MODE: return put({double(c.list_mode)});
-    case GL_LIST_BASE: return put({double(c.list.base)});
-    case GL_MAX_LIST_NESTING: return put({64});
-    case GL_ATTRIB_STACK_DEPTH: return put({double(c.attrib_stack.size())});
-    case GL_MAX_ATTRIB_STACK_DEPTH: return put({16});
-    case GL_CLIENT_ATTRIB_STACK_DEPTH: return put({double(c.client_attrib_stack.size())});
-    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: return put({16});
+    case GL_MODELVIEW_MATRIX: return a.mat(c.modelview);
+    case GL_PROJECTION_MATRIX: return a.mat(c.projection);
+    case GL_TEXTURE_MATRIX: return a.mat(c.texture);
+    case GL_MODELVIEW_STACK_DEPTH: return a.put({static_cast<double>(c.modelview.stack.size())});
+    case GL_PROJECTION_STACK_DEPTH: return a.put({static_cast<double>(c.projection.stack.size())});
+    case GL_MAX_MODELVIEW_STACK_DEPTH: return a.put({kModelviewStackDepth});
+    case GL_MAX_PROJECTION_STACK_DEPTH: return a.put({kProjectionStackDepth});
+    case GL_MATRIX_MODE: return a.put({static_cast<double>(c.transform.matrix_mode)});
+    case GL_VIEWPORT: return a.put({double(c.viewport.rect[0]), double(c.viewport.rect[1]), double(c.viewport.rect[2]), double(c.viewport.rect[3])});
+    case GL_MAX_VIEWPORT_DIMS: return a.put({16384, 16384});
+    case 0x825D: return a.put({-32768, 32767});  // GL_VIEWPORT_BOUNDS_RANGE: the origin's clamp (Viewport)
+    case GL_DEPTH_RANGE: return a.put({c.viewport.depth_range[0], c.viewport.depth_range[1]});
+    case GL_MAX_CLIP_PLANES: return a.put({kMaxClipPlanes});
     default: return false;
     }
+}
+
+// GL_CURRENT_BIT (§2.7, §2.13).
+bool get_current(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_CURRENT_COLOR: return a.put4(c.current.color);
+    case GL_CURRENT_NORMAL: return a.put({c.current.normal[0], c.current.normal[1], c.current.normal[2]});
+    case GL_CURRENT_TEXTURE_COORDS: return a.put4(c.current.texcoord);
+    case GL_CURRENT_RASTER_POSITION: return a.put4(c.current.raster_pos);
+    case GL_CURRENT_RASTER_POSITION_VALID: return a.put({c.current.raster_valid ? 1.0 : 0.0});
+    case GL_CURRENT_RASTER_COLOR: return a.put4(c.current.raster_color);
+    default: return false;
+    }
+}
+
+// GL_LIGHTING_BIT (§2.14).
+bool get_lighting(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_SHADE_MODEL: return a.put({static_cast<double>(c.lighting.shade_model)});
+    case GL_MAX_LIGHTS: return a.put({kMaxLights});
+    case GL_LIGHT_MODEL_AMBIENT: return a.put4(c.lighting.light_model_ambient);
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: return a.put({c.lighting.light_model_local_viewer ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_TWO_SIDE: return a.put({c.lighting.light_model_two_side ? 1.0 : 0.0});
+    case GL_LIGHT_MODEL_COLOR_CONTROL: return a.put({static_cast<double>(c.lighting.light_model_color_control)});
+    case GL_COLOR_MATERIAL_FACE: return a.put({static_cast<double>(c.lighting.color_material_face)});
+    case GL_COLOR_MATERIAL_PARAMETER: return a.put({static_cast<double>(c.lighting.color_material_mode)});
+    default: return false;
+    }
+}
+
+// GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT (§3.3-§3.5).
+bool get_rasterization(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_CULL_FACE_MODE: return a.put({static_cast<double>(c.polygon.cull_face_mode)});
+    case GL_FRONT_FACE: return a.put({static_cast<double>(c.polygon.front_face)});
+    case GL_POLYGON_MODE: return a.put({static_cast<double>(c.polygon.mode[0]), static_cast<double>(c.polygon.mode[1])});
+    case GL_LINE_WIDTH: return a.put({c.line.width});
+    case GL_POINT_SIZE: return a.put({c.point.size});
+    case GL_POLYGON_OFFSET_FACTOR: return a.put({c.polygon.offset_factor});
+    case GL_POLYGON_OFFSET_UNITS: return a.put({c.polygon.offset_units});
+    default: return false;
+    }
+}
+
+// GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_SCISSOR_BIT, GL_FOG_BIT
+// (§3.10, §4.1, §4.2).
+bool get_per_fragment(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_DEPTH_FUNC: return a.put({static_cast<double>(c.depth_buffer.func)});
+    case GL_DEPTH_WRITEMASK: return a.put({c.depth_buffer.writemask ? 1.0 : 0.0});
+    case GL_COLOR_WRITEMASK:
+        return a.put({double(c.color_buffer.writemask[0]), double(c.color_buffer.writemask[1]), double(c.color_buffer.writemask[2]), double(c.color_buffer.writemask[3])});
+    case GL_SCISSOR_BOX: return a.put({double(c.scissor.box[0]), double(c.scissor.box[1]), double(c.scissor.box[2]), double(c.scissor.box[3])});
+    case GL_ALPHA_TEST_FUNC: return a.put({static_cast<double>(c.color_buffer.alpha_func)});
+    case GL_ALPHA_TEST_REF: return a.put({c.color_buffer.alpha_ref});
+    case GL_BLEND_SRC: return a.put({static_cast<double>(c.color_buffer.blend_src)});
+    case GL_BLEND_DST: return a.put({static_cast<double>(c.color_buffer.blend_dst)});
+    case GL_COLOR_CLEAR_VALUE: return a.put4(c.color_buffer.clear_value);
+    case GL_DEPTH_CLEAR_VALUE: return a.put({c.depth_buffer.clear_value});
+    case GL_FOG_MODE: return a.put({double(c.fog.mode)});
+    case GL_FOG_DENSITY: return a.put({c.fog.density});
+    case GL_FOG_START: return a.put({c.fog.start});
+    case GL_FOG_END: return a.put({c.fog.end});
+    case GL_FOG_COLOR: return a.put4(c.fog.color);
+    case GL_FOG_INDEX: return a.put({0});
+    case GL_STENCIL_FUNC: return a.put({double(c.stencil_buffer.func)});
+    case GL_STENCIL_REF: return a.put({double(c.stencil_buffer.ref)});
+    case GL_STENCIL_VALUE_MASK: return a.put({double(c.stencil_buffer.value_mask)});
+    case GL_STENCIL_WRITEMASK: return a.put({double(c.stencil_buffer.writemask)});
+    case GL_STENCIL_FAIL: return a.put({double(c.stencil_buffer.fail)});
+    case GL_STENCIL_PASS_DEPTH_FAIL: return a.put({double(c.stencil_buffer.zfail)});
+    case GL_STENCIL_PASS_DEPTH_PASS: return a.put({double(c.stencil_buffer.zpass)});
+    case GL_STENCIL_CLEAR_VALUE: return a.put({double(c.stencil_buffer.clear_value)});
+    default: return false;
+    }
+}
+
+// The framebuffer and pixel transfer (§4.2-§4.3): GL_CLIENT_PIXEL_STORE_BIT, the buffers.
+bool get_pixels(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_PACK_ALIGNMENT: return a.put({double(c.pixel_store.pack_alignment)});
+    case GL_UNPACK_ALIGNMENT: return a.put({double(c.pixel_store.unpack_alignment)});
+    case GL_UNPACK_LSB_FIRST: return a.put({c.pixel_store.unpack_lsb_first ? 1.0 : 0.0});
+    case GL_UNPACK_SWAP_BYTES: return a.put({c.pixel_store.unpack_swap_bytes ? 1.0 : 0.0});
+    case GL_UNPACK_ROW_LENGTH: return a.put({double(c.pixel_store.unpack_row_length)});
+    case GL_UNPACK_SKIP_ROWS: return a.put({double(c.pixel_store.unpack_skip_rows)});
+    case GL_UNPACK_SKIP_PIXELS: return a.put({double(c.pixel_store.unpack_skip_pixels)});
+    case GL_READ_BUFFER: return a.put({static_cast<double>(c.read_buffer)});
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return a.put({8});
+    case GL_DEPTH_BITS: return a.put({c.has_depth ? 24.0 : 0.0});
+    case GL_STENCIL_BITS: return a.put({c.has_stencil ? 8.0 : 0.0});
+    case GL_DOUBLEBUFFER: return a.put({1});
+    default: return false;
+    }
+}
+
+// Vertex arrays (§2.8), hints (§5.6), display lists (§5.4), the attribute stacks (§6.1.14).
+bool get_other(const Context &c, GLenum pname, Answer &a) {
+    switch (pname) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: return a.put({double(c.hint.perspective_correction)});
+    case GL_POINT_SMOOTH_HINT: return a.put({double(c.hint.point_smooth)});
+    case GL_LINE_SMOOTH_HINT: return a.put({double(c.hint.line_smooth)});
+    case GL_POLYGON_SMOOTH_HINT: return a.put({double(c.hint.polygon_smooth)});
+    case GL_FOG_HINT: return a.put({double(c.hint.fog)});
+    case GL_VERTEX_ARRAY: return a.put({double(c.array.vertex.enabled)});
+    case GL_NORMAL_ARRAY: return a.put({double(c.array.normal.enabled)});
+    case GL_COLOR_ARRAY: return a.put({double(c.array.color.enabled)});
+    case GL_TEXTURE_COORD_ARRAY: return a.put({double(c.array.texcoord.enabled)});
+    case GL_LIST_INDEX: return a.put({double(c.list_index)});
+    case GL_LIST_MODE: return a.put({double(c.list_mode)});
+    case GL_LIST_BASE: return a.put({double(c.list.base)});
+    case GL_MAX_LIST_NESTING: return a.put({64});
+    case GL_ATTRIB_STACK_DEPTH: return a.put({double(c.attrib_stack.size())});
+    case GL_MAX_ATTRIB_STACK_DEPTH: return a.put({16});
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: return a.put({double(c.client_attrib_stack.size())});
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: return a.put({16});
+    default: return false;
+    }
+}
+
+bool get(Context &c, GLenum pname, double *out, int *n) {
+    if (pname == GL_CURRENT_COLOR || pname == GL_CURRENT_NORMAL || pname == GL_CURRENT_TEXTURE_COORDS) flush_current(c);
+    Answer a{out, n};
+    if (bool *flag = capability(c, pname)) return a.put({*flag ? 1.0 : 0.0});
+    return get_transform(c, pname, a) || get_current(c, pname, a) || get_lighting(c, pname, a) ||
+           get_rasterization(c, pname, a) || get_per_fragment(c, pname, a) || get_pixels(c, pname, a) ||
+           get_other(c, pname, a);
 }
 
 }  // namespace
