@@ -10,13 +10,13 @@ set(LIGHTLAB_REFERENCE_SOURCES
   api_vertex.cpp api_transform.cpp api_lighting.cpp api_raster.cpp api_fragment.cpp
   quirks.cpp explain.cpp display_list.cpp
   matrix.cpp vertex.cpp transform.cpp lighting.cpp primitive.cpp clip.cpp
-  raster.cpp raster_dispatch.cpp fragment.cpp framebuffer.cpp float_ops.cpp
+  raster.cpp raster_lines.cpp raster_dispatch.cpp fragment.cpp framebuffer.cpp float_ops.cpp
   # The rasterizer's fused build (used only on CPUs with FMA, checked at run
   # time; elsewhere one build, fmaf being the CPU's own instruction on AArch64).
-  raster_fma.cpp)
+  raster_fma.cpp raster_lines_fma.cpp)
 add_library(lightlab_reference_objects OBJECT ${LIGHTLAB_REFERENCE_SOURCES})
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  set_source_files_properties(raster_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma")
+  set_source_files_properties(raster_fma.cpp raster_lines_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma")
 endif()
 target_include_directories(lightlab_reference_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/gl ${LIGHTLAB_GL_LIST_DIR})

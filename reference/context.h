@@ -13,7 +13,8 @@
 //   lighting.cpp     the lighting equation                    (§2.14.1)
 //   primitive.cpp    assembly, flat shading, culling, polygon mode (§2.6.1, §2.14.7, §3.5.1)
 //   clip.cpp         clipping against the view volume         (§2.12)
-//   raster.cpp       viewport, rasterization of points, lines, triangles (§2.11.1, §3.3-§3.5)
+//   raster.cpp       viewport, rasterization of triangles     (§2.11.1, §3.5)
+//   raster_lines.cpp rasterization of points and lines       (§3.3-§3.4)
 //   fragment.cpp     depth test, blending, masks              (§4.1-§4.2)
 //   framebuffer.cpp  colour and depth buffers, clear, ReadPixels (§4.2.3, §4.3.2)
 #pragma once

@@ -64,7 +64,7 @@ std::vector<ProcessedVertex> clip_polygon(const std::vector<ProcessedVertex> &po
 bool clip_line(ProcessedVertex &a, ProcessedVertex &b);
 bool point_inside(const ProcessedVertex &v);
 
-// raster.cpp (§2.11.1, §3.4-§3.5): window coordinates and fragments.
+// raster.cpp, raster_lines.cpp (§2.11.1, §3.3-§3.5): window coordinates and fragments.
 struct WindowVertex {
     float x, y, z;     // window coordinates, y measured downwards from the top row
     float inv_w;       // 1/w_c, for perspective-correct interpolation
