@@ -180,7 +180,7 @@ struct LightingAttrib {
     GLenum shade_model = GL_SMOOTH;
 };
 
-// GL_POINT_BIT: §6.2, table "Rasterization" (§3.4; Mesa's gl_point_attrib).
+// GL_POINT_BIT: §6.2, table "Rasterization" (§3.3; Mesa's gl_point_attrib).
 struct PointAttrib {
     float size = 1;  // GL_POINT_SIZE
 };
