@@ -64,14 +64,14 @@ float fetch(const ClientArray &a, GLint index, int i, int components, bool norma
 }  // namespace
 
 void track_color_material(Context &ctx) {
-    if (!ctx.color_material) return;
+    if (!ctx.lighting.color_material) return;
     ctx.derived.valid = false;
-    const Vec4 &c = ctx.current_color;
+    const Vec4 &c = ctx.current.color;
     for (int face = 0; face < 2; face++) {
-        const GLenum f = ctx.color_material_face;
+        const GLenum f = ctx.lighting.color_material_face;
         if (!(f == GL_FRONT_AND_BACK || (f == GL_FRONT && face == 0) || (f == GL_BACK && face == 1))) continue;
-        Material &m = ctx.material[face];
-        switch (ctx.color_material_mode) {
+        Material &m = ctx.lighting.material[face];
+        switch (ctx.lighting.color_material_mode) {
         case GL_EMISSION: m.emission = c; break;
         case GL_AMBIENT: m.ambient = c; break;
         case GL_DIFFUSE: m.diffuse = c; break;
@@ -82,28 +82,28 @@ void track_color_material(Context &ctx) {
 }
 
 void set_current_color(Context &ctx, const Vec4 &color) {
-    ctx.current_color = color;
+    ctx.current.color = color;
     track_color_material(ctx);
-    if (ctx.color_material && !ctx.in_begin_end) ctx.color_since_draw = true;
+    if (ctx.lighting.color_material && !ctx.in_begin_end) ctx.color_since_draw = true;
 }
 
 void submit_vertex(Context &ctx, const Vec4 &position) {
     VertexInput in;
     in.position = position;
-    std::memcpy(in.normal, ctx.current_normal, sizeof in.normal);
-    in.color = ctx.current_color;
+    std::memcpy(in.normal, ctx.current.normal, sizeof in.normal);
+    in.color = ctx.current.color;
     ctx.begin_vertices.push_back(process_vertex(ctx, in));
 }
 
 // §2.8: the enabled normal and colour arrays' element `index` becomes the
 // current normal and colour.
 static void load_current_values(Context &ctx, GLint index) {
-    if (ctx.normal_array.enabled)
-        for (int i = 0; i < 3; i++) ctx.current_normal[i] = fetch(ctx.normal_array, index, i, 3, true);
-    if (ctx.color_array.enabled) {
-        const int n = ctx.color_array.size;
+    if (ctx.array.normal.enabled)
+        for (int i = 0; i < 3; i++) ctx.current.normal[i] = fetch(ctx.array.normal, index, i, 3, true);
+    if (ctx.array.color.enabled) {
+        const int n = ctx.array.color.size;
         Vec4 c{0, 0, 0, 1};
-        for (int i = 0; i < n; i++) c[i] = fetch(ctx.color_array, index, i, n, true);
+        for (int i = 0; i < n; i++) c[i] = fetch(ctx.array.color, index, i, n, true);
         set_current_color(ctx, c);
     }
 }
@@ -111,10 +111,10 @@ static void load_current_values(Context &ctx, GLint index) {
 void array_element(Context &ctx, GLint index) {
     // §2.8: the current values first, then the vertex array issues the vertex.
     load_current_values(ctx, index);
-    if (ctx.vertex_array.enabled) {
-        const int n = ctx.vertex_array.size;
+    if (ctx.array.vertex.enabled) {
+        const int n = ctx.array.vertex.size;
         Vec4 p{0, 0, 0, 1};
-        for (int i = 0; i < n; i++) p[i] = fetch(ctx.vertex_array, index, i, n);
+        for (int i = 0; i < n; i++) p[i] = fetch(ctx.array.vertex, index, i, n);
         if (explaining()) explain_array_index(index);
         submit_vertex(ctx, p);
         if (explaining()) explain_array_index(-1);
@@ -128,8 +128,8 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
     struct KeepNormal {
         Context &ctx;
         float saved[3];
-        ~KeepNormal() { std::memcpy(ctx.current_normal, saved, sizeof saved); }
-    } keep{ctx, {ctx.current_normal[0], ctx.current_normal[1], ctx.current_normal[2]}};
+        ~KeepNormal() { std::memcpy(ctx.current.normal, saved, sizeof saved); }
+    } keep{ctx, {ctx.current.normal[0], ctx.current.normal[1], ctx.current.normal[2]}};
     // The vertex stage runs once per distinct index (its result only depends
     // on the index), then assembly sees the vertices in index order.
     std::map<GLint, ProcessedVertex> cache;
@@ -148,11 +148,85 @@ void draw_indices(Context &ctx, GLenum mode, const std::vector<GLint> &indices) 
         verts.push_back(it->second);
     }
     ctx.begin_vertices.clear();
-    ctx.draw_color_constant = unlit_constant_color(ctx, ctx.color_array.enabled);
+    ctx.draw_color_constant = unlit_constant_color(ctx, ctx.array.color.enabled);
     end_draw_call(ctx);  // an array draw is a call of its own
     assemble(ctx, mode, verts);
     end_draw_call(ctx);
 }
+
+namespace {
+
+// GL_LINE_LOOP's section, drawn when a new attribute ends it.
+// GL 2.1 (--reference spec): a loop is the same whole or in parts;
+// it is drawn at glEnd.
+// Mesa's vbo (vbo_exec_wrap_buffers, vbo_copy_vertices), measured
+// on Mesa 22.3: the buffered section is drawn as a strip, and the
+// loop's first vertex and one more are copied into the next section.
+// A section that is still the loop's beginning (all of it copied:
+// one or two vertices) stays the beginning, not drawn yet. A
+// later one starts with the loop's first vertex, not drawn with it;
+// the vertex copied after it is the section's last but one: quirk
+// line-loop-loses-vertex (§2.6.1 joins each vertex to the next).
+void wrap_line_loop(Context &ctx, bool was_constant) {
+    if (!quirk(QuirkId::LineLoopLosesVertex)) return;
+    std::vector<ProcessedVertex> &v = ctx.begin_vertices;
+    const int k = static_cast<int>(v.size());
+    std::vector<ProcessedVertex> now, kept;
+    if (ctx.loop_section_begin) {
+        kept.push_back(v[0]);
+        if (k >= 2) kept.push_back(v[k - 1]);
+        ctx.loop_section_begin = static_cast<int>(kept.size()) == k;
+        if (!ctx.loop_section_begin) now = v;  // else drawn later, with the rest (measured: not twice)
+    } else {
+        now.assign(v.begin() + 1, v.end());
+        const int count = k - 1;
+        if (count >= 1) kept.push_back(v[0]);
+        if (count >= 2) kept.push_back(v[k - 2]);
+        if (count >= 1 && !(v[k - 1].clip == kept.back().clip)) quirk_applied(QuirkId::LineLoopLosesVertex);
+    }
+    v.swap(kept);
+    draw_quad_batch(ctx);
+    ctx.draw_color_constant = was_constant;
+    assemble(ctx, GL_LINE_STRIP, now);
+    end_draw_call(ctx);
+}
+
+// Which of the k buffered vertices are drawn when the section ends, and
+// which the rest of the primitive still needs (as vbo_copy_vertices copies
+// them): [0, drawn) drawn now, then v[keep_from...] kept, v[0] before them
+// when keep_first (fans, polygons).
+struct Wrap {
+    int drawn = 0, keep_from = 0, keep_count = 0;
+    bool keep_first = false;
+};
+
+bool wrap_of(GLenum mode, int k, Wrap &w) {
+    w = Wrap{k, k, 0, false};
+    switch (mode) {
+    case GL_POINTS: break;
+    case GL_LINES: w.drawn = k - k % 2; w.keep_from = w.drawn; w.keep_count = k % 2; break;
+    case GL_TRIANGLES: w.drawn = k - k % 3; w.keep_from = w.drawn; w.keep_count = k % 3; break;
+    case GL_QUADS: w.drawn = k - k % 4; w.keep_from = w.drawn; w.keep_count = k % 4; break;
+    case GL_LINE_STRIP: w.keep_from = k - 1; w.keep_count = 1; break;
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP:
+        // An even count drawn keeps the facing of the triangles that follow.
+        w.drawn = k - k % 2;
+        w.keep_from = std::max(0, w.drawn - 2);
+        w.keep_count = k - w.keep_from;
+        break;
+    case GL_TRIANGLE_FAN:
+    case GL_POLYGON:
+        w.keep_first = k > 1;
+        w.keep_from = k - 1;
+        w.keep_count = 1;
+        break;
+    default: return false;
+    }
+    return true;
+}
+
+}  // namespace
 
 void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     if (ctx.vertex_format & attribute) return;
@@ -166,67 +240,12 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     std::vector<ProcessedVertex> &v = ctx.begin_vertices;
     const int k = static_cast<int>(v.size());
     if (k == 0) return;
-    GLenum mode = ctx.begin_mode;
-    int drawn = k;             // vertices [0, drawn) drawn now
-    int keep_from = k, keep_count = 0;  // then v[keep_from...] kept
-    bool keep_first = false;   // and v[0] kept before them (fans, polygons)
-    switch (ctx.begin_mode) {
-    case GL_POINTS: break;
-    case GL_LINES: drawn = k - k % 2; keep_from = drawn; keep_count = k % 2; break;
-    case GL_TRIANGLES: drawn = k - k % 3; keep_from = drawn; keep_count = k % 3; break;
-    case GL_QUADS: drawn = k - k % 4; keep_from = drawn; keep_count = k % 4; break;
-    case GL_LINE_STRIP: keep_from = k - 1; keep_count = 1; break;
-    case GL_LINE_LOOP: {
-        // GL 2.1 (--reference spec): a loop is the same whole or in parts;
-        // it is drawn at glEnd.
-        if (!quirk(QuirkId::LineLoopLosesVertex)) return;
-        // Mesa's vbo (vbo_exec_wrap_buffers, vbo_copy_vertices), measured
-        // on Mesa 22.3: the buffered section is drawn as a strip, and the
-        // loop's first vertex and one more are copied into the next section.
-        // A section that is still the loop's beginning (all of it copied:
-        // one or two vertices) stays the beginning, not drawn yet. A
-        // later one starts with the loop's first vertex, not drawn with it;
-        // the vertex copied after it is the section's last but one: quirk
-        // line-loop-loses-vertex (§2.6.1 joins each vertex to the next).
-        mode = GL_LINE_STRIP;
-        std::vector<ProcessedVertex> now, kept;
-        if (ctx.loop_section_begin) {
-            kept.push_back(v[0]);
-            if (k >= 2) kept.push_back(v[k - 1]);
-            ctx.loop_section_begin = static_cast<int>(kept.size()) == k;
-            if (!ctx.loop_section_begin) now = v;  // else drawn later, with the rest (measured: not twice)
-        } else {
-            now.assign(v.begin() + 1, v.end());
-            const int count = k - 1;
-            if (count >= 1) kept.push_back(v[0]);
-            if (count >= 2) kept.push_back(v[k - 2]);
-            if (count >= 1 && !(v[k - 1].clip == kept.back().clip)) quirk_applied(QuirkId::LineLoopLosesVertex);
-        }
-        v.swap(kept);
-        draw_quad_batch(ctx);
-        ctx.draw_color_constant = was_constant;
-        assemble(ctx, mode, now);
-        end_draw_call(ctx);
-        return;
-    }
-    case GL_TRIANGLE_STRIP:
-    case GL_QUAD_STRIP:
-        // An even count drawn keeps the facing of the triangles that follow.
-        drawn = k - k % 2;
-        keep_from = std::max(0, drawn - 2);
-        keep_count = k - keep_from;
-        break;
-    case GL_TRIANGLE_FAN:
-    case GL_POLYGON:
-        keep_first = k > 1;
-        keep_from = k - 1;
-        keep_count = 1;
-        break;
-    default: return;
-    }
-    std::vector<ProcessedVertex> now(v.begin(), v.begin() + drawn), kept;
-    if (keep_first) kept.push_back(v[0]);
-    kept.insert(kept.end(), v.begin() + keep_from, v.begin() + keep_from + keep_count);
+    if (ctx.begin_mode == GL_LINE_LOOP) return wrap_line_loop(ctx, was_constant);
+    Wrap w;
+    if (!wrap_of(ctx.begin_mode, k, w)) return;
+    std::vector<ProcessedVertex> now(v.begin(), v.begin() + w.drawn), kept;
+    if (w.keep_first) kept.push_back(v[0]);
+    kept.insert(kept.end(), v.begin() + w.keep_from, v.begin() + w.keep_from + w.keep_count);
     v.swap(kept);
     if (ctx.begin_mode == GL_QUADS) {
         ctx.quad_batch.insert(ctx.quad_batch.end(), now.begin(), now.end());
@@ -237,7 +256,7 @@ void attribute_in_begin_end(Context &ctx, unsigned attribute) {
     }
     draw_quad_batch(ctx);
     ctx.draw_color_constant = was_constant;
-    assemble(ctx, mode, now);
+    assemble(ctx, ctx.begin_mode, now);
     end_draw_call(ctx);
 }
 
@@ -264,7 +283,7 @@ bool unlit_constant_color(const Context &ctx, bool color_per_vertex) {
     // current colour as a constant (ff_fragment_shader.cpp, get_gl_Color)
     // instead of interpolating c·(1/w) and multiplying by w, which can give
     // 0.49999997 for 0.5 and so 127 for 128 (lightlab-fuzz seeds 19, 72).
-    return !ctx.lighting && !color_per_vertex;
+    return !ctx.lighting.enabled && !color_per_vertex;
 }
 
 int array_type_size(GLenum type) {
