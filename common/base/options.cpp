@@ -119,147 +119,119 @@ int parse_whole_number(const std::string &opt, const std::string &text, int lo, 
     return static_cast<int>(v);
 }
 
-Options parse_options(int *argcp, char **argv, const std::vector<std::string> &built) {
-    Options o;
-    if (!argcp || !argv) return o;
-    set_program_name(argv[0]);
-    std::vector<char *> rest;
-    if (*argcp > 0) rest.push_back(argv[0]);
+namespace {
 
-    const std::vector<std::string> valid = {"osmesa", "egl", "glfw", "reference"};
-    for (int i = 1; i < *argcp; i++) {
-        std::string arg = argv[i];
-        if (arg.rfind("--", 0) != 0 || arg == "--") {
-            // Not ours (or the end of options): the program's own argument.
-            rest.push_back(argv[i]);
-            continue;
-        }
-        std::string key = arg, value;
-        bool has_value = false;
-        const size_t eq = arg.find('=');
-        if (eq != std::string::npos) {
-            key = arg.substr(0, eq);
-            value = arg.substr(eq + 1);
-            has_value = true;
-        }
-        auto take_value = [&]() {
-            if (has_value) return;
-            if (i + 1 >= *argcp)
-                throw Error(kUsageError, key + ": missing its value (see --help)");
-            value = argv[++i];
-        };
-        if (key == "--help") {
-            std::fputs(usage_text(built).c_str(), stdout);
-            leave(0);
-        } else if (key == "--info") {
-            o.info = true;
-        } else if (key == "--quiet") {
-            o.quiet = true;
-        } else if (key == "--backend") {
-            take_value();
-            bool known = false;
-            for (auto &v : valid) known |= (v == value);
-            if (!known)
-                throw Error(kUsageError, "--backend " + value + ": unknown backend (valid: " +
-                                             join(valid, ", ") + ")");
-            o.backend = value;
-        } else if (key == "--size") {
-            take_value();
-            int w = 0, h = 0;
-            if (!parse_pair(value, 'x', 9, &w, &h))
-                throw Error(kUsageError, "--size " + value +
-                                             ": not of the form WxH with positive whole numbers "
-                                             "(e.g. --size 900x900)");
-            if (w < 1 || h < 1)
-                throw Error(kUsageError,
-                            "--size " + value + ": width and height must be at least 1");
-            o.width = w;
-            o.height = h;
-        } else if (key == "--aspect") {
-            take_value();
-            if (value != "stretch" && value != "pad")
-                throw Error(kUsageError, "--aspect " + value + ": stretch (the window --size asks for, the default) "
-                                         "or pad (a square, padded to --size)");
-            o.aspect = value;
-        } else if (key == "--output") {
-            take_value();
-            if (value.empty())
-                throw Error(kUsageError, "--output: empty file name");
-            o.output = value;
-        } else if (key == "--compare") {
-            take_value();
-            bool known = false;
-            for (auto &v : valid) known |= (v == value);
-            if (!known)
-                throw Error(kUsageError, "--compare " + value + ": unknown backend (valid: " +
-                                             join(valid, ", ") + ")");
-            o.compare_backend = value;
-        } else if (key == "--diff") {
-            take_value();
-            o.diff_path = value;
-        } else if (key == "--fail") {
-            take_value();
-            o.fail_lsb = static_cast<int>(parse_number(key, value, 0, 255));
-        } else if (key == "--fail-percent") {
-            take_value();
-            o.fail_percent = parse_number(key, value, 0, 100);
-        } else if (key == "--reference") {
-            take_value();
-            bool measured = value == "mesa" || value == "spec";
-            std::string releases;
-            for (const ref::MesaVersion &m : ref::kMeasuredMesa) {
-                releases += ", mesa-" + m.text();
-                measured = measured || value == "mesa-" + m.text();
-            }
-            if (!measured)
-                throw Error(kUsageError, "--reference " + value +
-                                             ": mesa (copy the departures from GL 2.1 of the Mesa on this machine)" +
-                                             releases + " (those of that release) or spec (follow GL 2.1)");
-            o.reference = value;
-        } else if (key == "--explain") {
-            take_value();
-            if (!parse_pair(value, ',', 6, &o.explain_x, &o.explain_y)) {
-                o.explain_x = o.explain_y = -1;
-                throw Error(kUsageError, "--explain " + value + ": not X,Y in image coordinates (whole numbers, "
-                                         "the top row is 0; e.g. --explain 450,609)");
-            }
-        } else if (key == "--shading") {
-            take_value();
-            if (value != "gouraud" && value != "phong")
-                throw Error(kUsageError, "--shading " + value + ": gouraud (GL's, the default) or phong (the "
-                                         "lighting equation at every fragment)");
-            o.shading = value;
-        } else if (key == "--explain-mesa") {
-            // Not in --help: the Mesa backend's --explain gives its run on
-            // the reference Mesa's pixel, "BACKEND,R,G,B", for the one
-            // explanation that run prints (teach/explain.cpp).
-            take_value();
-            const size_t comma = value.find(',');
-            int r = 0, g = 0, b = 0;
-            char end = 0;
-            if (comma == 0 || comma == std::string::npos ||
-                std::sscanf(value.c_str() + comma + 1, "%d,%d,%d%c", &r, &g, &b, &end) != 3)
-                throw Error(kUsageError, "--explain-mesa " + value + ": not BACKEND,R,G,B");
-            o.explain_mesa = value;
-        } else if (key == "--explain-json") {
-            take_value();
-            if (value.empty()) throw Error(kUsageError, "--explain-json: empty file name");
-            o.explain_json = value;
-        } else if (key == "--set") {
-            take_value();
-            o.sets.push_back(value);
-        } else if (key == "--frames") {
-            take_value();
-            o.frames = parse_whole_number(key, value, 1, 100000);
-        } else if (key == "--fps") {
-            take_value();
-            o.fps = parse_number(key, value, 1, 1000);
-        } else if (key == "--time") {
-            o.time = true;
-        } else {
-            throw Error(kUsageError, arg + ": unknown option (see --help)");
-        }
+const std::vector<std::string> kBackends = {"osmesa", "egl", "glfw", "reference"};
+
+// One option's value into `o` (`key` as given, for the sentence); throws
+// Error(kUsageError) with the valid values when it is not one.
+using Take = void (*)(Options &o, const std::string &key, const std::string &value);
+
+std::string known_backend(const std::string &key, const std::string &value) {
+    for (const std::string &b : kBackends)
+        if (b == value) return value;
+    throw Error(kUsageError, key + " " + value + ": unknown backend (valid: " + join(kBackends, ", ") + ")");
+}
+
+void take_size(Options &o, const std::string &, const std::string &value) {
+    int w = 0, h = 0;
+    if (!parse_pair(value, 'x', 9, &w, &h))
+        throw Error(kUsageError, "--size " + value +
+                                     ": not of the form WxH with positive whole numbers "
+                                     "(e.g. --size 900x900)");
+    if (w < 1 || h < 1) throw Error(kUsageError, "--size " + value + ": width and height must be at least 1");
+    o.width = w;
+    o.height = h;
+}
+
+void take_reference(Options &o, const std::string &, const std::string &value) {
+    bool measured = value == "mesa" || value == "spec";
+    std::string releases;
+    for (const ref::MesaVersion &m : ref::kMeasuredMesa) {
+        releases += ", mesa-" + m.text();
+        measured = measured || value == "mesa-" + m.text();
     }
+    if (!measured)
+        throw Error(kUsageError, "--reference " + value +
+                                     ": mesa (copy the departures from GL 2.1 of the Mesa on this machine)" +
+                                     releases + " (those of that release) or spec (follow GL 2.1)");
+    o.reference = value;
+}
+
+void take_explain(Options &o, const std::string &, const std::string &value) {
+    if (!parse_pair(value, ',', 6, &o.explain_x, &o.explain_y)) {
+        o.explain_x = o.explain_y = -1;
+        throw Error(kUsageError, "--explain " + value + ": not X,Y in image coordinates (whole numbers, "
+                                 "the top row is 0; e.g. --explain 450,609)");
+    }
+}
+
+// Not in --help: the Mesa backend's --explain gives its run on the
+// reference Mesa's pixel, "BACKEND,R,G,B", for the one explanation that
+// run prints (teach/explain.cpp).
+void take_explain_mesa(Options &o, const std::string &, const std::string &value) {
+    const size_t comma = value.find(',');
+    int r = 0, g = 0, b = 0;
+    char end = 0;
+    if (comma == 0 || comma == std::string::npos ||
+        std::sscanf(value.c_str() + comma + 1, "%d,%d,%d%c", &r, &g, &b, &end) != 3)
+        throw Error(kUsageError, "--explain-mesa " + value + ": not BACKEND,R,G,B");
+    o.explain_mesa = value;
+}
+
+void take_file(std::string &to, const std::string &key, const std::string &value) {
+    if (value.empty()) throw Error(kUsageError, key + ": empty file name");
+    to = value;
+}
+
+struct OptionRule {
+    const char *name;
+    bool value;  // takes a value (--size 900x900 or --size=900x900)
+    Take take;
+};
+const OptionRule kOptions[] = {
+    {"--info", false, [](Options &o, const std::string &, const std::string &) { o.info = true; }},
+    {"--quiet", false, [](Options &o, const std::string &, const std::string &) { o.quiet = true; }},
+    {"--time", false, [](Options &o, const std::string &, const std::string &) { o.time = true; }},
+    {"--backend", true, [](Options &o, const std::string &k, const std::string &v) { o.backend = known_backend(k, v); }},
+    {"--size", true, take_size},
+    {"--aspect", true,
+     [](Options &o, const std::string &, const std::string &v) {
+         if (v != "stretch" && v != "pad")
+             throw Error(kUsageError, "--aspect " + v + ": stretch (the window --size asks for, the default) "
+                                      "or pad (a square, padded to --size)");
+         o.aspect = v;
+     }},
+    {"--output", true, [](Options &o, const std::string &k, const std::string &v) { take_file(o.output, k, v); }},
+    {"--compare", true,
+     [](Options &o, const std::string &k, const std::string &v) { o.compare_backend = known_backend(k, v); }},
+    {"--diff", true, [](Options &o, const std::string &, const std::string &v) { o.diff_path = v; }},
+    {"--fail", true,
+     [](Options &o, const std::string &k, const std::string &v) {
+         o.fail_lsb = static_cast<int>(parse_number(k, v, 0, 255));
+     }},
+    {"--fail-percent", true,
+     [](Options &o, const std::string &k, const std::string &v) { o.fail_percent = parse_number(k, v, 0, 100); }},
+    {"--reference", true, take_reference},
+    {"--explain", true, take_explain},
+    {"--shading", true,
+     [](Options &o, const std::string &, const std::string &v) {
+         if (v != "gouraud" && v != "phong")
+             throw Error(kUsageError, "--shading " + v + ": gouraud (GL's, the default) or phong (the "
+                                      "lighting equation at every fragment)");
+         o.shading = v;
+     }},
+    {"--explain-mesa", true, take_explain_mesa},
+    {"--explain-json", true,
+     [](Options &o, const std::string &k, const std::string &v) { take_file(o.explain_json, k, v); }},
+    {"--set", true, [](Options &o, const std::string &, const std::string &v) { o.sets.push_back(v); }},
+    {"--frames", true,
+     [](Options &o, const std::string &k, const std::string &v) { o.frames = parse_whole_number(k, v, 1, 100000); }},
+    {"--fps", true, [](Options &o, const std::string &k, const std::string &v) { o.fps = parse_number(k, v, 1, 1000); }},
+};
+
+// The options that do not go together.
+void check_combinations(const Options &o) {
     if (!o.output.empty()) frame_file(o.output, 0);  // a malformed frame number is a usage error
     if (!o.compare_backend.empty() && (o.frames > 1 || has_frame_number(o.output)))
         throw Error(kUsageError, "--compare " + o.compare_backend + ": compares one frame (leave out --frames and "
@@ -275,6 +247,43 @@ Options parse_options(int *argcp, char **argv, const std::vector<std::string> &b
                                      " (their pixels are the program's own: leave out --aspect pad)");
     if (!o.diff_path.empty() && o.compare_backend.empty())
         throw Error(kUsageError, "--diff " + o.diff_path + ": only with --compare BACKEND");
+}
+
+}  // namespace
+
+Options parse_options(int *argcp, char **argv, const std::vector<std::string> &built) {
+    Options o;
+    if (!argcp || !argv) return o;
+    set_program_name(argv[0]);
+    std::vector<char *> rest;
+    if (*argcp > 0) rest.push_back(argv[0]);
+    for (int i = 1; i < *argcp; i++) {
+        const std::string arg = argv[i];
+        if (arg.rfind("--", 0) != 0 || arg == "--") {
+            // Not ours (or the end of options): the program's own argument.
+            rest.push_back(argv[i]);
+            continue;
+        }
+        const size_t eq = arg.find('=');
+        const std::string key = arg.substr(0, eq);
+        if (key == "--help") {
+            std::fputs(usage_text(built).c_str(), stdout);
+            leave(0);
+        }
+        const OptionRule *rule = nullptr;
+        for (const OptionRule &r : kOptions)
+            if (key == r.name) rule = &r;
+        if (!rule) throw Error(kUsageError, arg + ": unknown option (see --help)");
+        std::string value;
+        if (eq != std::string::npos) {
+            value = arg.substr(eq + 1);
+        } else if (rule->value) {
+            if (i + 1 >= *argcp) throw Error(kUsageError, key + ": missing its value (see --help)");
+            value = argv[++i];
+        }
+        rule->take(o, key, value);
+    }
+    check_combinations(o);
     for (char *a : rest) o.program_args.push_back(a);
     for (size_t k = 0; k < rest.size(); k++) argv[k] = rest[k];
     if (static_cast<int>(rest.size()) < *argcp) argv[rest.size()] = nullptr;
