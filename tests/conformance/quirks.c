@@ -52,22 +52,16 @@
  */
 #include <lightlab/glut.h>
 
+static const GLfloat blue[] = {0.1, 0.2, 1.0, 1.0}, grey[] = {0.6, 0.6, 0.6, 1.0}, front[] = {0.0, 0.0, 1.0, 0.0};
+
 static void panel(int i)
 {
     glViewport((i % 4) * 200, (2 - i / 4) * 200, 200, 200);
 }
 
-void display(void)
+/* 1 material-at-next-draw: glMaterial outside glBegin/glEnd, then colour material on. */
+static void material_at_next_draw(void)
 {
-    GLfloat blue[] = {0.1, 0.2, 1.0, 1.0}, grey[] = {0.6, 0.6, 0.6, 1.0}, front[] = {0.0, 0.0, 1.0, 0.0};
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-1.2, 1.2, -1.2, 1.2, -2.0, 2.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
-
     panel(0);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
@@ -77,13 +71,21 @@ void display(void)
     glEnable(GL_COLOR_MATERIAL);
     glutSolidSphere(1.0, 32, 32);
     glDisable(GL_COLOR_MATERIAL);
+}
 
+/* 2 light-scalar-vector-pname: glLightf(GL_LIGHT0, GL_POSITION, 1). */
+static void light_scalar_vector_pname(void)
+{
     panel(1);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, grey);  /* the same material on every mode, whatever panel 1 left */
     glLightf(GL_LIGHT0, GL_POSITION, 1.0);
     glutSolidSphere(1.0, 32, 32);
     glDisable(GL_LIGHTING);
+}
 
+/* 3 line-loop-loses-vertex: a glNormal and a glColor new to the vertex format before the last vertex. */
+static void line_loop_loses_vertex(void)
+{
     panel(2);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the glNormal and glColor below are new to the vertex format */
@@ -95,7 +97,11 @@ void display(void)
     glColor3f(0.0, 1.0, 1.0);
     glVertex2f(-0.8, 0.8);
     glEnd();
+}
 
+/* 4 rect-as-quads: a lit glRectf under GL_FLAT. */
+static void rect_as_quads(void)
+{
     panel(3);
     {
         /* A light at the bottom left corner's side: the corners' lighting differs. */
@@ -117,7 +123,11 @@ void display(void)
         glEnable(GL_LIGHT0);
         glDisable(GL_LIGHTING);
     }
+}
 
+/* 5 signed-array-normalization: four bands coloured by a GL_BYTE colour array. */
+static void signed_array_normalization(void)
+{
     panel(4);
     {
         /* Colours from a GL_BYTE array: four bands, a triangle pair each. */
@@ -141,7 +151,11 @@ void display(void)
         glDisableClientState(GL_COLOR_ARRAY);
         glDisableClientState(GL_VERTEX_ARRAY);
     }
+}
 
+/* 6 bitmap-cache: blended text, then blending off and text of another colour. */
+static void bitmap_cache(void)
+{
     panel(5);
     /* Text blended, then blending off and text of another colour: Mesa
      * draws the first text when the second comes, without blending. */
@@ -154,7 +168,11 @@ void display(void)
     glColor3f(0.3, 0.3, 0.9);
     glRasterPos2f(-1.0, -0.5);
     glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"opaque");
+}
 
+/* 7 bitmap-fog-at-eye: text at eye distance 1.5 under linear fog from 0 to 4. */
+static void bitmap_fog_at_eye(void)
+{
     panel(6);
     {
         GLfloat mist[] = {0.6, 0.6, 0.6, 1.0};
@@ -169,7 +187,11 @@ void display(void)
         glFlush(); /* Mesa draws its bitmaps now, with this fog */
         glDisable(GL_FOG);
     }
+}
 
+/* 8 polygon-offset-any-enable: a filled square offset with only GL_POLYGON_OFFSET_LINE on. */
+static void polygon_offset_any_enable(void)
+{
     panel(7);
     glColor3f(0.5, 0.5, 0.5);
     glRectf(-1.0, -1.0, 1.0, 1.0);
@@ -178,7 +200,11 @@ void display(void)
     glColor3f(0.2, 0.8, 0.3);
     glRectf(-0.6, -0.6, 0.6, 0.6);
     glDisable(GL_POLYGON_OFFSET_LINE);
+}
 
+/* 9 polygon-offset-first-triangle: a back face as lines, then a front face filled, in one draw. */
+static void polygon_offset_first_triangle(void)
+{
     panel(8);
     glColor3f(0.5, 0.5, 0.5);
     glRectf(-1.0, -1.0, 1.0, 1.0);
@@ -197,7 +223,11 @@ void display(void)
     glEnd();
     glDisable(GL_POLYGON_OFFSET_FILL);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
 
+/* 10 a glColor3f after a glColor4f with alpha 0.25 inside glBegin/glEnd, blended: alpha is 1. */
+static void color3_after_color4(void)
+{
     panel(9);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
@@ -218,7 +248,11 @@ void display(void)
     glVertex2f(0.0, 1.0);
     glEnd();
     glDisable(GL_BLEND);
+}
 
+/* 11 a glColor and a glMaterial new to the vertex format in the middle of a GL_LINE_LOOP: still closed. */
+static void line_loop_split_mid(void)
+{
     panel(10);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush: the next glColor is new to the vertex format */
@@ -241,7 +275,11 @@ void display(void)
     glVertex2f(-0.6, 0.6);
     glEnd();
     glDisable(GL_LIGHTING);
+}
 
+/* 12 a glNormal and a glColor new to the vertex format after a GL_LINE_LOOP's second vertex. */
+static void line_loop_split_after_second(void)
+{
     panel(11);
     glColor3f(1.0, 1.0, 0.0);
     glTranslatef(0.0, 0.0, 0.0);  /* a flush, as in panel 11 */
@@ -253,6 +291,29 @@ void display(void)
     glVertex2f(0.8, 0.8);
     glVertex2f(-0.8, 0.8);
     glEnd();
+}
+
+void display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1.2, 1.2, -1.2, 1.2, -2.0, 2.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    material_at_next_draw();
+    light_scalar_vector_pname();
+    line_loop_loses_vertex();
+    rect_as_quads();
+    signed_array_normalization();
+    bitmap_cache();
+    bitmap_fog_at_eye();
+    polygon_offset_any_enable();
+    polygon_offset_first_triangle();
+    color3_after_color4();
+    line_loop_split_mid();
+    line_loop_split_after_second();
     glutSwapBuffers();
 }
 
