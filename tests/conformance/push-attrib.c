@@ -26,27 +26,9 @@ static void square(float x, float y, int ok)
     glRectf(x, y, x + 0.2f, y + 0.2f);
 }
 
-void display(void)
+/* A label: lighting and depth off, another colour, then all back. */
+static void enable_and_current(void)
 {
-    GLfloat position[] = {1.0f, 1.0f, 2.0f, 0.0f}, red[] = {1.0f, 0.2f, 0.2f, 1.0f};
-    GLfloat gold[] = {0.9f, 0.7f, 0.2f, 1.0f}, white[] = {1.0f, 1.0f, 1.0f, 1.0f};
-    static const GLfloat strip[] = {-1.9f, -1.9f, -1.5f, -1.9f, -1.9f, -1.5f, -1.5f, -1.5f};
-    glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(-2.0, 2.0, -2.0, 2.0, -2.0, 2.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, position);
-    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
-    glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
-    glColor3f(0.3f, 0.6f, 0.9f);
-
-    /* A label: lighting and depth off, another colour, then all back. */
     glPushAttrib(GL_ENABLE_BIT | GL_CURRENT_BIT);
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
@@ -54,8 +36,12 @@ void display(void)
     glRectf(-1.9f, 1.7f, -0.5f, 1.9f);
     glPopAttrib();
     sphere(-1.4f, 1.1f);                 /* lit, with the default material */
+}
 
-    /* A red light and a gold material for one sphere. */
+/* A red light and a gold material for one sphere. */
+static void lighting(void)
+{
+    GLfloat red[] = {1.0f, 0.2f, 0.2f, 1.0f}, gold[] = {0.9f, 0.7f, 0.2f, 1.0f};
     glPushAttrib(GL_LIGHTING_BIT);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, red);
     glMaterialfv(GL_FRONT, GL_DIFFUSE, gold);
@@ -63,16 +49,22 @@ void display(void)
     sphere(-0.4f, 1.1f);
     glPopAttrib();
     sphere(0.6f, 1.1f);                  /* white light, smooth, default diffuse */
+}
 
-    /* Colour material on inside the push, off after it. */
+/* Colour material on inside the push, off after it. */
+static void color_material(void)
+{
     glPushAttrib(GL_LIGHTING_BIT | GL_ENABLE_BIT);
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(0.2f, 0.9f, 0.3f);
     sphere(1.5f, 1.1f);
     glPopAttrib();
     sphere(1.5f, 0.1f);                  /* the material as before: no green */
+}
 
-    /* Blending and a colour mask. */
+/* Blending and a colour mask. */
+static void color_buffer(void)
+{
     glPushAttrib(GL_COLOR_BUFFER_BIT);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -83,11 +75,14 @@ void display(void)
     glEnable(GL_LIGHTING);
     glPopAttrib();
     sphere(-0.4f, 0.1f);                 /* opaque, all channels */
+}
 
-    /* Front-face culling (the sphere's inside shows), and an outlined
-     * square; then filled, both faces, again. (A lit sphere in GL_LINE mode
-     * is left out: llvmpipe's unfilled triangles at the sphere's poles are
-     * not yet the reference's, a gap apart from the attribute stack.) */
+/* Front-face culling (the sphere's inside shows), an outlined square; then filled, both faces, again. */
+static void polygon(void)
+{
+    /* (A lit sphere in GL_LINE mode is left out: llvmpipe's unfilled
+     * triangles at the sphere's poles are not yet the reference's, a gap
+     * apart from the attribute stack.) */
     glPushAttrib(GL_POLYGON_BIT);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_FRONT);
@@ -100,9 +95,11 @@ void display(void)
     glEnable(GL_LIGHTING);
     glPopAttrib();
     sphere(0.6f, -0.9f);
+}
 
-    /* A viewport in the corner and a scissor, nested, with the depth test
-     * off; each pop restores its own group. */
+/* A viewport in the corner and a scissor, nested, depth test off: each pop restores its own group. */
+static void viewport_scissor_depth(void)
+{
     glPushAttrib(GL_VIEWPORT_BIT);
     glViewport(0, 0, 100, 100);
     glPushAttrib(GL_SCISSOR_BIT | GL_DEPTH_BUFFER_BIT);
@@ -114,8 +111,11 @@ void display(void)
     sphere(1.0f, 1.0f);                  /* still in the corner viewport, not scissored */
     glPopAttrib();
     sphere(-1.4f, -0.9f);                /* the whole window again */
+}
 
-    /* Everything at once. */
+/* Everything at once. */
+static void all_attrib_bits(void)
+{
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glDisable(GL_LIGHTING);
     glColor3f(0.9f, 0.2f, 0.9f);
@@ -124,8 +124,12 @@ void display(void)
     glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
     glPopAttrib();
     sphere(-0.4f, -0.9f);
+}
 
-    /* The vertex array state. */
+/* The vertex array state; leaves one GL_ENABLE_BIT push for the stacks' errors. */
+static void client_vertex_array(void)
+{
+    static const GLfloat strip[] = {-1.9f, -1.9f, -1.5f, -1.9f, -1.9f, -1.5f, -1.5f, -1.5f};
     glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
     glEnableClientState(GL_VERTEX_ARRAY);
     glVertexPointer(2, GL_FLOAT, 0, strip);
@@ -140,8 +144,11 @@ void display(void)
         glGetBooleanv(GL_VERTEX_ARRAY, &on);
         square(-1.3f, -1.9f, on == GL_FALSE);
     }
+}
 
-    /* The stacks' errors. */
+/* The stacks' errors. */
+static void stack_errors(void)
+{
     while (glGetError() != GL_NO_ERROR) {}
     for (int i = 0; i < 16; i++) glPushAttrib(GL_CURRENT_BIT);  /* 17 with the one above */
     square(-1.0f, -1.9f, glGetError() == GL_STACK_OVERFLOW);
@@ -155,6 +162,34 @@ void display(void)
     }
     glPopClientAttrib();
     square(-0.1f, -1.9f, glGetError() == GL_STACK_UNDERFLOW);
+}
+
+void display(void)
+{
+    GLfloat position[] = {1.0f, 1.0f, 2.0f, 0.0f}, white[] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-2.0, 2.0, -2.0, 2.0, -2.0, 2.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, position);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
+    glColor3f(0.3f, 0.6f, 0.9f);
+    enable_and_current();
+    lighting();
+    color_material();
+    color_buffer();
+    polygon();
+    viewport_scissor_depth();
+    all_attrib_bits();
+    client_vertex_array();
+    stack_errors();
     glutSwapBuffers();
 }
 
