@@ -33,23 +33,11 @@ static void sphere(void)
 
 static void rect(float x, float y, float w, float h) { glRectf(x, y, x + w, y + h); }
 
-void display(void)
-{
-    GLfloat light[] = {1.0f, 2.0f, 2.0f, 0.0f};
-    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(45.0, 1.0, 1.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    gluLookAt(0.0, 1.2, 3.6, -0.3, 0.0, 0.0, 0.0, 1.0, 0.0);
-    glLightfv(GL_LIGHT0, GL_POSITION, light);
-    glEnable(GL_DEPTH_TEST);
+static const GLfloat light[] = {1.0f, 2.0f, 2.0f, 0.0f};
 
-    /* The reflection: mark the floor (no colour, no depth), the mirrored
-     * sphere where the mark is, the floor blended, the sphere. */
+/* The reflection: the floor marked (no colour, no depth), the sphere mirrored where marked, the floor, the sphere. */
+static void reflection(void)
+{
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
@@ -80,8 +68,11 @@ void display(void)
     glEnable(GL_LIGHTING);
     sphere();
     glDisable(GL_LIGHTING);
+}
 
-    /* The operations, in window-sized units on the right. */
+/* The operations, in window-sized units on the right, read back as bands where the stencil is 1, 2, 3, 255. */
+static void operations(void)
+{
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glOrtho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
@@ -115,8 +106,11 @@ void display(void)
             rect(0.5f, i == 4 ? 0.35f : 0.5f, 0.5f, i == 4 ? 0.2f : 0.5f);
         }
     }
-    /* Depth fail: a near rectangle writes depth; a far one behind it
-     * replaces the stencil where the depth test fails only. */
+}
+
+/* Depth fail: a near rectangle writes depth; a far one behind it replaces the stencil where depth fails only. */
+static void depth_fail(void)
+{
     glEnable(GL_DEPTH_TEST);
     glStencilFunc(GL_ALWAYS, 7, 0xFF);
     glStencilOp(GL_KEEP, GL_REPLACE, GL_KEEP);
@@ -134,7 +128,11 @@ void display(void)
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glColor3f(0.9f, 0.2f, 0.9f);
     rect(0.5f, 0.0f, 0.5f, 0.35f);
-    /* A scissored stencil clear to 5, under glPushAttrib, then what is 5. */
+}
+
+/* A scissored stencil clear to 5, under glPushAttrib, then what is 5. */
+static void scissored_clear(void)
+{
     glPushAttrib(GL_STENCIL_BUFFER_BIT | GL_SCISSOR_BIT);
     glEnable(GL_SCISSOR_TEST);
     glScissor(20, 20, 60, 40);
@@ -146,6 +144,25 @@ void display(void)
     glColor3f(0.2f, 0.9f, 0.9f);
     rect(0.0f, 0.0f, 0.5f, 0.3f);
     glDisable(GL_STENCIL_TEST);
+}
+
+void display(void)
+{
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(45.0, 1.0, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(0.0, 1.2, 3.6, -0.3, 0.0, 0.0, 0.0, 1.0, 0.0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glEnable(GL_DEPTH_TEST);
+    reflection();
+    operations();
+    depth_fail();
+    scissored_clear();
     glutSwapBuffers();
 }
 
