@@ -51,19 +51,12 @@ static void spheres(void)
     }
 }
 
-void display(void)
-{
-    GLfloat grey[] = {0.6f, 0.65f, 0.7f, 1.0f}, lamp[] = {1.0f, 3.0f, 1.0f, 1.0f};
-    GLfloat sun[] = {-1.0f, 1.0f, 1.0f, 0.0f};
-    GLint dusk[] = {0x40000000, 0x20000000, 0x50000000, 0x7fffffff};
-    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_FOG);
-    glFogfv(GL_FOG_COLOR, grey);
+static const GLfloat grey[] = {0.6f, 0.65f, 0.7f, 1.0f};
 
-    /* GL_LINEAR, a positional light. */
+/* GL_LINEAR, a positional light. */
+static void linear_positional(void)
+{
+    GLfloat lamp[] = {1.0f, 3.0f, 1.0f, 1.0f};
     glViewport(0, 200, 200, 200);
     perspective();
     glLightfv(GL_LIGHT0, GL_POSITION, lamp);
@@ -72,8 +65,12 @@ void display(void)
     glFogf(GL_FOG_END, 8.0f);
     floor_quad();
     spheres();
+}
 
-    /* GL_EXP, a directional light, separate specular. */
+/* GL_EXP, a directional light, separate specular. */
+static void exp_directional(void)
+{
+    GLfloat sun[] = {-1.0f, 1.0f, 1.0f, 0.0f};
     glViewport(200, 200, 200, 200);
     perspective();
     glLightfv(GL_LIGHT0, GL_POSITION, sun);
@@ -92,8 +89,12 @@ void display(void)
     glColor3f(0.2f, 1.0f, 1.0f); glVertex3f(-0.5f, 1.5f, -9.0f);
     glColor3f(1.0f, 0.2f, 1.0f); glVertex3f(-2.5f, -0.5f, -6.0f);
     glEnd();
+}
 
-    /* GL_EXP2, flat shading, lines and points. */
+/* GL_EXP2, flat shading, lines and points. */
+static void exp2_lines_points(void)
+{
+    GLint dusk[] = {0x40000000, 0x20000000, 0x50000000, 0x7fffffff};
     glViewport(0, 0, 200, 200);
     perspective();
     glFogi(GL_FOG_MODE, GL_EXP2);
@@ -119,9 +120,11 @@ void display(void)
     glEnd();
     glLineWidth(1.0f);
     glPointSize(1.0f);
+}
 
-    /* Orthographic: the integer forms, a clamped colour, start == end, and
-     * the fog state pushed and popped. */
+/* Orthographic: the integer forms, a clamped colour, start == end, and the fog state pushed and popped. */
+static void orthographic(void)
+{
     glViewport(200, 0, 200, 200);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -157,6 +160,20 @@ void display(void)
     glColor3f(1.0f, 1.0f, 1.0f); glVertex3f(1.9f, -0.9f, -9.0f);
     glColor3f(1.0f, 1.0f, 1.0f); glVertex3f(0.0f, -0.1f, -5.0f);
     glEnd();
+}
+
+void display(void)
+{
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_FOG);
+    glFogfv(GL_FOG_COLOR, grey);
+    linear_positional();
+    exp_directional();
+    exp2_lines_points();
+    orthographic();
     glDisable(GL_FOG);
     glutSwapBuffers();
 }
