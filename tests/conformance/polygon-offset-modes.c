@@ -36,14 +36,10 @@ static void camera(void)
     gluLookAt(0.0, 1.5, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
 }
 
-void display(void)
+/* A lit sphere, its wire drawn over it with GL_POLYGON_OFFSET_LINE. */
+static void wire_over_sphere(void)
 {
     GLfloat light[] = {1.0f, 2.0f, 3.0f, 0.0f};
-    glClearColor(0.95f, 0.95f, 0.9f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHT0);
-
     panel(0);
     camera();
     glLightfv(GL_LIGHT0, GL_POSITION, light);
@@ -57,7 +53,11 @@ void display(void)
     glutSolidSphere(1.0, 18, 12);
     glDisable(GL_POLYGON_OFFSET_LINE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
 
+/* A cube's corners as points pulled in front of the solid cube, a plane's vertices pushed behind it. */
+static void points_around_cube(void)
+{
     panel(1);
     camera();
     glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
@@ -83,7 +83,11 @@ void display(void)
     glDisable(GL_POLYGON_OFFSET_POINT);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glPointSize(1.0f);
+}
 
+/* A torus, front faces filled and back faces as lines, with GL_POLYGON_OFFSET_FILL in one draw. */
+static void torus_mixed_modes(void)
+{
     panel(2);
     camera();
     glRotatef(70.0f, 1.0f, 0.0f, 0.0f);
@@ -101,7 +105,11 @@ void display(void)
     glVertex3f(1.5f, -0.01f, 1.5f); glVertex3f(-1.5f, -0.01f, 1.5f);
     glEnd();
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
 
+/* Two glBegin/glEnd blocks drawn by Mesa as one call, the back face first; glPushAttrib(GL_POLYGON_BIT). */
+static void first_triangle_decides(void)
+{
     panel(3);
     camera();
     glColor3f(0.2f, 0.5f, 0.9f);
@@ -135,6 +143,18 @@ void display(void)
     glEnd();
     glDisable(GL_POLYGON_OFFSET_FILL);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void display(void)
+{
+    glClearColor(0.95f, 0.95f, 0.9f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHT0);
+    wire_over_sphere();
+    points_around_cube();
+    torus_mixed_modes();
+    first_triangle_decides();
     glutSwapBuffers();
 }
 
