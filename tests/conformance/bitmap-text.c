@@ -18,21 +18,10 @@ static const GLubyte wide[] = {0xF0, 0x0F, 0xAA, 0x55, 0x33, 0xCC, 0x81, 0x7E}; 
 
 static void text(const char *s) { glutBitmapString(GLUT_BITMAP_HELVETICA_12, (const unsigned char *)s); }
 
-void display(void)
+/* A sphere, then text in front of it, beside it and behind it. */
+static void text_and_depth(void)
 {
-    GLfloat position[] = {0.0f, 0.0f, 1.0f, 0.0f}, gold[] = {0.9f, 0.7f, 0.2f, 1.0f};
-    GLuint base;
-    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(50.0, 1.0, 1.0, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    gluLookAt(0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    glEnable(GL_DEPTH_TEST);
-
-    /* A sphere, then text in front of it, beside it and behind it. */
+    GLfloat position[] = {0.0f, 0.0f, 1.0f, 0.0f};
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
     glLightfv(GL_LIGHT0, GL_POSITION, position);
@@ -46,23 +35,32 @@ void display(void)
     glColor3f(0.5f, 1.0f, 0.5f);
     glRasterPos3f(-1.4f, 1.3f, 0.0f);
     glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_24, (const unsigned char *)"Lit & unlit");
+}
 
-    /* The raster colour lit: a gold material under GL_LIGHT0. */
+/* The raster colour lit: a gold material under GL_LIGHT0. */
+static void lit_raster_colour(void)
+{
+    GLfloat gold[] = {0.9f, 0.7f, 0.2f, 1.0f};
     glEnable(GL_LIGHTING);
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, gold);
     glNormal3f(0.0f, 0.0f, 1.0f);
     glRasterPos2f(-1.5f, 0.9f);
     glDisable(GL_LIGHTING);
     text("lit raster colour");
+}
 
-    /* Outside the view volume: invalid, nothing drawn, and it stays so
-     * until the next glRasterPos. */
+/* Outside the view volume: invalid, nothing drawn, and it stays so until the next glRasterPos. */
+static void invalid_raster_position(void)
+{
     glRasterPos3f(0.0f, 0.0f, 6.0f);
     text("never drawn");
     glBitmap(0, 0, 0.0f, 0.0f, -100.0f, -100.0f, NULL);
     text("still not");
+}
 
-    /* Window coordinates, fractional positions and origins, glBitmap(NULL). */
+/* Window coordinates, fractional positions and origins, glBitmap(NULL). */
+static void window_positions(void)
+{
     glDisable(GL_DEPTH_TEST);
     glColor3f(0.9f, 0.5f, 0.9f);
     glWindowPos2f(10.6f, 20.4f);
@@ -71,7 +69,11 @@ void display(void)
     glBitmap(8, 8, 0.0f, 0.0f, 9.75f, 0.5f, arrow);
     glBitmap(0, 0, 0.0f, 0.0f, 5.5f, 3.25f, NULL);
     glBitmap(8, 8, -1.5f, 2.0f, 10.0f, 0.0f, arrow);
-    /* The unpack state: LSB first, a row length, skipped rows and pixels. */
+}
+
+/* The unpack state: LSB first, a row length, skipped rows and pixels. */
+static void unpack_state(void)
+{
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glWindowPos2i(10, 40);
     glBitmap(16, 4, 0.0f, 0.0f, 20.0f, 0.0f, wide);
@@ -82,10 +84,12 @@ void display(void)
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
     glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
     glBitmap(9, 3, 0.0f, 0.0f, 20.0f, 0.0f, wide);
+}
 
-    /* A font in display lists, one list a character, compiled with the
-     * unpack state above and drawn after it is reset. */
-    base = glGenLists(2);
+/* A font in display lists, one list a character, compiled with the unpack state above, drawn after it is reset. */
+static void display_list_font(void)
+{
+    GLuint base = glGenLists(2);
     glNewList(base, GL_COMPILE);
     glBitmap(9, 3, 0.0f, 0.0f, 11.0f, 0.0f, wide);
     glEndList();
@@ -100,8 +104,11 @@ void display(void)
     glCallList(base);
     glCallList(base);
     glCallList(base + 1);
+}
 
-    /* Blended text, and text in every font. */
+/* Blended text, and text in every font. */
+static void blended_and_fonts(void)
+{
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glColor4f(1.0f, 0.8f, 0.2f, 0.5f);
@@ -114,6 +121,26 @@ void display(void)
     glutBitmapString(GLUT_BITMAP_HELVETICA_10, (const unsigned char *)"Helvetica 10 ");
     glutBitmapString(GLUT_BITMAP_HELVETICA_18, (const unsigned char *)"18 ");
     glutBitmapString(GLUT_BITMAP_TIMES_ROMAN_10, (const unsigned char *)"Times 10");
+}
+
+void display(void)
+{
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(50.0, 1.0, 1.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    gluLookAt(0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    glEnable(GL_DEPTH_TEST);
+    text_and_depth();
+    lit_raster_colour();
+    invalid_raster_position();
+    window_positions();
+    unpack_state();
+    display_list_font();
+    blended_and_fonts();
     glutSwapBuffers();
 }
 
