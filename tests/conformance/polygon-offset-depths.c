@@ -81,16 +81,9 @@ static void mixed_modes(void)
     glPolygonOffset(-2.0f, -10.0f);
 }
 
-void display(void)
+/* Cases 1-10: filled, GL_POLYGON_OFFSET_FILL; returns the next case's number. */
+static int filled(int n)
 {
-    int n = 1;
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    gluPerspective(50.0, 1.0, 0.5, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glEnable(GL_DEPTH_TEST);
-    glColor3f(0.9f, 0.5f, 0.1f);
     for (int i = 0; i < 10; i++, n++) {
         begin_case();
         glEnable(GL_POLYGON_OFFSET_FILL);
@@ -98,6 +91,12 @@ void display(void)
         report(n, "fill, GL_POLYGON_OFFSET_FILL", NULL);
         end_case();
     }
+    return n;
+}
+
+/* Cases 11-15: as lines, GL_POLYGON_OFFSET_LINE. */
+static int as_lines(int n)
+{
     for (int i = 0; i < 5; i++, n++) {
         begin_case();
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
@@ -106,6 +105,12 @@ void display(void)
         report(n, "lines, GL_POLYGON_OFFSET_LINE", NULL);
         end_case();
     }
+    return n;
+}
+
+/* Cases 16-18: as points, GL_POLYGON_OFFSET_POINT. */
+static int as_points(int n)
+{
     glPointSize(3.0f);
     for (int i = 0; i < 3; i++, n++) {
         begin_case();
@@ -116,6 +121,12 @@ void display(void)
         end_case();
     }
     glPointSize(1.0f);
+    return n;
+}
+
+/* Cases 19-21: filled, with GL_POLYGON_OFFSET_LINE or _POINT only (quirk polygon-offset-any-enable). */
+static int filled_other_enable(int n)
+{
     for (int i = 0; i < 3; i++, n++) {
         begin_case();
         glEnable(i == 2 ? GL_POLYGON_OFFSET_POINT : GL_POLYGON_OFFSET_LINE);
@@ -124,8 +135,12 @@ void display(void)
                "polygon-offset-any-enable");
         end_case();
     }
+    return n;
+}
 
-    /* One draw: the back face first, as lines, GL_POLYGON_OFFSET_LINE off. */
+/* Case 22: one draw, the back face first, as lines, GL_POLYGON_OFFSET_LINE off. */
+static void back_face_first(int n)
+{
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     mixed_modes();
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -133,18 +148,26 @@ void display(void)
     for (int k = 3; k < 6; k++) glVertex3fv(faces + 3 * k);
     for (int k = 0; k < 3; k++) glVertex3fv(faces + 3 * k);
     glEnd();
-    report(n++, "back face as lines, then front face filled, GL_POLYGON_OFFSET_FILL", "polygon-offset-first-triangle");
+    report(n, "back face as lines, then front face filled, GL_POLYGON_OFFSET_FILL", "polygon-offset-first-triangle");
     end_case();
-    /* One draw: the front face first, filled; the lines after it move too. */
+}
+
+/* Case 23: one draw, the front face first, filled; the lines after it move too. */
+static void front_face_first(int n)
+{
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     mixed_modes();
     glEnable(GL_POLYGON_OFFSET_FILL);
     glBegin(GL_TRIANGLES);
     for (int k = 0; k < 6; k++) glVertex3fv(faces + 3 * k);
     glEnd();
-    report(n++, "front face filled, then back face as lines, GL_POLYGON_OFFSET_FILL", "polygon-offset-first-triangle");
+    report(n, "front face filled, then back face as lines, GL_POLYGON_OFFSET_FILL", "polygon-offset-first-triangle");
     end_case();
-    /* The same as two calls: each is offset by its own mode. */
+}
+
+/* Case 24: the same as two calls: each is offset by its own mode. */
+static void two_calls(int n)
+{
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     mixed_modes();
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -153,9 +176,13 @@ void display(void)
     glDrawArrays(GL_TRIANGLES, 3, 3);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDisableClientState(GL_VERTEX_ARRAY);
-    report(n++, "the same in two glDrawArrays calls", NULL);
+    report(n, "the same in two glDrawArrays calls", NULL);
     end_case();
-    /* No area: two corners at one point. */
+}
+
+/* Case 25: no area: two corners at one point. */
+static void no_area(int n)
+{
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glEnable(GL_POLYGON_OFFSET_LINE);
@@ -165,8 +192,28 @@ void display(void)
     glVertex3f(1.0f, 0.5f, -2.0f);
     glVertex3f(1.0f, 0.5f, -2.0f);
     glEnd();
-    report(n++, "lines of a triangle of no area, GL_POLYGON_OFFSET_LINE", NULL);
+    report(n, "lines of a triangle of no area, GL_POLYGON_OFFSET_LINE", NULL);
     end_case();
+}
+
+void display(void)
+{
+    int n = 1;
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(50.0, 1.0, 0.5, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0.9f, 0.5f, 0.1f);
+    n = filled(n);
+    n = as_lines(n);
+    n = as_points(n);
+    n = filled_other_enable(n);
+    back_face_first(n++);
+    front_face_first(n++);
+    two_calls(n++);
+    no_area(n);
     glutSwapBuffers();
 }
 
