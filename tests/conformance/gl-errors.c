@@ -20,13 +20,9 @@ static void light_value(GLenum pname, const char *name)
     printf("  GL_LIGHT0 %s = %g\n", name, v[0]);
 }
 
-void display(void)
+/* glLightf's range and enum errors, and the light's values after them. */
+static void light_errors(void)
 {
-    GLfloat shininess = -1;
-    GLint depth = 0;
-    int i;
-    glClear(GL_COLOR_BUFFER_BIT);
-    check("(no error yet)");
     glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0);
     check("glLightf(SPOT_CUTOFF, 45)");
     glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 95.0);
@@ -50,6 +46,12 @@ void display(void)
     glLightf(GL_LIGHT0, GL_AMBIENT, 1.0);   /* GL: INVALID_ENUM; Mesa takes (1,0,0,0) */
     check("glLightf(GL_AMBIENT) (a vector)");
     light_value(GL_AMBIENT, "AMBIENT (red)");
+}
+
+/* glMaterialf's range and enum errors, the shininess after them, and glShadeModel's enum. */
+static void material_errors(void)
+{
+    GLfloat shininess = -1;
     glMaterialf(GL_FRONT, GL_SHININESS, 200.0);
     check("glMaterialf(SHININESS, 200)");
     glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
@@ -60,6 +62,11 @@ void display(void)
     check("glMaterialf(GL_AMBIENT) (a vector)");
     glShadeModel(GL_LINE);
     check("glShadeModel(GL_LINE)");
+}
+
+/* glBegin and glEnd out of order, and glBegin of no primitive. */
+static void begin_end_errors(void)
+{
     glEnd();
     check("glEnd without glBegin");
     glBegin(GL_TRIANGLES);
@@ -70,6 +77,13 @@ void display(void)
     check("a second glEnd");
     glBegin(0x7FFF);                    /* no primitive (GL_POLYGON + 1 is LINES_ADJACENCY in GL 3.2) */
     check("glBegin(0x7FFF)");
+}
+
+/* The matrix stacks' underflow and overflow, and glMatrixMode's enum. */
+static void matrix_stack_errors(void)
+{
+    GLint depth = 0;
+    int i;
     glMatrixMode(GL_MODELVIEW);
     glPopMatrix();
     check("glPopMatrix on an empty stack");
@@ -87,6 +101,11 @@ void display(void)
     glMatrixMode(GL_MODELVIEW);
     glMatrixMode(GL_LIGHTING);
     check("glMatrixMode(GL_LIGHTING)");
+}
+
+/* The viewport, projection, blending, depth, array and enable calls' errors. */
+static void other_errors(void)
+{
     glViewport(0, 0, -1, 10);
     check("glViewport(0, 0, -1, 10)");
     glOrtho(0, 0, -1, 1, -1, 1);
@@ -102,6 +121,17 @@ void display(void)
     glEnable(GL_LIGHT0 + 8);
     check("glEnable(GL_LIGHT0 + 8)");
     check("(and the error is cleared)");
+}
+
+void display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+    check("(no error yet)");
+    light_errors();
+    material_errors();
+    begin_end_errors();
+    matrix_stack_errors();
+    other_errors();
     glutSwapBuffers();
 }
 
