@@ -8,7 +8,8 @@ static void verts(void) {
     glColor3f(0, 1, 0); glVertex3f(0.8f, -0.8f, 0);
     glColor3f(0, 0, 1); glVertex3f(0.0f, 0.8f, 0);
 }
-void display(void) {
+/* glGetError inside glBegin/glEnd with an INVALID_ENUM pending. */
+static void pending_error(void) {
     GLenum e1, e2, e3;
     clear_all();
     glEnable(12345);
@@ -20,7 +21,10 @@ void display(void) {
     e3 = glGetError();
     printf("pending INVALID_ENUM: inside=0x%04X inside2=0x%04X afterEnd=0x%04X next=0x%04X\n", e1, e2, e3, glGetError());
     summary("  drawn?");
-
+}
+/* glGetError inside glBegin/glEnd with no error pending. */
+static void no_pending_error(void) {
+    GLenum e1, e2;
     clear_all();
     glBegin(GL_TRIANGLES);
     e1 = glGetError();
@@ -29,7 +33,9 @@ void display(void) {
     e2 = glGetError();
     printf("no pending: inside=0x%04X afterEnd=0x%04X next=0x%04X\n", e1, e2, glGetError());
     summary("  drawn?");
-
+}
+/* glEnable of an invalid enum inside glBegin/glEnd. */
+static void invalid_enable_inside(void) {
     clear_all();
     glBegin(GL_TRIANGLES);
     glEnable(12345);      /* an invalid enum inside begin/end */
@@ -37,7 +43,9 @@ void display(void) {
     glEnd();
     printf("glEnable(12345) inside: afterEnd=0x%04X next=0x%04X\n", glGetError(), glGetError());
     summary("  drawn?");
-
+}
+/* glEnable(GL_LIGHTING), a valid enum, inside glBegin/glEnd. */
+static void valid_enable_inside(void) {
     clear_all();
     glBegin(GL_TRIANGLES);
     glEnable(GL_LIGHTING);      /* valid enum inside begin/end */
@@ -46,17 +54,20 @@ void display(void) {
     printf("glEnable(LIGHTING) inside: afterEnd=0x%04X next=0x%04X lighting=%d\n", glGetError(), glGetError(), glIsEnabled(GL_LIGHTING));
     glDisable(GL_LIGHTING);
     summary("  drawn?");
-
+}
+/* glGetFloatv and glIsEnabled inside glBegin/glEnd: what they give into f and ie. */
+static void queries_inside(GLfloat *f) {
     clear_all();
     glBegin(GL_TRIANGLES);
-    GLfloat f[4] = {-7, -7, -7, -7};
     glGetFloatv(GL_CURRENT_COLOR, f);
     GLboolean ie = glIsEnabled(GL_DEPTH_TEST);
     verts();
     glEnd();
     printf("glGetFloatv/IsEnabled inside: f=%g ie=%d afterEnd=0x%04X\n", f[0], ie, glGetError());
     summary("  drawn?");
-
+}
+/* glBegin inside glBegin, then a glEnd too many. */
+static void nested_begin(void) {
     clear_all();
     glBegin(GL_TRIANGLES);
     glBegin(GL_TRIANGLES);
@@ -66,14 +77,18 @@ void display(void) {
     summary("  drawn?");
     glEnd();
     printf("extra glEnd: 0x%04X\n", glGetError());
-
+}
+/* glBegin of no primitive. */
+static void bad_begin_mode(void) {
     clear_all();
     glBegin(12345);
     verts();
     glEnd();
     printf("glBegin(12345): 0x%04X next=0x%04X\n", glGetError(), glGetError());
     summary("  drawn?");
-
+}
+/* glViewport, glMatrixMode and glClear inside glBegin/glEnd, and the state after them. */
+static void state_calls_inside(void) {
     clear_all();
     glBegin(GL_TRIANGLES);
     glViewport(0, 0, 10, 10);
@@ -86,7 +101,9 @@ void display(void) {
     printf("  viewport=(%d,%d,%d,%d) matrixmode=0x%04X\n", vp[0], vp[1], vp[2], vp[3], mm);
     glMatrixMode(GL_MODELVIEW);
     summary("  drawn?");
-
+}
+/* glVertexPointer (to f) and glEnableClientState inside glBegin/glEnd. */
+static void client_state_inside(GLfloat *f) {
     clear_all();
     glBegin(GL_TRIANGLES);
     glVertexPointer(3, GL_FLOAT, 0, f);
@@ -96,6 +113,18 @@ void display(void) {
     glEnd();
     printf("VertexPointer/EnableClientState inside: 0x%04X\n", glGetError());
     summary("  drawn?");
+}
+void display(void) {
+    GLfloat f[4] = {-7, -7, -7, -7};  /* queried inside glBegin/glEnd, then pointed to there */
+    pending_error();
+    no_pending_error();
+    invalid_enable_inside();
+    valid_enable_inside();
+    queries_inside(f);
+    nested_begin();
+    bad_begin_mode();
+    state_calls_inside();
+    client_state_inside(f);
     glutSwapBuffers();
 }
 MAIN("e")
