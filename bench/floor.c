@@ -69,33 +69,11 @@ static void sphere(void)
     }
 }
 
-int main(int argc, char **argv)
+/* The slide's spotlight scene: the camera, the projection, a white light and a spotlight, the sphere. */
+static void spotlight_scene(void)
 {
-    static unsigned char pixels[W * H * 4];
     GLfloat position0[] = {2, 2, 2, 1}, position1[] = {-2, 0, 0, 1}, direction[] = {1, 0, 0, 0};
     GLfloat white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1};
-    OSMesaContext ctx;
-    png_structp png;
-    png_infop info;
-    FILE *f;
-    int y;
-    volatile int level = -1, filter = -1; /* read after png's setjmp */
-    if (argc == 4) {
-        const char *names[] = {"none", "sub", "up", "avg", "paeth"};
-        const int masks[] = {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, PNG_FILTER_AVG, PNG_FILTER_PAETH};
-        level = atoi(argv[2]);
-        for (y = 0; y < 5; y++)
-            if (strcmp(argv[3], names[y]) == 0) filter = masks[y];
-    }
-    if ((argc != 2 && argc != 4) || (argc == 4 && (filter < 0 || level < 0 || level > 9))) {
-        fprintf(stderr, "usage: bench-floor OUT.png [LEVEL none|sub|up|avg|paeth]\n");
-        return 2;
-    }
-    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, W, H)) {
-        fprintf(stderr, "bench-floor: no OSMesa context\n");
-        return 1;
-    }
     glViewport(0, 0, W, H);
     glClearColor(1, 1, 1, 1);
     glEnable(GL_DEPTH_TEST);
@@ -122,32 +100,63 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     sphere();
     glFinish();
+}
 
-    /* The pixels, top row first, RGB, through libpng with its defaults. */
-    {
-        static unsigned char rgb[W * H * 3];
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, rgb);
-        f = fopen(argv[1], "wb");
-        png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-        info = png_create_info_struct(png);
-        if (!f || !png || !info || setjmp(png_jmpbuf(png))) {
-            fprintf(stderr, "bench-floor: cannot write %s\n", argv[1]);
-            return 1;
-        }
-        png_init_io(png, f);
-        png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-                     PNG_FILTER_TYPE_DEFAULT);
-        if (level >= 0) {
-            png_set_compression_level(png, level);
-            png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
-        }
-        png_write_info(png, info);
-        for (y = H - 1; y >= 0; y--) png_write_row(png, rgb + (size_t)y * W * 3);
-        png_write_end(png, info);
-        png_destroy_write_struct(&png, &info);
-        if (fclose(f) != 0) return 1;
+/* The pixels, top row first, RGB, through libpng: its defaults, or LEVEL and FILTER; 1 where it cannot write. */
+static int write_png(const char *path, int level, int filter)
+{
+    static unsigned char rgb[W * H * 3];
+    png_structp png;
+    png_infop info;
+    FILE *f;
+    int y;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    f = fopen(path, "wb");
+    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    info = png_create_info_struct(png);
+    if (!f || !png || !info || setjmp(png_jmpbuf(png))) {
+        fprintf(stderr, "bench-floor: cannot write %s\n", path);
+        return 1;
     }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, W, H, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    if (level >= 0) {
+        png_set_compression_level(png, level);
+        png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
+    }
+    png_write_info(png, info);
+    for (y = H - 1; y >= 0; y--) png_write_row(png, rgb + (size_t)y * W * 3);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    if (fclose(f) != 0) return 1;
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    static unsigned char pixels[W * H * 4];
+    OSMesaContext ctx;
+    int i, level = -1, filter = -1;
+    if (argc == 4) {
+        const char *names[] = {"none", "sub", "up", "avg", "paeth"};
+        const int masks[] = {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, PNG_FILTER_AVG, PNG_FILTER_PAETH};
+        level = atoi(argv[2]);
+        for (i = 0; i < 5; i++)
+            if (strcmp(argv[3], names[i]) == 0) filter = masks[i];
+    }
+    if ((argc != 2 && argc != 4) || (argc == 4 && (filter < 0 || level < 0 || level > 9))) {
+        fprintf(stderr, "usage: bench-floor OUT.png [LEVEL none|sub|up|avg|paeth]\n");
+        return 2;
+    }
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, pixels, GL_UNSIGNED_BYTE, W, H)) {
+        fprintf(stderr, "bench-floor: no OSMesa context\n");
+        return 1;
+    }
+    spotlight_scene();
+    if (write_png(argv[1], level, filter) != 0) return 1;
     OSMesaDestroyContext(ctx);
     return 0;
 }
