@@ -385,6 +385,21 @@ foreach(p ${demo_names} ${LIGHTLAB_CONFORMANCE_PROGRAMS} ${LIGHTLAB_TEXTBOOK_PRO
   endforeach()
 endforeach()
 add_test(NAME docs.readme-quirks COMMAND $<TARGET_FILE:test_conformance> readme-quirks)
+# The house's sizes: no source file over 600 lines but data, no function
+# over 80 (house_sizes.cpp says how it reads a function).
+add_executable(house_sizes house_sizes.cpp)
+file(GLOB_RECURSE LIGHTLAB_SOURCES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+     ${PROJECT_SOURCE_DIR}/gl/*.cpp ${PROJECT_SOURCE_DIR}/gl/*.h
+     ${PROJECT_SOURCE_DIR}/reference/*.cpp ${PROJECT_SOURCE_DIR}/reference/*.h
+     ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.h ${PROJECT_SOURCE_DIR}/common/*.c
+     ${PROJECT_SOURCE_DIR}/demos/*.c ${PROJECT_SOURCE_DIR}/bench/*.c ${PROJECT_SOURCE_DIR}/bench/*.cpp
+     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.c
+     ${PROJECT_SOURCE_DIR}/tests/*.inc)
+add_test(NAME docs.sizes COMMAND house_sizes ${PROJECT_SOURCE_DIR} ${LIGHTLAB_SOURCES})
+set_tests_properties(docs.sizes PROPERTIES LABELS unit)
+# The README's counts (demos, figures, plots, diagrams, conformance programs).
+add_test(NAME docs.readme-counts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme-counts.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.readme-counts PROPERTIES LABELS unit)
 # docs/ARCHITECTURE.md's layer rules, read from the code.
 add_test(NAME docs.architecture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.architecture PROPERTIES LABELS demo)
