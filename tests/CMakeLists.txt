@@ -244,6 +244,7 @@ lightlab_add_conformance(polygon-offset-modes)
 lightlab_add_conformance(polygon-offset-depths OUTPUT quirk)
 lightlab_add_conformance(phong-lists)
 lightlab_add_conformance(ambient-emission)
+lightlab_add_conformance(eight-lights)
 
 # --- --set against the same change made in the source -------------------------
 # tests/set/cases.txt: each case's changed program is built from its

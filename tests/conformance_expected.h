@@ -23,7 +23,7 @@ struct Expected {
 const Expected kExpected[] = {
     // ---- llvmpipe (osmesa and egl): every program bit-identical but two:
     // a known Mesa bug lightlab-fuzz found and kept as a test (see the
-    // program), and one pixel of polyhedra.
+    // program), and one pixel of polyhedra (and on 25.0 one of eight-lights).
 #define TWO_SIDED_GAP                                                                                        \
     "known Mesa bug: two-sided lighting, GL_COLOR_MATERIAL on the back face and a glColor inside "         \
     "glBegin/glEnd: Mesa writes saturated green and blue on the back face (14 of lightlab-fuzz's first "  \
@@ -54,6 +54,12 @@ const Expected kExpected[] = {
     "one pixel of the lit icosahedron (532,89), where the reference's green is 169.500015/255 and rounds up: "  \
     "llvmpipe's is a hair under the half and rounds down, the kind of 1-ulp lighting difference random "        \
     "programs still find (lightlab-fuzz); not yet traced to its stage"
+#define EIGHT_LIGHTS_25_0                                                                                     \
+    "measured on Mesa 25.0: one pixel of the sphere lit by all eight lights, (220,137), where the "            \
+    "reference's red is exactly 155.5/255 and rounds up; 25.0's llvmpipe is an ulp under it and rounds down "   \
+    "(22.3 and 26.2 agree with the reference); not yet traced to its stage"
+    {"eight-lights", "osmesa-llvmpipe", 1, 1, EIGHT_LIGHTS_25_0, "25.0"},
+    {"eight-lights", "egl-llvmpipe", 1, 1, EIGHT_LIGHTS_25_0, "25.0"},
     {"polyhedra", "osmesa-llvmpipe", 1, 1, POLYHEDRA_GAP},
     {"polyhedra", "egl-llvmpipe", 1, 1, POLYHEDRA_GAP},
     {"polyhedra", "egl-llvmpipe", 2, 1,
@@ -79,6 +85,9 @@ const Expected kExpected[] = {
     {"perspective-clip", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
     {"colored-lights", "osmesa-softpipe", 1, 1, SOFTPIPE_EDGES},
     {"local-viewer", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES},
+    // Measured: 3 pixels on 22.3 and 25.0 (osmesa and egl), 4 on 26.2 (egl).
+    {"eight-lights", "osmesa-softpipe", 4, 1, SOFTPIPE_EDGES, "26.2"},
+    {"eight-lights", "osmesa-softpipe", 3, 1, SOFTPIPE_EDGES},
     {"normalize-scale", "osmesa-softpipe", 2, 1, SOFTPIPE_EDGES},
     {"lines-points", "osmesa-softpipe", 4429, 255,
      "softpipe's lines and points cover other pixels than llvmpipe's and the reference's (line against "
