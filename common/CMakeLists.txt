@@ -68,6 +68,9 @@ add_library(lightlab_runtime ${LIGHTLAB_RUNTIME_KIND}
   # glu/: matrices, projection, error strings, quadrics
   glu/glu.cpp
   glu/quadric.cpp
+  glu/sphere.cpp
+  glu/cylinder.cpp
+  glu/disk.cpp
   # exports/: the gl* functions a program links against, over the table
   exports/gl.cpp
   # image/: PNG (the hot path), OpenImageIO through a plugin, comparison
