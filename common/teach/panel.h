@@ -4,7 +4,7 @@
 
 namespace ll {
 
-// A window's panel of the program's GL parameters (parameter_panel.cpp):
+// A window's panel of the program's GL parameters (panel.cpp):
 // F1 toggles it; while it is open the window backend gives it the keys
 // below and no key to the program.
 enum class PanelKey { Toggle, Up, Down, Left, Right, Reset, Print, Close };
