@@ -539,7 +539,7 @@ add_dependencies(test_robust ${LIGHTLAB_ABSURD_SURVIVE_TARGETS})
 # --- differential fuzzing: random programs, the reference against Mesa -------
 add_executable(fuzz-player fuzz/player.cpp)
 target_link_libraries(fuzz-player PRIVATE lightlab_runtime)
-add_executable(lightlab-fuzz fuzz/fuzz.cpp)
+add_executable(lightlab-fuzz fuzz/fuzz.cpp fuzz/generate.cpp)
 target_link_libraries(lightlab-fuzz PRIVATE lightlab_runtime lightlab_internals)
 target_compile_definitions(lightlab-fuzz PRIVATE LIGHTLAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(lightlab-fuzz fuzz-player)
