@@ -130,11 +130,9 @@ void fog_state(Gen &g, std::vector<Call> &p) {
     add("glFogfv", {"GL_FOG_COLOR", g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
 }
 
-}  // namespace
-
-std::vector<Call> generate(unsigned seed) {
-    Gen g(seed), extra(seed * 2654435761u + 12345u), fragment(seed * 40503u + 977u), fog(seed * 69069u + 1u);
-    std::vector<Call> p;
+// The view: the clear colour, one of three projections, and now and then
+// (always in perspective) an eye looking at the scene.
+void view(Gen &g, std::vector<Call> &p) {
     auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const std::string grey = g.num(0, 1);
     add("glClearColor", {grey, g.num(0, 1), g.num(0, 1), "1"});
@@ -149,7 +147,12 @@ std::vector<Call> generate(unsigned seed) {
     add("glLoadIdentity");
     if (projection != 0 || g.chance(30))
         add("gluLookAt", {g.num(-3, 3), g.num(-3, 3), g.num(3, 6), g.num(-0.5, 0.5), g.num(-0.5, 0.5), "0", "0", "1", "0"});
+}
 
+// The state of the whole scene: the depth test, flat shading, normalized
+// normals, culling and blending, each now and then.
+void global_state(Gen &g, std::vector<Call> &p) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     if (g.chance(70)) add("glEnable", {"GL_DEPTH_TEST"});
     if (g.chance(25)) add("glShadeModel", {"GL_FLAT"});
     if (g.chance(30)) add("glEnable", {"GL_NORMALIZE"});
@@ -163,6 +166,34 @@ std::vector<Call> generate(unsigned seed) {
         add("glBlendFunc", {g.one_of<std::string>({"GL_SRC_ALPHA", "GL_ONE", "GL_ZERO"}),
                             g.one_of<std::string>({"GL_ONE_MINUS_SRC_ALPHA", "GL_ONE", "GL_ZERO"})});
     }
+}
+
+// GL_LIGHTl: on, its position (a direction now and then), its colours, and
+// now and then a spotlight and attenuation.
+void light(Gen &g, std::vector<Call> &p, unsigned l) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    const std::string L = "GL_LIGHT" + std::to_string(l);
+    add("glEnable", {L});
+    add("glLightfv", {L, "GL_POSITION", g.num(-4, 4), g.num(-4, 4), g.num(-4, 4), g.chance(40) ? "0" : "1"});
+    for (const char *term : {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"})
+        if (g.chance(term[3] == 'D' ? 90 : 50))
+            add("glLightfv", {L, term, g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
+    if (g.chance(30)) {
+        add("glLightfv", {L, "GL_SPOT_DIRECTION", g.num(-1, 1), g.num(-1, 1), g.num(-1, 1)});
+        add("glLightf", {L, "GL_SPOT_CUTOFF", g.chance(15) ? "180" : g.num(5, 90)});
+        add("glLightf", {L, "GL_SPOT_EXPONENT", g.num(0, 64)});
+    }
+    if (g.chance(30)) {
+        add("glLightf", {L, "GL_CONSTANT_ATTENUATION", g.num(0.5, 2)});
+        add("glLightf", {L, "GL_LINEAR_ATTENUATION", g.num(0, 1)});
+        add("glLightf", {L, "GL_QUADRATIC_ATTENUATION", g.num(0, 0.5)});
+    }
+}
+
+// Lighting, most of the time: the light model and one to three lights.
+// Returns whether lighting is on (the objects then have materials).
+bool lighting_state(Gen &g, std::vector<Call> &p) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
     const bool lighting = g.chance(85);
     if (lighting) {
         add("glEnable", {"GL_LIGHTING"});
@@ -170,71 +201,95 @@ std::vector<Call> generate(unsigned seed) {
         if (g.chance(30)) add("glLightModeli", {"GL_LIGHT_MODEL_LOCAL_VIEWER", "1"});
         if (g.chance(20)) add("glLightModeli", {"GL_LIGHT_MODEL_TWO_SIDE", "1"});
         const unsigned lights = 1 + g.pick(3);
-        for (unsigned l = 0; l < lights; l++) {
-            const std::string L = "GL_LIGHT" + std::to_string(l);
-            add("glEnable", {L});
-            add("glLightfv", {L, "GL_POSITION", g.num(-4, 4), g.num(-4, 4), g.num(-4, 4), g.chance(40) ? "0" : "1"});
-            for (const char *term : {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"})
-                if (g.chance(term[3] == 'D' ? 90 : 50))
-                    add("glLightfv", {L, term, g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
-            if (g.chance(30)) {
-                add("glLightfv", {L, "GL_SPOT_DIRECTION", g.num(-1, 1), g.num(-1, 1), g.num(-1, 1)});
-                add("glLightf", {L, "GL_SPOT_CUTOFF", g.chance(15) ? "180" : g.num(5, 90)});
-                add("glLightf", {L, "GL_SPOT_EXPONENT", g.num(0, 64)});
-            }
-            if (g.chance(30)) {
-                add("glLightf", {L, "GL_CONSTANT_ATTENUATION", g.num(0.5, 2)});
-                add("glLightf", {L, "GL_LINEAR_ATTENUATION", g.num(0, 1)});
-                add("glLightf", {L, "GL_QUADRATIC_ATTENUATION", g.num(0, 0.5)});
-            }
-        }
+        for (unsigned l = 0; l < lights; l++) light(g, p, l);
     }
+    return lighting;
+}
+
+// An object's transformation: a translation, now and then a rotation and a
+// scaling.
+void transform(Gen &g, std::vector<Call> &p) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    add("glTranslatef", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
+    if (g.chance(60)) add("glRotatef", {g.num(-180, 180), g.num(-1, 1), g.num(-1, 1), g.num(0.25, 1)});
+    if (g.chance(30)) add("glScalef", {g.num(0.5, 1.5), g.num(0.5, 1.5), g.num(0.5, 1.5)});
+}
+
+// An object's material under lighting (its terms on one face or both, and
+// now and then glColorMaterial), or its colour without.
+void material(Gen &g, std::vector<Call> &p, bool lighting) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    if (lighting) {
+        const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK", "GL_BACK"});
+        for (const char *term : {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION"})
+            if (g.chance(term[3] == 'D' ? 80 : term[3] == 'E' ? 20 : 50))
+                add("glMaterialfv", {face, term, g.num(0, 1), g.num(0, 1), g.num(0, 1), g.chance(80) ? "1" : g.num(0, 1)});
+        if (g.chance(60)) add("glMaterialf", {face, "GL_SHININESS", g.num(0, 128)});
+        if (g.chance(15)) {
+            add("glColorMaterial", {face, g.one_of<std::string>({"GL_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE", "GL_EMISSION"})});
+            add("glEnable", {"GL_COLOR_MATERIAL"});
+            add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
+        }
+    } else {
+        add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), g.num(0.25, 1)});
+    }
+}
+
+// An object's shape: a GLUT solid, or a glBegin/glEnd primitive of 3 to 12
+// vertices with normals and colours now and then.
+void shape(Gen &g, std::vector<Call> &p) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    switch (g.pick(5)) {
+    case 0: add("glutSolidSphere", {g.num(0.25, 1), g.integer(3, 24), g.integer(2, 24)}); break;
+    case 1: add("glutSolidCube", {g.num(0.25, 1.5)}); break;
+    case 2: add("glutSolidCone", {g.num(0.25, 1), g.num(0.25, 1.5), g.integer(3, 24), g.integer(1, 8)}); break;
+    case 3: add("glutSolidTorus", {g.num(0.1, 0.4), g.num(0.5, 1), g.integer(3, 16), g.integer(3, 16)}); break;
+    default: {
+        const std::string mode = g.one_of<std::string>({"GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN",
+                                                        "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON", "GL_LINES",
+                                                        "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_POINTS"});
+        add("glBegin", {mode});
+        const unsigned n = 3 + g.pick(10);
+        for (unsigned k = 0; k < n; k++) {
+            if (g.chance(80)) add("glNormal3f", {g.num(-1, 1), g.num(-1, 1), g.num(-1, 1)});
+            if (g.chance(40)) add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
+            add("glVertex3f", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
+        }
+        add("glEnd");
+    }
+    }
+}
+
+// One object: the per-fragment state around it (its own stream), its
+// transformation, material and shape, between glPushMatrix and
+// glPopMatrix; then now and then a quadric or rectangle (a stream of its own).
+void object(Gen &g, Gen &extra, Gen &fragment, std::vector<Call> &p, bool lighting) {
+    auto add = [&](const std::string &name, std::vector<std::string> args = {}) { p.push_back({name, std::move(args)}); };
+    const bool pushed = fragment_state(fragment, p);
+    add("glPushMatrix");
+    transform(g, p);
+    material(g, p, lighting);
+    shape(g, p);
+    add("glPopMatrix");
+    if (pushed) add("glPopAttrib");
+    if (lighting && g.chance(30)) add("glDisable", {"GL_COLOR_MATERIAL"});
+    extra_object(extra, p);
+}
+
+}  // namespace
+
+// The steps draw from g in this order, and the fog, the per-fragment state
+// and the extra objects from streams of their own: moving a step (or a
+// draw within one) would change every seed's program.
+std::vector<Call> generate(unsigned seed) {
+    Gen g(seed), extra(seed * 2654435761u + 12345u), fragment(seed * 40503u + 977u), fog(seed * 69069u + 1u);
+    std::vector<Call> p;
+    view(g, p);
+    global_state(g, p);
+    const bool lighting = lighting_state(g, p);
     fog_state(fog, p);
     const unsigned objects = 1 + g.pick(4);
-    for (unsigned o = 0; o < objects; o++) {
-        const bool pushed = fragment_state(fragment, p);
-        add("glPushMatrix");
-        add("glTranslatef", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
-        if (g.chance(60)) add("glRotatef", {g.num(-180, 180), g.num(-1, 1), g.num(-1, 1), g.num(0.25, 1)});
-        if (g.chance(30)) add("glScalef", {g.num(0.5, 1.5), g.num(0.5, 1.5), g.num(0.5, 1.5)});
-        if (lighting) {
-            const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_FRONT_AND_BACK", "GL_BACK"});
-            for (const char *term : {"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION"})
-                if (g.chance(term[3] == 'D' ? 80 : term[3] == 'E' ? 20 : 50))
-                    add("glMaterialfv", {face, term, g.num(0, 1), g.num(0, 1), g.num(0, 1), g.chance(80) ? "1" : g.num(0, 1)});
-            if (g.chance(60)) add("glMaterialf", {face, "GL_SHININESS", g.num(0, 128)});
-            if (g.chance(15)) {
-                add("glColorMaterial", {face, g.one_of<std::string>({"GL_DIFFUSE", "GL_AMBIENT_AND_DIFFUSE", "GL_EMISSION"})});
-                add("glEnable", {"GL_COLOR_MATERIAL"});
-                add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
-            }
-        } else {
-            add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), g.num(0.25, 1)});
-        }
-        switch (g.pick(5)) {
-        case 0: add("glutSolidSphere", {g.num(0.25, 1), g.integer(3, 24), g.integer(2, 24)}); break;
-        case 1: add("glutSolidCube", {g.num(0.25, 1.5)}); break;
-        case 2: add("glutSolidCone", {g.num(0.25, 1), g.num(0.25, 1.5), g.integer(3, 24), g.integer(1, 8)}); break;
-        case 3: add("glutSolidTorus", {g.num(0.1, 0.4), g.num(0.5, 1), g.integer(3, 16), g.integer(3, 16)}); break;
-        default: {
-            const std::string mode = g.one_of<std::string>({"GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN",
-                                                            "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON", "GL_LINES",
-                                                            "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_POINTS"});
-            add("glBegin", {mode});
-            const unsigned n = 3 + g.pick(10);
-            for (unsigned k = 0; k < n; k++) {
-                if (g.chance(80)) add("glNormal3f", {g.num(-1, 1), g.num(-1, 1), g.num(-1, 1)});
-                if (g.chance(40)) add("glColor4f", {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"});
-                add("glVertex3f", {g.num(-1.5, 1.5), g.num(-1.5, 1.5), g.num(-1, 1)});
-            }
-            add("glEnd");
-        }
-        }
-        add("glPopMatrix");
-        if (pushed) add("glPopAttrib");
-        if (lighting && g.chance(30)) add("glDisable", {"GL_COLOR_MATERIAL"});
-        extra_object(extra, p);
-    }
+    for (unsigned o = 0; o < objects; o++) object(g, extra, fragment, p, lighting);
     return p;
 }
 
