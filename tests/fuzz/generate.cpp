@@ -296,33 +296,18 @@ std::vector<Call> generate(unsigned seed) {
 namespace {
 
 // ---- invalid calls -------------------------------------------------------------
-// One erroneous call (a few lines for a stack overflow) of the kinds GL 2.1
-// §2.5 and the command descriptions name: an enum a command does not take, a
-// value out of its range, a stack pushed past its depth or popped empty,
-// glBegin/glEnd out of order. Some are valid calls: put inside glBegin/glEnd
-// by the caller, they are INVALID_OPERATION there (§2.6.3).
-std::vector<Call> invalid_calls(Gen &g) {
-    const std::string L = "GL_LIGHT" + g.integer(0, 2);
-    const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"});
-    const std::string four[] = {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"};
-    switch (g.pick(23)) {
+// An enum a command does not take: a capability, a mode, a light, a
+// parameter, a face, a blend factor (kind 21: the per-fragment commands',
+// with a scissor box out of range and glPolygonOffset, wrong only inside
+// glBegin/glEnd, beside them).
+std::vector<Call> wrong_enum(Gen &g, unsigned kind, const std::string &L, const std::string &face,
+                             const std::string (&four)[4]) {
+    switch (kind) {
     case 0: return {{g.one_of<std::string>({"glEnable", "glDisable"}), {g.one_of<std::string>({"0x4008", "GL_FLAT", "0x7FFF", "GL_AMBIENT"})}}};
     case 1: return {{"glShadeModel", {g.one_of<std::string>({"GL_LIGHTING", "0x1B01", "GL_FRONT"})}}};
     case 2: return {{"glMatrixMode", {g.one_of<std::string>({"GL_LIGHTING", "GL_FLAT", "0x7FFF"})}}};
-    case 3: return {{"glLightf", {L, "GL_SPOT_CUTOFF", g.one_of<std::string>({"95", "-1", "90.015625", "180.5", "-180"})}}};
-    case 4: return {{"glLightf", {L, "GL_SPOT_EXPONENT", g.one_of<std::string>({"129", "-0.5", "128.015625"})}}};
-    case 5: return {{"glLightf", {L, g.one_of<std::string>({"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"}), "-0.25"}}};
     case 6: return {{"glLightf", {g.one_of<std::string>({"0x4008", "0x3FFF", "GL_LIGHTING"}), "GL_SPOT_CUTOFF", "10"}}};
     case 7: return {{"glLightfv", {L, g.one_of<std::string>({"GL_SHININESS", "GL_EMISSION", "0x7FFF"}), four[0], four[1], four[2], four[3]}}};
-    case 8: return {{"glLightfv", {L, g.one_of<std::string>({"GL_SPOT_CUTOFF", "GL_SPOT_EXPONENT", "GL_LINEAR_ATTENUATION"}), "-2", "0", "0", "0"}}};
-    case 9:
-        // A vector parameter through glLightf: quirk scalar-call-vector-pname.
-        // Not through glMaterialf: Mesa 22.3 then reads three floats past
-        // its one argument (found here: stack garbage in the state dump), so
-        // no implementation can agree with it.
-        if (g.chance(30))
-            return {{"glLightf", {L, g.one_of<std::string>({"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION"}), g.num(0, 1)}}};
-        return {{"glMaterialf", {face, "GL_SHININESS", g.one_of<std::string>({"200", "-1", "128.015625"})}}};
     case 10:
         if (g.chance(50)) return {{"glMaterialfv", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"}), "GL_DIFFUSE", four[0], four[1], four[2], four[3]}}};
         return {{"glMaterialfv", {face, g.one_of<std::string>({"GL_SPOT_CUTOFF", "GL_POSITION", "0x7FFF"}), four[0], four[1], four[2], four[3]}}};
@@ -338,37 +323,10 @@ std::vector<Call> invalid_calls(Gen &g) {
         if (which == 1) return {{"glFrontFace", {g.one_of<std::string>({"GL_FRONT", "GL_LESS"})}}};
         return {{"glDepthFunc", {g.one_of<std::string>({"GL_ONE", "GL_FRONT", "0x7FFF"})}}};
     }
-    // Not GL_POLYGON + 1..4: the adjacency modes of GL 3.2, which Mesa draws
-    // and the reference (GL 2.1) stops at, saying so.
-    case 14:
-        if (g.chance(50)) return {{"glBegin", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"})}}};
-        return {{"glEnd", {}}};
-    case 15: {
-        const unsigned which = g.pick(3);
-        if (which == 0) return {{"repeat", {g.integer(1, 3), "glPopMatrix"}}};
-        if (which == 1) return {{"repeat", {g.integer(32, 34), "glPushMatrix"}}};
-        return {{"glMatrixMode", {"GL_PROJECTION"}}, {"repeat", {g.integer(2, 3), g.one_of<std::string>({"glPushMatrix", "glPopMatrix"})}}, {"glMatrixMode", {"GL_MODELVIEW"}}};
-    }
     case 16:
         if (g.chance(50)) return {{"glLightModeli", {g.one_of<std::string>({"0x7FFF", "GL_AMBIENT"}), "1"}}};
         return {{"glLightModelfv", {g.one_of<std::string>({"GL_AMBIENT", "GL_LIGHT0"}), four[0], four[1], four[2], four[3]}}};
-    case 17: {
-        const unsigned which = g.pick(4);
-        if (which == 0) return {{"glOrtho", {"1", "1", "-1", "1", "-1", "1"}}};
-        if (which == 1) return {{"glOrtho", {"-1", "1", "-1", "1", "2", "2"}}};
-        if (which == 2) return {{"glFrustum", {"-1", "1", "-1", "1", g.one_of<std::string>({"0", "-1"}), "10"}}};
-        return {{"glFrustum", {"-1", "1", "-1", "1", "5", "5"}}};
-    }
-    case 18: return {{"glViewport", {"0", "0", g.one_of<std::string>({"-1", "128"}), g.one_of<std::string>({"-1", "128"})}}};
-    case 19: return {{g.one_of<std::string>({"glLineWidth", "glPointSize"}), {g.one_of<std::string>({"0", "-1"})}}};
-    case 20: {  // valid here, an error inside glBegin/glEnd
-        const unsigned which = g.pick(4);
-        if (which == 0) return {{"glEnable", {"GL_LIGHTING"}}};
-        if (which == 1) return {{"glShadeModel", {"GL_SMOOTH"}}};
-        if (which == 2) return {{"glLightModeli", {"GL_LIGHT_MODEL_TWO_SIDE", "1"}}};
-        return {{"glPushMatrix", {}}};
-    }
-    case 21: {  // the per-fragment state and the attribute stack
+    default: {  // 21: the per-fragment state and the attribute stack
         // Not glPopAttrib or glPushAttrib: an unbalanced stack would carry
         // an object's per-fragment state past its pop (conformance.push-attrib
         // checks the stack's errors).
@@ -380,12 +338,86 @@ std::vector<Call> invalid_calls(Gen &g) {
         default: return {{"glPolygonOffset", {"1", "1"}}};  // an error only inside glBegin/glEnd
         }
     }
+    }
+}
+
+// A value out of its range: a spotlight's cutoff and exponent, attenuation,
+// a vector parameter through a scalar call, shininess, a projection's
+// planes, the viewport's size, a line's width or a point's size.
+std::vector<Call> out_of_range(Gen &g, unsigned kind, const std::string &L, const std::string &face) {
+    switch (kind) {
+    case 3: return {{"glLightf", {L, "GL_SPOT_CUTOFF", g.one_of<std::string>({"95", "-1", "90.015625", "180.5", "-180"})}}};
+    case 4: return {{"glLightf", {L, "GL_SPOT_EXPONENT", g.one_of<std::string>({"129", "-0.5", "128.015625"})}}};
+    case 5: return {{"glLightf", {L, g.one_of<std::string>({"GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"}), "-0.25"}}};
+    case 8: return {{"glLightfv", {L, g.one_of<std::string>({"GL_SPOT_CUTOFF", "GL_SPOT_EXPONENT", "GL_LINEAR_ATTENUATION"}), "-2", "0", "0", "0"}}};
+    case 9:
+        // A vector parameter through glLightf: quirk scalar-call-vector-pname.
+        // Not through glMaterialf: Mesa 22.3 then reads three floats past
+        // its one argument (found here: stack garbage in the state dump), so
+        // no implementation can agree with it.
+        if (g.chance(30))
+            return {{"glLightf", {L, g.one_of<std::string>({"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_POSITION"}), g.num(0, 1)}}};
+        return {{"glMaterialf", {face, "GL_SHININESS", g.one_of<std::string>({"200", "-1", "128.015625"})}}};
+    case 17: {
+        const unsigned which = g.pick(4);
+        if (which == 0) return {{"glOrtho", {"1", "1", "-1", "1", "-1", "1"}}};
+        if (which == 1) return {{"glOrtho", {"-1", "1", "-1", "1", "2", "2"}}};
+        if (which == 2) return {{"glFrustum", {"-1", "1", "-1", "1", g.one_of<std::string>({"0", "-1"}), "10"}}};
+        return {{"glFrustum", {"-1", "1", "-1", "1", "5", "5"}}};
+    }
+    case 18: return {{"glViewport", {"0", "0", g.one_of<std::string>({"-1", "128"}), g.one_of<std::string>({"-1", "128"})}}};
+    default:  // 19
+        return {{g.one_of<std::string>({"glLineWidth", "glPointSize"}), {g.one_of<std::string>({"0", "-1"})}}};
+    }
+}
+
+// A call out of order: glBegin/glEnd unpaired or with a mode that is not
+// one, a stack pushed past its depth or popped empty, and calls valid
+// here but not inside glBegin/glEnd.
+std::vector<Call> out_of_order(Gen &g, unsigned kind) {
+    switch (kind) {
+    // Not GL_POLYGON + 1..4: the adjacency modes of GL 3.2, which Mesa draws
+    // and the reference (GL 2.1) stops at, saying so.
+    case 14:
+        if (g.chance(50)) return {{"glBegin", {g.one_of<std::string>({"0x7FFF", "GL_LIGHTING"})}}};
+        return {{"glEnd", {}}};
+    case 15: {
+        const unsigned which = g.pick(3);
+        if (which == 0) return {{"repeat", {g.integer(1, 3), "glPopMatrix"}}};
+        if (which == 1) return {{"repeat", {g.integer(32, 34), "glPushMatrix"}}};
+        return {{"glMatrixMode", {"GL_PROJECTION"}}, {"repeat", {g.integer(2, 3), g.one_of<std::string>({"glPushMatrix", "glPopMatrix"})}}, {"glMatrixMode", {"GL_MODELVIEW"}}};
+    }
+    case 20: {  // valid here, an error inside glBegin/glEnd
+        const unsigned which = g.pick(4);
+        if (which == 0) return {{"glEnable", {"GL_LIGHTING"}}};
+        if (which == 1) return {{"glShadeModel", {"GL_SMOOTH"}}};
+        if (which == 2) return {{"glLightModeli", {"GL_LIGHT_MODEL_TWO_SIDE", "1"}}};
+        return {{"glPushMatrix", {}}};
+    }
     default: return {{"glGetError", {}}};  // inside glBegin/glEnd, an error itself
     }
 }
 
-}  // namespace
+// One erroneous call (a few lines for a stack overflow) of the kinds GL 2.1
+// §2.5 and the command descriptions name: an enum a command does not take, a
+// value out of its range, a stack pushed past its depth or popped empty,
+// glBegin/glEnd out of order. Some are valid calls: put inside glBegin/glEnd
+// by the caller, they are INVALID_OPERATION there (§2.6.3).
+std::vector<Call> invalid_calls(Gen &g) {
+    const std::string L = "GL_LIGHT" + g.integer(0, 2);
+    const std::string face = g.one_of<std::string>({"GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK"});
+    const std::string four[] = {g.num(0, 1), g.num(0, 1), g.num(0, 1), "1"};
+    // One of 23 kinds, numbered as the seeds' programs have them: renumbering
+    // one would change them.
+    const unsigned kind = g.pick(23);
+    switch (kind) {
+    case 3: case 4: case 5: case 8: case 9: case 17: case 18: case 19: return out_of_range(g, kind, L, face);
+    case 14: case 15: case 20: case 22: return out_of_order(g, kind);
+    default: return wrong_enum(g, kind, L, face, four);
+    }
+}
 
+}  // namespace
 
 // The program of seed, with invalid calls put in at random places (after the
 // first glClear), each followed by glGetError; the state read back once in
