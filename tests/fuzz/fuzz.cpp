@@ -1,5 +1,5 @@
 // lightlab-fuzz [--seeds FIRST-LAST | N] [--out DIR] [--backend osmesa|egl] [--errors]
-//               [--reference mesa|spec]
+//               [--reference mesa|mesa-X.Y|spec] [--shading gouraud|phong]
 //
 // Differential fuzzing: for each seed, a random GL program within lightlab's
 // GL (generate.cpp: a scene of solids and glBegin/glEnd primitives under
@@ -45,10 +45,17 @@ namespace {
 
 using fuzz::Call;
 
+// The command line (the usage line at the top of this file).
+struct Options {
+    unsigned first = 1, last = 100;  // --seeds
+    std::string out = "fuzz";  // --out
+    std::string backend = ll::default_mesa_backend();  // --backend: the Mesa side
+    std::string reference = "mesa";  // --reference: the reference's mode
+    std::string shading = "gouraud";  // --shading: both sides' (phong: Mesa's GLSL program against light_vertex)
+    bool errors = false;  // --errors
+};
+
 // ---- running both sides ------------------------------------------------------
-std::string g_out, g_backend = ll::default_mesa_backend(), g_reference = "mesa";  // --reference: the reference's mode
-std::string g_shading = "gouraud";  // --shading: both sides' (phong: Mesa's GLSL program against light_vertex)
-bool g_errors = false;  // --errors
 std::map<std::string, long> g_answers;  // glGetError's answers on Mesa, counted: the fuzzing is not vacuous
 
 // Runs argv; its standard output goes to the file out (its errors nowhere).
@@ -114,20 +121,20 @@ std::string where(const std::vector<Call> &calls, size_t line) {
     return "at the end";
 }
 
-Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
+Outcome compare(const std::vector<Call> &calls, const std::string &dir, const Options &opt) {
     Outcome o;
     const std::string file = dir + "/calls.txt", mesa = dir + "/mesa.png", ref = dir + "/reference.png";
     const std::string mesa_log = dir + "/mesa.log", ref_log = dir + "/reference.log";
     write_calls(calls, file);
     const std::string player = std::string(LIGHTLAB_BIN_DIR) + "/fuzz-player";
-    const int a = run({player, file, "--backend", g_backend, "--shading", g_shading, "--output", mesa}, mesa_log);
-    const int b = run({player, file, "--backend", "reference", "--reference", g_reference, "--shading", g_shading,
+    const int a = run({player, file, "--backend", opt.backend, "--shading", opt.shading, "--output", mesa}, mesa_log);
+    const int b = run({player, file, "--backend", "reference", "--reference", opt.reference, "--shading", opt.shading,
                        "--output", ref},
                       ref_log);
     if (a != 0 || b != 0) {
         o.differs = a != b;
         if (o.differs) o.kind = Outcome::kExit;
-        o.why = "exit " + std::to_string(a) + " on " + g_backend + ", " + std::to_string(b) + " on the reference";
+        o.why = "exit " + std::to_string(a) + " on " + opt.backend + ", " + std::to_string(b) + " on the reference";
         return o;
     }
     const std::vector<std::string> la = read_lines(mesa_log), lb = read_lines(ref_log);
@@ -138,7 +145,7 @@ Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
         if (sa == sb) continue;
         o.differs = true;
         o.kind = Outcome::kLog;
-        o.why = "log line " + std::to_string(i + 1) + " " + where(calls, i) + ": `" + sa + "` on " + g_backend +
+        o.why = "log line " + std::to_string(i + 1) + " " + where(calls, i) + ": `" + sa + "` on " + opt.backend +
                 ", `" + sb + "` on the reference";
         return o;
     }
@@ -169,7 +176,7 @@ Outcome compare(const std::vector<Call> &calls, const std::string &dir) {
 // also dropped whole. Tried from the last, repeated while anything goes.
 // The shrunk program differs in the same way (exit status, log, pixels) as
 // the original, so that shrinking cannot wander off to another difference.
-std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std::string &dir) {
+std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std::string &dir, const Options &opt) {
     for (bool changed = true; changed;) {
         changed = false;
         for (size_t i = calls.size(); i-- > 0;) {
@@ -179,7 +186,7 @@ std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std:
             if (calls[i].name == "glEnd") continue;  // goes with its glBegin
             std::vector<Call> fewer(calls.begin(), calls.begin() + static_cast<long>(i));
             fewer.insert(fewer.end(), calls.begin() + static_cast<long>(end), calls.end());
-            if (compare(fewer, dir).kind == kind) {
+            if (compare(fewer, dir, opt).kind == kind) {
                 calls = std::move(fewer);
                 changed = true;
             }
@@ -188,7 +195,8 @@ std::vector<Call> shrink(std::vector<Call> calls, Outcome::Kind kind, const std:
     return calls;
 }
 
-void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o, const std::string &path) {
+void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o, const std::string &path,
+                 const Options &opt) {
     bool prints = false, dumps = false, quadric = false;
     for (const Call &c : calls) {
         quadric = quadric || fuzz::uses_quadric(c);
@@ -196,16 +204,16 @@ void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o
         dumps = dumps || c.name == "state" || (c.name == "repeat" && c.args.size() > 1 && c.args[1] == "state");
     }
     std::ofstream f(path);
-    f << "/*\n * lightlab-fuzz " << (g_errors ? "--errors " : "") << "seed " << seed << ", shrunk: the reference and "
-      << g_backend << " (llvmpipe) differ";
+    f << "/*\n * lightlab-fuzz " << (opt.errors ? "--errors " : "") << "seed " << seed << ", shrunk: the reference and "
+      << opt.backend << " (llvmpipe) differ";
     if (o.kind == Outcome::kPixels)
         f << " on " << o.pixels << " pixels,\n * by up to " << o.max_lsb << " LSB at (" << o.x << "," << o.y
           << ") of 128x128 (image coordinates, top row 0).\n";
     else
         f << ":\n *   " << o.why << "\n";
     f << " * Build it as a lightlab program; compare with\n"
-      << " *   PROGRAM --backend reference --compare " << g_backend << "\n";
-    if (prints) f << " * and its output with that of PROGRAM --backend " << g_backend << "\n";
+      << " *   PROGRAM --backend reference --compare " << opt.backend << "\n";
+    if (prints) f << " * and its output with that of PROGRAM --backend " << opt.backend << "\n";
     f << " */\n#include <lightlab/glut.h>\n" << (prints ? "#include <stdio.h>\n" : "") << "\n";
     if (dumps) f << fuzz::state_c_function() << "\n";
     f << "void display(void)\n{\n";
@@ -218,14 +226,10 @@ void write_repro(const std::vector<Call> &calls, unsigned seed, const Outcome &o
       << "    glutDisplayFunc(display);\n    glutMainLoop();\n    return 0;\n}\n";
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
-    // Which Mesa's quirks the reference copies: asked of Mesa once here
-    // (LIGHTLAB_MESA_VERSION then tells every player), not once a seed.
-    ll::resolve_reference_target("mesa", true);
-    unsigned first = 1, last = 100;
-    g_out = "fuzz";
+// ---- the command line and the run --------------------------------------------
+// Reads the command line into opt. Returns -1 to go on, else the exit
+// status: 0 for --help, 2 for a usage error (said on stderr).
+int parse_options(int argc, char **argv, Options &opt) {
     for (int i = 1; i < argc; i++) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -240,38 +244,38 @@ int main(int argc, char **argv) {
             const size_t dash = v.find('-');
             char *end = nullptr;
             if (dash == std::string::npos) {
-                first = 1;
-                last = static_cast<unsigned>(std::strtoul(v.c_str(), &end, 10));
+                opt.first = 1;
+                opt.last = static_cast<unsigned>(std::strtoul(v.c_str(), &end, 10));
             } else {
-                first = static_cast<unsigned>(std::strtoul(v.substr(0, dash).c_str(), &end, 10));
-                last = static_cast<unsigned>(std::strtoul(v.substr(dash + 1).c_str(), &end, 10));
+                opt.first = static_cast<unsigned>(std::strtoul(v.substr(0, dash).c_str(), &end, 10));
+                opt.last = static_cast<unsigned>(std::strtoul(v.substr(dash + 1).c_str(), &end, 10));
             }
-            if (!end || *end || first < 1 || last < first) {
+            if (!end || *end || opt.first < 1 || opt.last < opt.first) {
                 std::fprintf(stderr, "lightlab-fuzz: --seeds %s: not N or FIRST-LAST (from 1)\n", v.c_str());
                 return 2;
             }
         } else if (a == "--out") {
-            g_out = value();
+            opt.out = value();
         } else if (a == "--backend") {
-            g_backend = value();
-            if (g_backend != "osmesa" && g_backend != "egl") {
-                std::fprintf(stderr, "lightlab-fuzz: --backend %s: osmesa or egl\n", g_backend.c_str());
+            opt.backend = value();
+            if (opt.backend != "osmesa" && opt.backend != "egl") {
+                std::fprintf(stderr, "lightlab-fuzz: --backend %s: osmesa or egl\n", opt.backend.c_str());
                 return 2;
             }
         } else if (a == "--errors") {
-            g_errors = true;
+            opt.errors = true;
         } else if (a == "--reference") {
             // spec: the reference without its Mesa quirks, which then must
             // differ wherever a program meets one (the fuzzer's own test).
-            g_reference = value();
-            if (g_reference != "mesa" && g_reference != "spec" && g_reference.rfind("mesa-", 0) != 0) {
-                std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa, mesa-X.Y or spec\n", g_reference.c_str());
+            opt.reference = value();
+            if (opt.reference != "mesa" && opt.reference != "spec" && opt.reference.rfind("mesa-", 0) != 0) {
+                std::fprintf(stderr, "lightlab-fuzz: --reference %s: mesa, mesa-X.Y or spec\n", opt.reference.c_str());
                 return 2;
             }
         } else if (a == "--shading") {
-            g_shading = value();
-            if (g_shading != "gouraud" && g_shading != "phong") {
-                std::fprintf(stderr, "lightlab-fuzz: --shading %s: gouraud or phong\n", g_shading.c_str());
+            opt.shading = value();
+            if (opt.shading != "gouraud" && opt.shading != "phong") {
+                std::fprintf(stderr, "lightlab-fuzz: --shading %s: gouraud or phong\n", opt.shading.c_str());
                 return 2;
             }
         } else {
@@ -281,14 +285,20 @@ int main(int argc, char **argv) {
             return a == "--help" ? 0 : 2;
         }
     }
-    mkdir(g_out.c_str(), 0777);
-    const std::string work = g_out + "/work";
+    return -1;
+}
+
+// Each seed's program on both sides, a differing one shrunk to its repro;
+// then the summary. Returns the exit status.
+int run_seeds(const Options &opt) {
+    mkdir(opt.out.c_str(), 0777);
+    const std::string work = opt.out + "/work";
     mkdir(work.c_str(), 0777);
     int passed = 0, failed = 0, not_run = 0;
-    for (unsigned seed = first; seed <= last; seed++) {
-        const std::vector<Call> calls = g_errors ? fuzz::generate_with_errors(seed) : fuzz::generate(seed);
-        const Outcome o = compare(calls, work);
-        const std::string dir = g_out + (g_errors ? "/errors-seed-" : "/seed-") + std::to_string(seed);
+    for (unsigned seed = opt.first; seed <= opt.last; seed++) {
+        const std::vector<Call> calls = opt.errors ? fuzz::generate_with_errors(seed) : fuzz::generate(seed);
+        const Outcome o = compare(calls, work, opt);
+        const std::string dir = opt.out + (opt.errors ? "/errors-seed-" : "/seed-") + std::to_string(seed);
         if (!o.differs) {
             std::filesystem::remove_all(dir);  // a repro of an earlier run, which this one no longer has
             if (o.why.empty()) passed++;
@@ -301,9 +311,9 @@ int main(int argc, char **argv) {
         failed++;
         mkdir(dir.c_str(), 0777);
         write_calls(calls, dir + "/original.txt");
-        const std::vector<Call> small = shrink(calls, o.kind, dir);
-        const Outcome s = compare(small, dir);  // leaves the shrunk program's images in dir
-        write_repro(small, seed, s, dir + "/repro.c");
+        const std::vector<Call> small = shrink(calls, o.kind, dir, opt);
+        const Outcome s = compare(small, dir, opt);  // leaves the shrunk program's images in dir
+        write_repro(small, seed, s, dir + "/repro.c", opt);
         std::printf("seed %u: %s; shrunk from %zu to %zu calls: %s/repro.c\n", seed,
                     o.why.empty() ? (std::to_string(o.pixels) + " pixels differ, up to " + std::to_string(o.max_lsb) +
                                      " LSB")
@@ -312,15 +322,26 @@ int main(int argc, char **argv) {
                     calls.size(), small.size(), dir.c_str());
         std::fflush(stdout);
     }
-    std::printf("lightlab-fuzz: seeds %u-%u%s%s, reference%s against %s (llvmpipe)\n%d passed, %d failed", first,
-                last, g_errors ? " with invalid calls" : "", g_shading == "phong" ? " under --shading phong" : "",
-                g_reference == "spec" ? " (--reference spec)" : "", g_backend.c_str(), passed, failed);
+    std::printf("lightlab-fuzz: seeds %u-%u%s%s, reference%s against %s (llvmpipe)\n%d passed, %d failed", opt.first,
+                opt.last, opt.errors ? " with invalid calls" : "", opt.shading == "phong" ? " under --shading phong" : "",
+                opt.reference == "spec" ? " (--reference spec)" : "", opt.backend.c_str(), passed, failed);
     if (not_run) std::printf(", %d not compared (both sides failed to run)", not_run);
     std::printf("\n");
-    if (g_errors) {
+    if (opt.errors) {
         std::printf("glGetError answers compared (shrinking runs included):");
         for (const auto &[answer, count] : g_answers) std::printf(" %s x%ld", answer.c_str(), count);
         std::printf("\n");
     }
     return failed || not_run ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    // Which Mesa's quirks the reference copies: asked of Mesa once here
+    // (LIGHTLAB_MESA_VERSION then tells every player), not once a seed.
+    ll::resolve_reference_target("mesa", true);
+    Options opt;
+    const int status = parse_options(argc, argv, opt);
+    return status >= 0 ? status : run_seeds(opt);
 }
