@@ -11,7 +11,6 @@
 #include <cctype>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,10 +67,54 @@ struct Block {
     int line;
 };
 
+bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+void trim_right(std::string &s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+}
+// Whether `s` ends with the word `w` (not the end of a longer name).
+bool ends_with_word(const std::string &s, const std::string &w) {
+    return s.size() >= w.size() && s.compare(s.size() - w.size(), w.size(), w) == 0 &&
+           (s.size() == w.size() || !identifier_char(s[s.size() - w.size() - 1]));
+}
+// A function's head: it ends in ')', perhaps followed by const, noexcept,
+// override, final, mutable or a trailing return type.
+bool signature_head(std::string h) {
+    for (bool cut = true; cut;) {
+        trim_right(h);
+        cut = false;
+        for (const char *w : {"const", "noexcept", "override", "final", "mutable"})
+            if (ends_with_word(h, w)) {
+                h.resize(h.size() - std::string(w).size());
+                cut = true;
+            }
+        const size_t arrow = h.rfind("->"), paren = h.rfind(')');
+        if (arrow != std::string::npos && (paren == std::string::npos || arrow > paren)) {
+            h.resize(arrow);
+            cut = true;
+        }
+    }
+    return !h.empty() && h.back() == ')';
+}
+// A control statement's block: if, for, while, switch or catch (after an else).
+bool control_head(const std::string &h) {
+    size_t i = h.find_first_not_of(" \t\n");
+    if (i == std::string::npos) return false;
+    auto word_at = [&](size_t at) {
+        size_t end = at;
+        while (end < h.size() && identifier_char(h[end])) end++;
+        return h.substr(at, end - at);
+    };
+    std::string w = word_at(i);
+    if (w == "else") {
+        i = h.find_first_not_of(" \t\n", i + 4);
+        if (i == std::string::npos) return false;
+        w = word_at(i);
+    }
+    return w == "if" || w == "for" || w == "while" || w == "switch" || w == "catch";
+}
+
 // Functions of more than kMaxFunctionLines lines: "FILE:LINE: N lines".
 std::vector<std::string> long_functions(const std::string &path, const std::string &code) {
-    static const std::regex head(R"(\)\s*(const|noexcept|override|final|mutable|\s|->\s*[\w:<>&*, ]+)*$)");
-    static const std::regex control(R"(^\s*(else\s+)?(if|for|while|switch|catch)\b)");
     std::vector<std::string> found;
     std::vector<Block> open;
     size_t statement = 0;  // where the current head starts
@@ -87,7 +130,7 @@ std::vector<std::string> long_functions(const std::string &path, const std::stri
                     if (b.function) return true;
                 return false;
             }();
-            const bool function = !in_function && std::regex_search(h, head) && !std::regex_search(h, control);
+            const bool function = !in_function && signature_head(h) && !control_head(h);
             open.push_back({function, line});
             statement = i + 1;
         } else if (c == '}') {
