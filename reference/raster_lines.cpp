@@ -90,6 +90,18 @@ struct LineQuad {
     float coef_dx, coef_dy;
 };
 
+// The quad's corners in 1/256 pixel: the two ends, first v1 then v2, moved
+// by their offsets, and half the width either side across the minor axis.
+void set_corners(LineQuad &q, const WindowVertex &v1, const WindowVertex &v2, float off1x, float off1y, float off2x,
+                 float off2y, long long half_width, bool x_major) {
+    const long long x1 = iround((v1.x + off1x - 0.5f) * 256.0f), x2 = iround((v2.x + off2x - 0.5f) * 256.0f);
+    const long long y1 = iround((v1.y + off1y - 0.5f) * 256.0f), y2 = iround((v2.y + off2y - 0.5f) * 256.0f);
+    const long long w = x_major ? 0 : half_width, h = x_major ? half_width : 0;
+    const long long xs[4] = {x1 - w, x2 - w, x2 + w, x1 + w}, ys[4] = {y1 - h, y2 - h, y2 + h, y1 + h};
+    std::copy(xs, xs + 4, q.X);
+    std::copy(ys, ys + 4, q.Y);
+}
+
 // An x-major segment: its ends moved along x, drawn from left to right.
 LineQuad x_major_quad(const LineEnds &l) {
     const WindowVertex &a = l.a, &b = l.b;
@@ -116,11 +128,7 @@ LineQuad x_major_quad(const LineEnds &l) {
         if (would_start != start) off1x = -xd1 + 0.5f, off1y = off1x * slope;
         if (would_end != end) off2x = -xd2 + 0.5f, off2y = off2x * slope;
     }
-    const long long x1 = iround((v1->x + off1x - 0.5f) * 256.0f), x2 = iround((v2->x + off2x - 0.5f) * 256.0f);
-    const long long y1 = iround((v1->y + off1y - 0.5f) * 256.0f), y2 = iround((v2->y + off2y - 0.5f) * 256.0f);
-    const long long xs[4] = {x1, x2, x2, x1}, ys[4] = {y1 - kHalfWidth, y2 - kHalfWidth, y2 + kHalfWidth, y1 + kHalfWidth};
-    std::copy(xs, xs + 4, q.X);
-    std::copy(ys, ys + 4, q.Y);
+    set_corners(q, *v1, *v2, off1x, off1y, off2x, off2y, kHalfWidth, true);
     return q;
 }
 
@@ -150,11 +158,7 @@ LineQuad y_major_quad(const LineEnds &l) {
         if (would_start != start) off1y = -yd1 - 0.5f, off1x = off1y * slope;
         if (would_end != end) off2y = -yd2 - 0.5f, off2x = off2y * slope;
     }
-    const long long x1 = iround((v1->x + off1x - 0.5f) * 256.0f), x2 = iround((v2->x + off2x - 0.5f) * 256.0f);
-    const long long y1 = iround((v1->y + off1y - 0.5f) * 256.0f), y2 = iround((v2->y + off2y - 0.5f) * 256.0f);
-    const long long xs[4] = {x1 - kHalfWidth, x2 - kHalfWidth, x2 + kHalfWidth, x1 + kHalfWidth}, ys[4] = {y1, y2, y2, y1};
-    std::copy(xs, xs + 4, q.X);
-    std::copy(ys, ys + 4, q.Y);
+    set_corners(q, *v1, *v2, off1x, off1y, off2x, off2y, kHalfWidth, false);
     return q;
 }
 
