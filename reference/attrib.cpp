@@ -67,14 +67,18 @@ struct SavedClientAttribs {
 
 namespace {
 
+// One piece of state between the context and a record: into the record
+// when `push`, back into the context otherwise.
+template <class T> void move_state(bool push, T &ctx, T &saved) {
+    if (push) saved = ctx;
+    else ctx = saved;
+}
+
 // Moves the enables between the context and GL_ENABLE_BIT's record: from the
 // context when `push`, back into it otherwise. One list serves both, so push
 // and pop cannot disagree on what the group holds.
 template <class C, class E> void transfer_enables(C &c, E &e, bool push) {
-    auto move = [push](auto &ctx_field, auto &saved_field) {
-        if (push) saved_field = ctx_field;
-        else ctx_field = saved_field;
-    };
+    auto move = [push](auto &ctx_field, auto &saved_field) { move_state(push, ctx_field, saved_field); };
     move(c.color_buffer.alpha_test, e.alpha_test);
     move(c.color_buffer.blend, e.blend);
     move(c.lighting.color_material, e.color_material);
@@ -99,9 +103,7 @@ template <class C, class E> void transfer_enables(C &c, E &e, bool push) {
 // so that its enables win over those of the other groups popped with it.
 template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push) {
     auto move = [push, mask](GLbitfield bit, auto &ctx_group, auto &saved_group) {
-        if (!(mask & bit)) return;
-        if (push) saved_group = ctx_group;
-        else ctx_group = saved_group;
+        if (mask & bit) move_state(push, ctx_group, saved_group);
     };
     move(GL_CURRENT_BIT, c.current, s.current);
     move(GL_POINT_BIT, c.point, s.point);
@@ -122,9 +124,7 @@ template <class C, class S> void transfer(C &c, S &s, GLbitfield mask, bool push
 
 template <class C, class S> void transfer_client(C &c, S &s, GLbitfield mask, bool push) {
     auto move = [push, mask](GLbitfield bit, auto &ctx_group, auto &saved_group) {
-        if (!(mask & bit)) return;
-        if (push) saved_group = ctx_group;
-        else ctx_group = saved_group;
+        if (mask & bit) move_state(push, ctx_group, saved_group);
     };
     move(GL_CLIENT_PIXEL_STORE_BIT, c.pixel_store, s.pixel_store);
     move(GL_CLIENT_VERTEX_ARRAY_BIT, c.array, s.array);

@@ -119,6 +119,16 @@ int parse_whole_number(const std::string &opt, const std::string &text, int lo, 
     return static_cast<int>(v);
 }
 
+bool parse_explain_mesa(const std::string &text, std::string *backend, int rgb[3]) {
+    const size_t comma = text.find(',');
+    char end = 0;
+    if (comma == 0 || comma == std::string::npos ||
+        std::sscanf(text.c_str() + comma + 1, "%d,%d,%d%c", &rgb[0], &rgb[1], &rgb[2], &end) != 3)
+        return false;
+    *backend = text.substr(0, comma);
+    return true;
+}
+
 namespace {
 
 const std::vector<std::string> kBackends = {"osmesa", "egl", "glfw", "reference"};
@@ -170,11 +180,9 @@ void take_explain(Options &o, const std::string &, const std::string &value) {
 // reference Mesa's pixel, "BACKEND,R,G,B", for the one explanation that
 // run prints (teach/explain.cpp).
 void take_explain_mesa(Options &o, const std::string &, const std::string &value) {
-    const size_t comma = value.find(',');
-    int r = 0, g = 0, b = 0;
-    char end = 0;
-    if (comma == 0 || comma == std::string::npos ||
-        std::sscanf(value.c_str() + comma + 1, "%d,%d,%d%c", &r, &g, &b, &end) != 3)
+    std::string backend;
+    int rgb[3];
+    if (!parse_explain_mesa(value, &backend, rgb))
         throw Error(kUsageError, "--explain-mesa " + value + ": not BACKEND,R,G,B");
     o.explain_mesa = value;
 }

@@ -30,6 +30,10 @@ struct Options {
     std::vector<std::string> program_args;  // argv[0] and the program's own arguments
 };
 
+// --explain-mesa's "BACKEND,R,G,B" (the pixel a Mesa backend's --explain
+// gives its run on the reference): false when it is not of that form.
+bool parse_explain_mesa(const std::string &text, std::string *backend, int rgb[3]);
+
 // The arguments that run this program again as it runs now (the same
 // program arguments, --reference, --set, --shading, --frames and --fps),
 // on `backend` at width x height into `output`: --compare's second run and

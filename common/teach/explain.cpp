@@ -26,9 +26,7 @@ int g_begins = 0;
 // pixel, beside the reference's.
 MesaPixel mesa_pixel(const std::string &text, const int reference[3]) {
     MesaPixel m;
-    const size_t comma = text.find(',');
-    m.backend = text.substr(0, comma);
-    std::sscanf(text.c_str() + comma + 1, "%d,%d,%d", &m.value[0], &m.value[1], &m.value[2]);
+    parse_explain_mesa(text, &m.backend, m.value);
     m.equal = m.value[0] == reference[0] && m.value[1] == reference[1] && m.value[2] == reference[2];
     return m;
 }
